@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.16)
+project(cobra VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COBRA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(COBRA_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(COBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CobraDependencies)
+include(CobraWarnings)
+
+add_subdirectory(src)
+add_subdirectory(tools)
+if(COBRA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(COBRA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+// The C++ API of cobra in one include.
+#pragma once
+#include "cobra/animation.hpp"
+#include "cobra/decoder.hpp"
+#include "cobra/encoder.hpp"
+#include "cobra/error.hpp"
+#include "cobra/io.hpp"
+#include "cobra/metrics.hpp"
+#include "cobra/version.hpp"

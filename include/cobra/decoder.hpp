@@ -1,0 +1,47 @@
+// Decoding a cobra stream: everything, or any single frame at O(N_B * V) cost.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cobra/animation.hpp"
+
+namespace cobra {
+
+// Caps on what a stream may declare, checked before anything is allocated. Raise them for bigger assets.
+struct DecodeLimits {
+  uint64_t max_frames = 1u << 20;
+  uint64_t max_vertices = 1u << 26;
+  uint64_t max_triangles = 1u << 27;
+  uint64_t max_bases = 4096;
+  uint64_t max_output_values = uint64_t(1) << 32;  // F * V * 3 floats of decoded positions
+};
+
+class Decoder {
+ public:
+  // Parses and verifies the whole stream (checksums, structure); throws cobra::Error (kCorrupt, kLimit, ...) if bad.
+  explicit Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits = DecodeLimits());
+  Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits());
+  ~Decoder();
+  Decoder(Decoder&&) noexcept;
+  Decoder& operator=(Decoder&&) noexcept;
+
+  uint32_t frames() const;
+  uint32_t vertices() const;
+  uint32_t bases() const;
+  const std::vector<Triangle>& triangles() const;
+
+  // Positions of one frame, V * 3 floats, in input vertex order. Safe to call concurrently.
+  void decode_frame(uint32_t frame, float* out) const;
+  // The whole animation, with triangles and timing metadata.
+  Animation decode_all() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Convenience: decode everything.
+Animation decode(const std::vector<uint8_t>& stream);
+
+}  // namespace cobra

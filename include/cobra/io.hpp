@@ -1,0 +1,29 @@
+// Animation files: PC2 and MDD point caches (with an OBJ for the triangles) and OBJ sequences.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cobra/animation.hpp"
+
+namespace cobra {
+
+enum class AnimationFormat { kPc2, kMdd, kObjSequence };
+
+// The format implied by a path: *.pc2, *.mdd, a directory, or an OBJ name with a printf pattern ("f_%04d.obj").
+AnimationFormat format_from_path(const std::string& path);
+
+// Reads an animation. Point caches need mesh_path (an OBJ whose triangles are used and whose vertex count must match).
+// Throws cobra::Error naming the file and the problem.
+Animation read_animation(const std::string& path, const std::string& mesh_path = "");
+
+// Writes an animation; for point caches the triangles go to mesh_path as an OBJ of frame 0 (skipped when empty).
+// Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.
+void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");
+
+// Whole-file read; throws kIo naming the file.
+std::vector<uint8_t> read_file_bytes(const std::string& path);
+// Writes to a temporary file in the same folder, fsyncs, renames over path; removes the temporary on failure.
+void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
+
+}  // namespace cobra

@@ -1,0 +1,139 @@
+// The decoder pipeline, the encoder's in reverse: container -> header -> connectivity -> basis -> coefficients.
+#include "cobra/decoder.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "cobra/error.hpp"
+#include "codec/segment_model.hpp"
+#include "codec/stream_header.hpp"
+#include "coders/basis/basis_coder.hpp"
+#include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/connectivity/connectivity.hpp"
+#include "container/container.hpp"
+
+namespace cobra {
+
+struct Decoder::State {
+  StreamHeader header;
+  std::vector<Triangle> triangles;
+  std::vector<SegmentModel> segments;
+  uint32_t bases = 0;
+};
+
+namespace {
+
+ByteReader section_reader(const Section& s) { return ByteReader(s.payload, s.size, "section " + tag_name(s.tag)); }
+
+const Section& find_section(const std::vector<Section>& sections, const SectionTag& tag) {
+  for (const Section& s : sections)
+    if (s.tag == tag) return s;
+  throw Error(ErrorCode::kCorrupt, "stream has no " + tag_name(tag) + " section (truncated?)");
+}
+
+uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {
+  return uint32_t(in.get_count(header.segments.size() - 1, "segment index"));
+}
+
+}  // namespace
+
+Decoder::Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits)
+    : Decoder(stream.data(), stream.size(), limits) {}
+
+Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) : state_(std::make_unique<State>()) {
+  std::vector<Section> sections = read_sections(data, size);
+  for (const Section& s : sections)
+    if (s.tag != kHeaderTag && s.tag != kConnectivityTag && s.tag != kBasisTag && s.tag != kCoefficientsTag &&
+        !is_optional(s.tag))
+      throw Error(ErrorCode::kUnsupportedVersion, "stream has a required section " + tag_name(s.tag) +
+                                                      " this decoder does not know");
+  if (sections.empty() || sections.front().tag != kHeaderTag)
+    throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
+  ByteReader head = section_reader(sections.front());
+  State& st = *state_;
+  st.header = read_stream_header(head, limits);
+  const StreamHeader& h = st.header;
+
+  ByteReader conn = section_reader(find_section(sections, kConnectivityTag));
+  Connectivity connectivity = decode_connectivity(conn, h.vertices, h.triangles);
+  conn.expect_end();
+  st.triangles = connectivity.triangles;
+  TraversalPlan plan = plan_traversal(connectivity);
+
+  st.segments.resize(h.segments.size());
+  std::vector<uint8_t> have_basis(h.segments.size(), 0), have_coefficients(h.segments.size(), 0);
+  for (const Section& s : sections) {
+    if (s.tag != kBasisTag) continue;
+    ByteReader in = section_reader(s);
+    uint32_t index = read_segment_index(in, h);
+    if (have_basis[index]) in.fail("second basis for segment " + std::to_string(index));
+    have_basis[index] = 1;
+    uint32_t bases = uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * h.segments[index].frames),
+                                           "basis count"));
+    CodedBasis coded = decode_basis(in, h.segments[index].frames, bases);
+    in.expect_end();
+    SegmentModel& m = st.segments[index];
+    m.first_frame = h.segments[index].first_frame;
+    m.frames = h.segments[index].frames;
+    m.basis = std::move(coded.basis);
+    m.means = std::move(coded.means);
+  }
+  for (const Section& s : sections) {
+    if (s.tag != kCoefficientsTag) continue;
+    ByteReader in = section_reader(s);
+    uint32_t index = read_segment_index(in, h);
+    if (!have_basis[index] || have_coefficients[index]) in.fail("coefficients without a basis, or twice");
+    have_coefficients[index] = 1;
+    SegmentModel& m = st.segments[index];
+    uint64_t bases = in.get_count(uint64_t(m.basis.cols()), "basis count");
+    if (bases != uint64_t(m.basis.cols())) in.fail("coefficient and basis counts differ");
+    double step = in.get_f64();
+    if (!(step > 0) || !std::isfinite(step)) in.fail("coefficient step is not positive and finite");
+    std::vector<int32_t> q = decode_coefficients(in, plan, uint32_t(bases), h.vertices);
+    in.expect_end();
+    m.coefficients.resize(Eigen::Index(bases), h.vertices);
+    for (uint32_t v = 0; v < h.vertices; ++v)
+      for (uint32_t i = 0; i < bases; ++i) m.coefficients(i, v) = double(q[size_t(v) * bases + i]) * step;
+  }
+  for (size_t i = 0; i < h.segments.size(); ++i) {
+    if (!have_basis[i] || !have_coefficients[i])
+      throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
+    st.bases = std::max(st.bases, uint32_t(st.segments[i].basis.cols()));
+  }
+}
+
+Decoder::~Decoder() = default;
+Decoder::Decoder(Decoder&&) noexcept = default;
+Decoder& Decoder::operator=(Decoder&&) noexcept = default;
+
+uint32_t Decoder::frames() const { return state_->header.frames; }
+uint32_t Decoder::vertices() const { return state_->header.vertices; }
+uint32_t Decoder::bases() const { return state_->bases; }
+const std::vector<Triangle>& Decoder::triangles() const { return state_->triangles; }
+
+void Decoder::decode_frame(uint32_t frame, float* out) const {
+  if (frame >= frames())
+    throw Error(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " of " + std::to_string(frames()));
+  for (const SegmentModel& s : state_->segments)
+    if (frame >= s.first_frame && frame < s.first_frame + s.frames) {
+      reconstruct_frame(s, frame - s.first_frame, s.basis.cols(), out);
+      return;
+    }
+  throw Error(ErrorCode::kInternal, "no segment holds frame " + std::to_string(frame));
+}
+
+Animation Decoder::decode_all() const {
+  Animation a;
+  a.frames = frames();
+  a.vertices = vertices();
+  a.triangles = state_->triangles;
+  a.start_frame = state_->header.start_frame;
+  a.sample_rate = state_->header.sample_rate;
+  a.positions.resize(size_t(a.frames) * a.vertices * 3);
+  for (uint32_t f = 0; f < a.frames; ++f) decode_frame(f, a.positions.data() + size_t(f) * a.vertices * 3);
+  return a;
+}
+
+Animation decode(const std::vector<uint8_t>& stream) { return Decoder(stream).decode_all(); }
+
+}  // namespace cobra

@@ -1,0 +1,29 @@
+// COBRA coding of the PCA basis (3F x N_B) and the means (3F): per vector the physical predictor of order 1-4 with the
+// lowest trial entropy, quantisation steps from the power law (basis) and Q_m (means).
+//
+// Stream: f64 k, q, a (power law), f64 Q_m, u8 means order, u8 order per basis vector,
+//         residuals of all basis vectors (N_B * 3F), residuals of the means (3F).
+#pragma once
+#include <Eigen/Dense>
+#include <vector>
+
+#include "coders/basis/basis_quantisation.hpp"
+#include "common/byte_stream.hpp"
+
+namespace cobra {
+
+// What encoder and decoder both end up with: the decoded basis and means and how they were coded.
+struct CodedBasis {
+  Eigen::MatrixXd basis;  // decoded B^
+  Eigen::VectorXd means;  // decoded m^
+  PowerLaw law;
+  double means_step = 0;
+  std::vector<int> orders;  // per basis vector
+  int means_order = 1;
+};
+
+CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
+                        double means_step, ByteWriter& out);
+CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases);
+
+}  // namespace cobra

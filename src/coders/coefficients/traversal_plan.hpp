@@ -1,0 +1,60 @@
+// The order in which vertices' coefficient vectors are coded and, for each, how it is predicted from vertices coded
+// before it. Built from the connectivity alone, so encoder and decoder build the same plan.
+//
+// The walk is a breadth-first traversal of OpenMesh half-edges over Draco's points, seeded at the lowest unvisited
+// point of each component. A vertex is predicted by the average of every parallelogram a + b - c it completes
+// (triangle (v, a, b) with a, b coded, c the far vertex across edge ab, coded); else by the average of its coded
+// neighbours; else (first vertex of a component) from the previous seed. Vertices no triangle uses come last, each
+// predicted from the one before. Points that are split copies of an already coded vertex cost nothing.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "coders/connectivity/connectivity.hpp"
+
+namespace cobra {
+
+enum class PredictionKind : uint8_t {
+  kParallelogram,  // refs hold triples (a, b, c): mean of a + b - c
+  kNeighbours,     // refs hold vertices: their mean
+  kPrevious,       // refs hold one vertex (or none: predict zero)
+};
+
+struct TraversalPlan {
+  std::vector<uint32_t> order;  // input vertices, each exactly once
+  std::vector<PredictionKind> kind;
+  std::vector<uint32_t> ref_begin;  // refs of step s are refs[ref_begin[s] .. ref_begin[s + 1])
+  std::vector<uint32_t> refs;       // input vertices
+};
+
+// Cost O(T) time and memory.
+TraversalPlan plan_traversal(const Connectivity& connectivity);
+
+// round(sum / count) with ties up, exact on integers: what every prediction divides with.
+inline int64_t rounded_mean(int64_t sum, int64_t count) {
+  int64_t twice = 2 * sum + count, den = 2 * count;
+  int64_t q = twice / den;
+  return (twice % den != 0 && (twice < 0)) ? q - 1 : q;  // floor division
+}
+
+// Prediction of component `component` of step s's vertex from the already known values (row-major, stride).
+inline int64_t predict_step(const TraversalPlan& plan, size_t s, const int32_t* values, size_t stride) {
+  const uint32_t* r = plan.refs.data() + plan.ref_begin[s];
+  const size_t n = plan.ref_begin[s + 1] - plan.ref_begin[s];
+  if (n == 0) return 0;
+  int64_t sum = 0;
+  switch (plan.kind[s]) {
+    case PredictionKind::kParallelogram:
+      for (size_t i = 0; i < n; i += 3)
+        sum += int64_t(values[r[i] * stride]) + values[r[i + 1] * stride] - values[r[i + 2] * stride];
+      return rounded_mean(sum, int64_t(n / 3));
+    case PredictionKind::kNeighbours:
+      for (size_t i = 0; i < n; ++i) sum += values[r[i] * stride];
+      return rounded_mean(sum, int64_t(n));
+    case PredictionKind::kPrevious:
+      return values[r[0] * stride];
+  }
+  return 0;
+}
+
+}  // namespace cobra

@@ -1,0 +1,43 @@
+#include "coders/connectivity/connectivity.hpp"
+#include "coders/connectivity/connectivity_common.hpp"
+#include "coders/connectivity/draco_mesh.hpp"
+#include "coders/connectivity/vertex_map.hpp"
+
+namespace cobra {
+
+Connectivity decode_connectivity(ByteReader& in, uint32_t vertices, uint64_t triangles) {
+  Connectivity c;
+  c.vertices = vertices;
+  const uint8_t method = in.get_u8();
+  if (method == uint8_t(ConnectivityMethod::kEdgebreaker)) {
+    ByteReader blob = in.get_blob("edgebreaker");
+    DracoDecoded mesh = draco_decode_triangles(blob.cursor(), blob.remaining());
+    if (!mesh.ok || !mesh.identity.empty()) in.fail("Draco could not decode the connectivity");
+    if (mesh.triangles.size() > triangles) in.fail("connectivity holds more triangles than the header declares");
+    // Draco splits non-manifold vertices: at most three points per triangle.
+    const uint64_t points = in.get_count(3 * uint64_t(mesh.triangles.size()), "point count");
+    if (points != mesh.points) in.fail("point count does not match the edgebreaker mesh");
+    c.point_triangles = std::move(mesh.triangles);
+    c.point_vertex = decode_vertex_map(in, uint32_t(points), c.point_triangles, vertices);
+  } else if (method == uint8_t(ConnectivityMethod::kIndexed)) {
+    std::vector<int32_t> deltas = decode_residuals(in, 3 * triangles);
+    if (deltas.size() % 3) in.fail("triangle index count is not a multiple of 3");
+    c.point_triangles = triangles_from_deltas(deltas, vertices, in);
+    for (const Triangle& t : c.point_triangles)
+      if (is_degenerate(t)) in.fail("indexed connectivity holds a degenerate triangle");
+    c.point_vertex.resize(vertices);
+    for (uint32_t v = 0; v < vertices; ++v) c.point_vertex[v] = v;
+  } else {
+    in.fail("unknown connectivity method " + std::to_string(method));
+  }
+  std::vector<int32_t> degenerate_deltas = decode_residuals(in, 3 * (triangles - c.point_triangles.size()));
+  if (degenerate_deltas.size() % 3) in.fail("degenerate triangle index count is not a multiple of 3");
+  std::vector<Triangle> degenerate = triangles_from_deltas(degenerate_deltas, vertices, in);
+  if (c.point_triangles.size() + degenerate.size() != triangles)
+    in.fail("connectivity holds " + std::to_string(c.point_triangles.size() + degenerate.size()) +
+            " triangles, the header declares " + std::to_string(triangles));
+  finish_connectivity(c, degenerate);
+  return c;
+}
+
+}  // namespace cobra

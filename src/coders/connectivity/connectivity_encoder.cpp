@@ -1,0 +1,71 @@
+#include <algorithm>
+
+#include "coders/connectivity/connectivity.hpp"
+#include "coders/connectivity/connectivity_common.hpp"
+#include "coders/connectivity/draco_mesh.hpp"
+#include "coders/connectivity/vertex_map.hpp"
+
+namespace cobra {
+namespace {
+
+// Rotation-normalised (orientation kept) sorted triangles, to compare meshes whatever the face order.
+std::vector<Triangle> canonical(std::vector<Triangle> triangles) {
+  for (Triangle& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
+// Edgebreaker with the point map, or nothing if Draco does not give back exactly these triangles.
+bool try_edgebreaker(uint32_t vertices, const std::vector<Triangle>& proper, Connectivity& c,
+                     std::vector<uint8_t>& blob) {
+  if (proper.empty()) return false;
+  std::vector<uint8_t> probe_bytes = draco_encode_triangles(vertices, proper, true);
+  blob = draco_encode_triangles(vertices, proper, false);
+  if (probe_bytes.empty() || blob.empty()) return false;
+  DracoDecoded probe = draco_decode_triangles(probe_bytes.data(), probe_bytes.size());
+  DracoDecoded plain = draco_decode_triangles(blob.data(), blob.size());
+  // The probe only reveals the renumbering if its traversal is the plain stream's.
+  if (!probe.ok || !plain.ok || probe.triangles != plain.triangles || probe.points != plain.points) return false;
+  for (uint32_t v : probe.identity)
+    if (v >= vertices) return false;
+  c.point_triangles = std::move(plain.triangles);
+  c.point_vertex = std::move(probe.identity);
+  std::vector<Triangle> mapped;
+  mapped.reserve(c.point_triangles.size());
+  for (const Triangle& t : c.point_triangles)
+    mapped.push_back({c.point_vertex[t[0]], c.point_vertex[t[1]], c.point_vertex[t[2]]});
+  return canonical(mapped) == canonical(proper);
+}
+
+}  // namespace
+
+Connectivity encode_connectivity(uint32_t vertices, const std::vector<Triangle>& triangles, ByteWriter& out,
+                                 ConnectivityMethod* used) {
+  std::vector<Triangle> proper, degenerate;
+  for (const Triangle& t : triangles) (is_degenerate(t) ? degenerate : proper).push_back(t);
+
+  Connectivity c;
+  c.vertices = vertices;
+  std::vector<uint8_t> blob;
+  ConnectivityMethod method = ConnectivityMethod::kEdgebreaker;
+  if (!try_edgebreaker(vertices, proper, c, blob)) {
+    method = ConnectivityMethod::kIndexed;
+    c.point_triangles = proper;
+    c.point_vertex.resize(vertices);
+    for (uint32_t v = 0; v < vertices; ++v) c.point_vertex[v] = v;
+  }
+  out.put_u8(uint8_t(method));
+  if (method == ConnectivityMethod::kEdgebreaker) {
+    out.put_blob(blob);
+    out.put_varint(c.point_vertex.size());
+    encode_vertex_map(c.point_vertex, c.point_triangles, vertices, out);
+  } else {
+    encode_residuals(triangle_index_deltas(proper), out);
+  }
+  encode_residuals(triangle_index_deltas(degenerate), out);
+  finish_connectivity(c, degenerate);
+  if (used) *used = method;
+  return c;
+}
+
+}  // namespace cobra

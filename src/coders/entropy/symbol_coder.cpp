@@ -1,0 +1,50 @@
+#include "coders/entropy/symbol_coder.hpp"
+
+#include <draco/compression/entropy/symbol_decoding.h>
+#include <draco/compression/entropy/symbol_encoding.h>
+#include <draco/core/decoder_buffer.h>
+#include <draco/core/encoder_buffer.h>
+#include <draco/compression/config/compression_shared.h>
+
+#include <cmath>
+#include <unordered_map>
+
+#include "common/zigzag.hpp"
+
+namespace cobra {
+
+void encode_residuals(const std::vector<int32_t>& residuals, ByteWriter& out) {
+  out.put_varint(residuals.size());
+  if (residuals.empty()) return;
+  std::vector<uint32_t> symbols(residuals.size());
+  for (size_t i = 0; i < residuals.size(); ++i) symbols[i] = zigzag_encode(residuals[i]);
+  draco::EncoderBuffer buffer;
+  if (!draco::EncodeSymbols(symbols.data(), int(symbols.size()), 1, nullptr, &buffer))
+    throw Error(ErrorCode::kInternal, "rANS symbol encoding failed");
+  out.put_varint(buffer.size());
+  out.put_bytes(reinterpret_cast<const uint8_t*>(buffer.data()), buffer.size());
+}
+
+std::vector<int32_t> decode_residuals(ByteReader& in, uint64_t max_count) {
+  uint64_t count = in.get_count(max_count, "residual count");
+  std::vector<int32_t> residuals(static_cast<size_t>(count));
+  if (count == 0) return residuals;
+  uint64_t bytes = in.get_count(in.remaining(), "residual stream length");
+  const uint8_t* data = in.get_bytes(size_t(bytes));
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(data), size_t(bytes), draco::kDracoMeshBitstreamVersion);
+  std::vector<uint32_t> symbols(static_cast<size_t>(count));
+  if (!draco::DecodeSymbols(uint32_t(count), 1, &buffer, symbols.data())) in.fail("rANS residual stream is invalid");
+  for (size_t i = 0; i < symbols.size(); ++i) residuals[i] = zigzag_decode(symbols[i]);
+  return residuals;
+}
+
+double zero_order_entropy_bits(const std::vector<int32_t>& residuals) {
+  std::unordered_map<int32_t, uint32_t> histogram;
+  for (int32_t r : residuals) ++histogram[r];
+  double n = double(residuals.size()), bits = 0;
+  for (const auto& [value, count] : histogram) bits -= count * std::log2(count / n);
+  return bits;
+}
+
+}  // namespace cobra

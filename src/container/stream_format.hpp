@@ -1,0 +1,26 @@
+// The container's constants, shared by writer and reader. See docs/FORMAT.md.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace cobra {
+
+// PNG-style magic: the high byte and CR LF / LF catch 7-bit and text-mode transfers.
+constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a, '\n'};
+constexpr uint32_t kFormatVersion = 1;
+
+using SectionTag = std::array<char, 4>;
+constexpr SectionTag kHeaderTag = {'H', 'E', 'A', 'D'};
+constexpr SectionTag kConnectivityTag = {'C', 'O', 'N', 'N'};
+constexpr SectionTag kBasisTag = {'B', 'A', 'S', 'E'};         // one per temporal segment
+constexpr SectionTag kCoefficientsTag = {'C', 'O', 'E', 'F'};  // one per temporal segment
+
+// Every section: tag[4], u32 payload length, u32 checksum of (tag, length, payload), payload.
+constexpr size_t kSectionHeaderBytes = 12;
+
+// A tag whose first letter is lowercase is optional: readers that do not know it skip it (PNG's convention).
+inline bool is_optional(const SectionTag& tag) { return tag[0] >= 'a' && tag[0] <= 'z'; }
+inline std::string tag_name(const SectionTag& tag) { return std::string(tag.begin(), tag.end()); }
+
+}  // namespace cobra

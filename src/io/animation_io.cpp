@@ -1,0 +1,66 @@
+// Format dispatch for read_animation / write_animation.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "cobra/error.hpp"
+#include "cobra/io.hpp"
+#include "cobra/io.hpp"
+#include "io/obj_file.hpp"
+#include "io/obj_sequence.hpp"
+#include "io/point_cache.hpp"
+
+namespace cobra {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+AnimationFormat format_from_path(const std::string& path) {
+  std::string ext = lower_extension(path);
+  if (ext == ".pc2") return AnimationFormat::kPc2;
+  if (ext == ".mdd") return AnimationFormat::kMdd;
+  if (is_printf_pattern(path) || std::filesystem::is_directory(path)) return AnimationFormat::kObjSequence;
+  throw Error(ErrorCode::kInvalidArgument,
+              path + ": unknown animation format (expected .pc2, .mdd, a directory of .obj, or a pattern like f_%04d.obj)");
+}
+
+Animation read_animation(const std::string& path, const std::string& mesh_path) {
+  AnimationFormat format = format_from_path(path);
+  if (format == AnimationFormat::kObjSequence) {
+    Animation a = read_obj_sequence(path);
+    validate(a);
+    return a;
+  }
+  if (mesh_path.empty())
+    throw Error(ErrorCode::kInvalidArgument, path + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
+  Animation a;
+  if (format == AnimationFormat::kPc2)
+    read_pc2(path, a);
+  else
+    read_mdd(path, a);
+  ObjMesh mesh = read_obj(mesh_path);
+  if (mesh.vertex_count() != a.vertices)
+    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices but " +
+                                          path + " has " + std::to_string(a.vertices));
+  a.triangles = std::move(mesh.triangles);
+  validate(a);
+  return a;
+}
+
+void write_animation(const std::string& path, const Animation& a, const std::string& mesh_path) {
+  AnimationFormat format = format_from_path(path);
+  if (format == AnimationFormat::kObjSequence) {
+    write_obj_sequence(path, a);
+    return;
+  }
+  write_file_atomically(path, format == AnimationFormat::kPc2 ? pc2_bytes(a) : mdd_bytes(a));
+  if (!mesh_path.empty()) write_file_atomically(mesh_path, obj_bytes(a, 0));
+}
+
+}  // namespace cobra

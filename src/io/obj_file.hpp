@@ -1,0 +1,20 @@
+// Wavefront OBJ: v and f lines (polygons fan-triangulated; v, v/vt, v//vn, v/vt/vn and negative indices accepted).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cobra/animation.hpp"
+
+namespace cobra {
+
+struct ObjMesh {
+  std::vector<float> positions;  // V * 3
+  std::vector<Triangle> triangles;
+  uint32_t vertex_count() const { return uint32_t(positions.size() / 3); }
+};
+
+ObjMesh read_obj(const std::string& path);
+// Frame `frame` of the animation as an OBJ text.
+std::vector<uint8_t> obj_bytes(const Animation& animation, uint32_t frame);
+
+}  // namespace cobra

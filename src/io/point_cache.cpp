@@ -1,0 +1,112 @@
+#include "io/point_cache.hpp"
+
+#include <cstring>
+
+#include "cobra/error.hpp"
+#include "common/byte_stream.hpp"
+#include "cobra/io.hpp"
+
+namespace cobra {
+namespace {
+
+constexpr char kPc2Signature[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
+constexpr size_t kPc2HeaderBytes = 32;
+
+[[noreturn]] void bad(const std::string& path, const std::string& problem) {
+  throw Error(ErrorCode::kBadInput, path + ": " + problem);
+}
+
+uint32_t load_be32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
+void store_be32(uint32_t v, std::vector<uint8_t>& out) {
+  for (int s = 24; s >= 0; s -= 8) out.push_back(uint8_t(v >> s));
+}
+float be_float(const uint8_t* p) {
+  uint32_t bits = load_be32(p);
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+
+}  // namespace
+
+void read_pc2(const std::string& path, Animation& animation) {
+  std::vector<uint8_t> bytes = read_file_bytes(path);
+  if (bytes.size() < kPc2HeaderBytes || std::memcmp(bytes.data(), kPc2Signature, 12) != 0)
+    bad(path, "not a PC2 file (no POINTCACHE2 signature)");
+  ByteReader in(bytes.data() + 12, bytes.size() - 12, path);
+  uint32_t version = in.get_u32();
+  int32_t points = int32_t(in.get_u32());
+  float start = in.get_f32(), rate = in.get_f32();
+  int32_t samples = int32_t(in.get_u32());
+  if (version != 1) bad(path, "PC2 version " + std::to_string(version) + " (only 1 exists)");
+  if (points <= 0 || samples <= 0) bad(path, "PC2 header declares " + std::to_string(points) + " points and " +
+                                                 std::to_string(samples) + " samples");
+  uint64_t values = uint64_t(points) * uint64_t(samples) * 3;
+  if (values * 4 != in.remaining())
+    bad(path, "PC2 header declares " + std::to_string(samples) + " frames of " + std::to_string(points) +
+                  " points (" + std::to_string(values * 4) + " bytes) but the file holds " +
+                  std::to_string(in.remaining()) + " bytes of positions");
+  animation.frames = uint32_t(samples);
+  animation.vertices = uint32_t(points);
+  animation.start_frame = start;
+  animation.sample_rate = rate;
+  animation.positions.resize(size_t(values));
+  std::memcpy(animation.positions.data(), in.cursor(), size_t(values) * 4);  // little-endian host assumed (x86, ARM)
+}
+
+void read_mdd(const std::string& path, Animation& animation) {
+  std::vector<uint8_t> bytes = read_file_bytes(path);
+  if (bytes.size() < 8) bad(path, "too short for an MDD header");
+  int32_t frames = int32_t(load_be32(bytes.data())), points = int32_t(load_be32(bytes.data() + 4));
+  if (frames <= 0 || points <= 0)
+    bad(path, "MDD header declares " + std::to_string(frames) + " frames and " + std::to_string(points) + " points");
+  uint64_t values = uint64_t(frames) * uint64_t(points) * 3;
+  uint64_t expected = 8 + uint64_t(frames) * 4 + values * 4;
+  if (bytes.size() != expected)
+    bad(path, "MDD header declares " + std::to_string(frames) + " frames of " + std::to_string(points) +
+                  " points (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(bytes.size()));
+  const uint8_t* times = bytes.data() + 8;
+  const uint8_t* data = times + size_t(frames) * 4;
+  animation.frames = uint32_t(frames);
+  animation.vertices = uint32_t(points);
+  animation.start_frame = 0.0f;
+  float t0 = be_float(times), t1 = frames > 1 ? be_float(times + 4) : t0;
+  // MDD stores a time per frame; keep the frame rate it implies.
+  animation.sample_rate = (frames > 1 && t1 > t0) ? 1.0f / (t1 - t0) : 1.0f;
+  animation.positions.resize(size_t(values));
+  for (size_t i = 0; i < values; ++i) animation.positions[i] = be_float(data + 4 * i);
+}
+
+std::vector<uint8_t> pc2_bytes(const Animation& a) {
+  ByteWriter out;
+  out.put_bytes(reinterpret_cast<const uint8_t*>(kPc2Signature), 12);
+  out.put_u32(1);
+  out.put_u32(a.vertices);
+  out.put_f32(a.start_frame);
+  out.put_f32(a.sample_rate);
+  out.put_u32(a.frames);
+  out.put_bytes(reinterpret_cast<const uint8_t*>(a.positions.data()), a.positions.size() * 4);
+  return out.take();
+}
+
+std::vector<uint8_t> mdd_bytes(const Animation& a) {
+  std::vector<uint8_t> out;
+  out.reserve(8 + a.frames * 4 + a.positions.size() * 4);
+  store_be32(a.frames, out);
+  store_be32(a.vertices, out);
+  float rate = a.sample_rate > 0 ? a.sample_rate : 1.0f;
+  for (uint32_t f = 0; f < a.frames; ++f) {
+    float t = float(f) / rate;
+    uint32_t bits;
+    std::memcpy(&bits, &t, 4);
+    store_be32(bits, out);
+  }
+  for (float v : a.positions) {
+    uint32_t bits;
+    std::memcpy(&bits, &v, 4);
+    store_be32(bits, out);
+  }
+  return out;
+}
+
+}  // namespace cobra

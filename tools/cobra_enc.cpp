@@ -1,0 +1,103 @@
+// cobra_enc: encode an animation (PC2 / MDD with an OBJ, or an OBJ sequence) into a cobra stream.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cobra/cobra.hpp"
+#include "tool_support.hpp"
+
+using namespace cobra;
+using namespace cobra::tools;
+
+namespace {
+
+nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double seconds) {
+  nlohmann::json j;
+  j["frames"] = r.frames;
+  j["vertices"] = r.vertices;
+  j["triangles"] = r.triangles;
+  j["total_bytes"] = r.total_bytes;
+  j["section_bytes"] = r.section_bytes;
+  j["bpfv"] = r.bpfv;
+  j["kg_error"] = r.kg_error;
+  j["max_error"] = r.max_error;
+  j["target_kg"] = o.target_kg;
+  j["bases"] = r.bases;
+  j["coefficient_step"] = r.coefficient_step;
+  j["basis_step"] = r.basis_step;
+  j["means_step"] = r.means_step;
+  j["power_law"] = {{"k", r.power_law_k}, {"q", r.power_law_q}, {"a", r.power_law_a}};
+  j["predictor_orders"] = r.predictor_orders;
+  j["means_predictor_order"] = r.means_predictor_order;
+  j["encode_passes"] = r.encode_passes;
+  j["encode_seconds"] = seconds;
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "cobra_enc: compress an animated triangle mesh (PCA + COBRA basis coding).\n"
+      "INPUT is a .pc2 or .mdd point cache (with --mesh for the triangles), a directory of per-frame .obj files, or a\n"
+      "printf pattern such as frames/f_%04d.obj.\n"
+      "By default the encoder chooses N_B and both quantisation steps to reach KG error <= --kg (default 0.15);\n"
+      "each of --bases, --coef-step, --basis-step fixes that knob instead.\n"
+      "Exit codes: 0 success, 1 bad input or I/O error, 2 bad usage or output exists (use -f)."};
+  std::string input, mesh, output, stats_path;
+  EncodeOptions options;
+  bool force = false, quiet = false;
+  app.add_option("INPUT", input, "animation to encode")->required();
+  app.add_option("--mesh", mesh, "OBJ with the triangles (and frame 0) of a point cache");
+  app.add_option("-o,--output", output, "output stream, '-' for standard output")->required();
+  app.add_option("--kg", options.target_kg, "target KG error for the knobs left free (default 0.15)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--bases", options.bases, "number of PCA basis vectors N_B")->check(CLI::PositiveNumber);
+  app.add_option("--coef-step", options.coefficient_step, "coefficient quantisation step, scene units")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--basis-step", options.basis_step, "COBRA basis quantisation constant Q (Eq. 19)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
+  app.add_flag("-f,--force", force, "overwrite existing output files");
+  app.add_flag("-q,--quiet", quiet, "print nothing but errors");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    refuse_to_overwrite(output, force);
+    if (!stats_path.empty()) refuse_to_overwrite(stats_path, force);
+    Progress progress(quiet);
+    progress.stage("reading " + input);
+    auto start = std::chrono::steady_clock::now();
+    Animation animation = read_animation(input, mesh);
+    progress.stage("encoding " + std::to_string(animation.frames) + " frames x " + std::to_string(animation.vertices) +
+                   " vertices");
+    EncodeReport report;
+    std::vector<uint8_t> stream = encode(animation, options, &report);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.stage("writing " + output);
+    write_output_bytes(output, stream);
+    if (!stats_path.empty()) {
+      std::string text = stats_json(report, options, seconds).dump(2) + "\n";
+      write_output_bytes(stats_path, std::vector<uint8_t>(text.begin(), text.end()));
+    }
+    progress.done();
+    if (!quiet)
+      std::fprintf(stderr, "%s: %u frames x %u vertices -> %zu bytes, %.4f bpfv, KG %.4f, max error %.4g, N_B %u (%.2f s)\n",
+                   input.c_str(), report.frames, report.vertices, report.total_bytes, report.bpfv, report.kg_error,
+                   report.max_error, report.bases, seconds);
+    return kExitOk;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "cobra_enc: %s\n", e.message.c_str());
+    return kExitUsage;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "cobra_enc: %s: %s\n", error_code_name(e.code()), e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cobra_enc: %s\n", e.what());
+    return kExitFailure;
+  }
+}

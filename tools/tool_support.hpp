@@ -1,0 +1,38 @@
+// What cobra_enc and cobra_dec share: overwrite policy, stdin/stdout, progress on a terminal, exit codes.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cobra::tools {
+
+// Exit codes (documented in --help and the README).
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;  // bad input, corrupt stream, I/O error
+constexpr int kExitUsage = 2;    // bad command line, or output exists without -f
+
+// Throws a usage error if path exists and force is false ("-" never exists).
+void refuse_to_overwrite(const std::string& path, bool force);
+// "-" reads standard input.
+std::vector<uint8_t> read_input_bytes(const std::string& path);
+// "-" writes standard output; otherwise atomically (temporary file beside it, then rename).
+void write_output_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
+
+// A status line on stderr, only when stderr is a terminal and not quiet; cleared by done().
+class Progress {
+ public:
+  explicit Progress(bool quiet);
+  ~Progress();
+  void stage(const std::string& text);
+  void done();
+
+ private:
+  bool active_;
+  bool shown_ = false;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+}  // namespace cobra::tools
