@@ -1,1 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(cobra_tests
+  io_test.cpp
+  pca_test.cpp
+  basis_coder_test.cpp
+  entropy_test.cpp
+  connectivity_test.cpp
+  traversal_test.cpp
+  codec_test.cpp
+  tools_test.cpp
+  real_data_test.cpp
+)
+target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(cobra_tests PRIVATE
+  COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  COBRA_ENC_PATH="$<TARGET_FILE:cobra_enc>"
+  COBRA_DEC_PATH="$<TARGET_FILE:cobra_dec>")
+add_dependencies(cobra_tests cobra_enc cobra_dec)
+cobra_target_warnings(cobra_tests)
+gtest_discover_tests(cobra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

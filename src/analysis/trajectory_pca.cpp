@@ -1,6 +1,7 @@
 #include "analysis/trajectory_pca.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 
 namespace cobra {
@@ -37,11 +38,10 @@ TrajectoryPca trajectory_pca(const Eigen::MatrixXd& trajectories, Eigen::Index m
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram.selfadjointView<Eigen::Lower>());
     pca.eigenvalues = solver.eigenvalues().reverse().cwiseMax(0.0);
     Eigen::MatrixXd w = solver.eigenvectors().rowwise().reverse().leftCols(keep);
-    pca.basis = centred * w;
-    for (Eigen::Index i = 0; i < keep; ++i) {
-      double norm = pca.basis.col(i).norm();
-      if (norm > 0) pca.basis.col(i) /= norm;
-    }
+    // M w has the right directions but loses orthogonality where eigenvalues are tiny (centring makes at least one
+    // zero): re-orthonormalise in order, which keeps the leading directions and completes the rest to a basis.
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(centred * w);
+    pca.basis = qr.householderQ() * Eigen::MatrixXd::Identity(rows, keep);
   }
   // Fix each vector's sign (largest-magnitude entry positive) so results do not depend on the solver's whims.
   for (Eigen::Index i = 0; i < keep; ++i) {

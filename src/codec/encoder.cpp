@@ -121,8 +121,13 @@ void check_options(const EncodeOptions& o) {
 }
 
 // Squared-error budget of the target: (KG / 100)^2 * ||A - E(A)||^2.
+// A single vertex, or all vertices of every frame at one point, has no spread: KG is undefined, so aim at a tiny
+// absolute error instead (1e-6 of the bounding box per coordinate).
 double error_budget(const Animation& a, double target_kg) {
-  return (target_kg / 100.0) * (target_kg / 100.0) * centroid_spread(a);
+  double budget = (target_kg / 100.0) * (target_kg / 100.0) * centroid_spread(a);
+  if (budget > 0) return budget;
+  double scale = 1e-6 * std::max(bounding_box_diagonal(a), 1.0);
+  return 3.0 * a.frames * a.vertices * scale * scale;
 }
 
 Knobs initial_knobs(const EncodeOptions& o, const SegmentEncoder& segment, double budget, uint32_t frames,

@@ -13,11 +13,28 @@
 
 namespace cobra {
 
+namespace {
+
+// Draco's symbol coder fails on symbols of 2^31 and above; rare large values travel as an escape symbol plus a varint.
+constexpr uint32_t kEscapeSymbol = 1u << 24;
+
+}  // namespace
+
 void encode_residuals(const std::vector<int32_t>& residuals, ByteWriter& out) {
   out.put_varint(residuals.size());
   if (residuals.empty()) return;
   std::vector<uint32_t> symbols(residuals.size());
-  for (size_t i = 0; i < residuals.size(); ++i) symbols[i] = zigzag_encode(residuals[i]);
+  std::vector<uint32_t> escaped;
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    uint32_t u = zigzag_encode(residuals[i]);
+    if (u >= kEscapeSymbol) {
+      escaped.push_back(u);
+      u = kEscapeSymbol;
+    }
+    symbols[i] = u;
+  }
+  out.put_varint(escaped.size());
+  for (uint32_t u : escaped) out.put_varint(u);
   draco::EncoderBuffer buffer;
   if (!draco::EncodeSymbols(symbols.data(), int(symbols.size()), 1, nullptr, &buffer))
     throw Error(ErrorCode::kInternal, "rANS symbol encoding failed");
@@ -29,13 +46,35 @@ std::vector<int32_t> decode_residuals(ByteReader& in, uint64_t max_count) {
   uint64_t count = in.get_count(max_count, "residual count");
   std::vector<int32_t> residuals(static_cast<size_t>(count));
   if (count == 0) return residuals;
+  std::vector<uint32_t> escaped(static_cast<size_t>(in.get_count(count, "escaped residual count")));
+  for (uint32_t& u : escaped) {
+    uint64_t v = in.get_varint();
+    if (v < kEscapeSymbol || v > UINT32_MAX) in.fail("escaped residual out of range");
+    u = uint32_t(v);
+  }
   uint64_t bytes = in.get_count(in.remaining(), "residual stream length");
   const uint8_t* data = in.get_bytes(size_t(bytes));
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(data), size_t(bytes), draco::kDracoMeshBitstreamVersion);
   std::vector<uint32_t> symbols(static_cast<size_t>(count));
-  if (!draco::DecodeSymbols(uint32_t(count), 1, &buffer, symbols.data())) in.fail("rANS residual stream is invalid");
-  for (size_t i = 0; i < symbols.size(); ++i) residuals[i] = zigzag_decode(symbols[i]);
+  bool decoded = false;
+  try {
+    decoded = draco::DecodeSymbols(uint32_t(count), 1, &buffer, symbols.data());
+  } catch (const std::exception&) {  // Draco sizes vectors from the stream: garbage can throw length_error
+  }
+  if (!decoded) in.fail("rANS residual stream is invalid");
+  size_t next_escape = 0;
+  for (size_t i = 0; i < symbols.size(); ++i) {
+    uint32_t u = symbols[i];
+    if (u == kEscapeSymbol) {
+      if (next_escape == escaped.size()) in.fail("more escape symbols than escaped residuals");
+      u = escaped[next_escape++];
+    } else if (u > kEscapeSymbol) {
+      in.fail("residual symbol out of range");
+    }
+    residuals[i] = zigzag_decode(u);
+  }
+  if (next_escape != escaped.size()) in.fail("unused escaped residuals");
   return residuals;
 }
 

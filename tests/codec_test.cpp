@@ -1,0 +1,193 @@
+// The codec end to end on synthetic animations: container, closed loop, bit-exact decoding, corruption.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+struct Encoded {
+  Animation original;
+  std::vector<uint8_t> stream;
+  EncodeReport report;
+};
+
+Encoded encode_sheet(const procedural::SheetOptions& sheet, EncodeOptions options = EncodeOptions()) {
+  Encoded e;
+  e.original = procedural::make_sheet_animation(sheet);
+  e.stream = encode(e.original, options, &e.report);
+  return e;
+}
+
+TEST(Codec, DecoderReproducesTheEncodersReconstructionExactly) {
+  Encoded e = encode_sheet({});
+  Animation decoded = decode(e.stream);
+  // The encoder measured its own reconstruction; the decoder must produce the very same floats.
+  EXPECT_EQ(kg_error(e.original, decoded), e.report.kg_error);
+  EXPECT_EQ(max_vertex_error(e.original, decoded), e.report.max_error);
+  EXPECT_EQ(decoded.triangles, Decoder(e.stream).triangles());
+}
+
+TEST(Codec, MeetsTheTargetKg) {
+  for (double target : {1.0, 0.3, 0.1}) {
+    EncodeOptions o;
+    o.target_kg = target;
+    Encoded e = encode_sheet({16, 12, 40}, o);
+    EXPECT_LE(e.report.kg_error, target);
+    EXPECT_GT(e.report.kg_error, target * 0.3) << "far below the target wastes bits";
+  }
+}
+
+TEST(Codec, FinerSettingsCostMoreAndErrLess) {
+  EncodeOptions coarse, fine;
+  coarse.target_kg = 1.0;
+  fine.target_kg = 0.05;
+  Encoded a = encode_sheet({16, 12, 40}, coarse), b = encode_sheet({16, 12, 40}, fine);
+  EXPECT_LT(a.stream.size(), b.stream.size());
+  EXPECT_GT(a.report.kg_error, b.report.kg_error);
+}
+
+TEST(Codec, ExplicitKnobsAreObeyed) {
+  EncodeOptions o;
+  o.bases = 3;
+  o.coefficient_step = 1e-3;
+  o.basis_step = 1e-3;
+  Encoded e = encode_sheet({}, o);
+  EXPECT_EQ(e.report.bases, 3u);
+  EXPECT_EQ(e.report.coefficient_step, 1e-3);
+  EXPECT_EQ(e.report.basis_step, 1e-3);
+  EXPECT_EQ(Decoder(e.stream).bases(), 3u);
+}
+
+TEST(Codec, EveryVertexAndTriangleComesBackOnAMessyAsset) {
+  procedural::SheetOptions sheet;
+  sheet.components = 3, sheet.unreferenced = 5, sheet.degenerate = 2, sheet.bow_tie = true;
+  sheet.shuffle_vertices = true;
+  Encoded e = encode_sheet(sheet);
+  Animation d = decode(e.stream);
+  ASSERT_EQ(d.vertices, e.original.vertices);
+  ASSERT_EQ(d.frames, e.original.frames);
+  auto canonical = [](std::vector<Triangle> t) {
+    for (Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  EXPECT_EQ(canonical(d.triangles), canonical(e.original.triangles));
+  // Input order: each decoded vertex is near its own original position (the unreferenced ones too).
+  EXPECT_LT(max_vertex_error(e.original, d), 0.05 * bounding_box_diagonal(e.original));
+  EXPECT_LE(kg_error(e.original, d), EncodeOptions().target_kg);
+}
+
+TEST(Codec, SingleFrameDecodeEqualsTheFullDecode) {
+  Encoded e = encode_sheet({});
+  Decoder decoder(e.stream);
+  Animation all = decoder.decode_all();
+  std::vector<float> frame(size_t(decoder.vertices()) * 3);
+  for (uint32_t f : {0u, 7u, decoder.frames() - 1}) {
+    decoder.decode_frame(f, frame.data());
+    EXPECT_TRUE(std::equal(frame.begin(), frame.end(), all.positions.begin() + size_t(f) * frame.size())) << f;
+  }
+  EXPECT_THROW(decoder.decode_frame(decoder.frames(), frame.data()), Error);
+}
+
+TEST(Codec, OneFrameAndOneVertexAnimations) {
+  Encoded one_frame = encode_sheet({5, 5, 1});
+  EXPECT_EQ(decode(one_frame.stream).frames, 1u);
+  EXPECT_LE(one_frame.report.kg_error, EncodeOptions().target_kg);
+  Animation dot;
+  dot.frames = 4;
+  dot.vertices = 1;
+  dot.positions = {0, 0, 0, 1, 0, 0, 2, 1, 0, 3, 1, 1};
+  Animation back = decode(encode(dot, EncodeOptions()));
+  EXPECT_EQ(back.vertices, 1u);
+  EXPECT_LT(max_vertex_error(dot, back), 0.1);
+}
+
+TEST(Codec, StaticAnimationEncodes) {
+  Animation a = procedural::make_sheet_animation({6, 6, 10});
+  for (uint32_t f = 1; f < a.frames; ++f)
+    std::copy_n(a.positions.begin(), size_t(a.vertices) * 3, a.positions.begin() + size_t(f) * a.vertices * 3);
+  EncodeReport r;
+  Animation back = decode(encode(a, EncodeOptions(), &r));
+  EXPECT_LE(r.kg_error, EncodeOptions().target_kg);
+  EXPECT_EQ(kg_error(a, back), r.kg_error);
+}
+
+TEST(Codec, InvalidInputIsRefused) {
+  Animation a = procedural::make_sheet_animation({4, 4, 3});
+  a.positions[5] = INFINITY;
+  EXPECT_THROW(encode(a, EncodeOptions()), Error);
+  EncodeOptions bad;
+  bad.target_kg = -1;
+  EXPECT_THROW(encode(procedural::make_sheet_animation({4, 4, 3}), bad), Error);
+}
+
+TEST(Container, EverySingleBitFlipIsDetected) {
+  Encoded e = encode_sheet({6, 5, 8});
+  size_t undetected = 0;
+  for (size_t bit = 0; bit < e.stream.size() * 8; ++bit) {
+    std::vector<uint8_t> damaged = e.stream;
+    damaged[bit / 8] ^= uint8_t(1u << (bit % 8));
+    try {
+      Decoder d(damaged);
+      ++undetected;
+    } catch (const Error& err) {
+      EXPECT_NE(err.code(), ErrorCode::kInternal) << err.what();
+    }
+  }
+  EXPECT_EQ(undetected, 0u);
+}
+
+TEST(Container, EveryTruncationIsDetected) {
+  Encoded e = encode_sheet({6, 5, 8});
+  for (size_t size = 0; size < e.stream.size(); ++size) {
+    std::vector<uint8_t> cut(e.stream.begin(), e.stream.begin() + long(size));
+    EXPECT_THROW(Decoder{cut}, Error) << size;
+  }
+}
+
+TEST(Container, WrongMagicAndVersionHaveTheirOwnCodes) {
+  Encoded e = encode_sheet({4, 4, 3});
+  std::vector<uint8_t> s = e.stream;
+  s[1] = 'X';
+  try {
+    Decoder{s};
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::kNotCobra);
+  }
+  s = e.stream;
+  s[8] = 99;
+  try {
+    Decoder{s};
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::kUnsupportedVersion);
+  }
+}
+
+TEST(Container, AbsurdDeclaredSizesHitTheLimitsFirst) {
+  Encoded e = encode_sheet({4, 4, 3});
+  DecodeLimits tight;
+  tight.max_vertices = 10;
+  try {
+    Decoder(e.stream, tight);
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::kLimit);
+  }
+}
+
+TEST(Errors, EveryCodeHasAName) {
+  for (ErrorCode c : {ErrorCode::kOk, ErrorCode::kInvalidArgument, ErrorCode::kIo, ErrorCode::kBadInput,
+                      ErrorCode::kNotCobra, ErrorCode::kUnsupportedVersion, ErrorCode::kCorrupt, ErrorCode::kLimit,
+                      ErrorCode::kInternal})
+    EXPECT_STRNE(error_code_name(c), "unknown error");
+}
+
+}  // namespace
+}  // namespace cobra

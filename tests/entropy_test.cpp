@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "coders/entropy/symbol_coder.hpp"
+
+namespace cobra {
+namespace {
+
+std::vector<int32_t> laplacian_residuals(size_t n, double scale, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::exponential_distribution<double> magnitude(1.0 / scale);
+  std::vector<int32_t> r(n);
+  for (size_t i = 0; i < n; ++i) r[i] = int32_t(std::lround(magnitude(rng))) * ((rng() & 1) ? 1 : -1);
+  return r;
+}
+
+std::vector<int32_t> round_trip(const std::vector<int32_t>& r, size_t* bytes = nullptr) {
+  ByteWriter out;
+  encode_residuals(r, out);
+  if (bytes) *bytes = out.size();
+  std::vector<uint8_t> b = out.take();
+  ByteReader in(b.data(), b.size(), "test");
+  std::vector<int32_t> back = decode_residuals(in, r.size());
+  EXPECT_TRUE(in.at_end());
+  return back;
+}
+
+TEST(SymbolCoder, RoundTripsEmptySmallAndExtremeValues) {
+  EXPECT_EQ(round_trip({}), std::vector<int32_t>{});
+  EXPECT_EQ(round_trip({0}), std::vector<int32_t>{0});
+  std::vector<int32_t> extremes = {INT32_MAX, INT32_MIN, -1, 1, 0, 123456789};
+  EXPECT_EQ(round_trip(extremes), extremes);
+}
+
+TEST(SymbolCoder, CloseToZeroOrderEntropy) {
+  std::vector<int32_t> r = laplacian_residuals(200000, 6.0, 3);
+  size_t bytes = 0;
+  EXPECT_EQ(round_trip(r, &bytes), r);
+  double ideal = zero_order_entropy_bits(r) / 8;
+  EXPECT_LT(double(bytes), ideal * 1.01 + 64);
+}
+
+TEST(SymbolCoder, RefusesCountsAboveTheCallersBound) {
+  ByteWriter out;
+  encode_residuals(laplacian_residuals(100, 2.0, 1), out);
+  std::vector<uint8_t> b = out.take();
+  ByteReader in(b.data(), b.size(), "test");
+  EXPECT_THROW(decode_residuals(in, 99), Error);
+}
+
+TEST(SymbolCoder, GarbageIsAnErrorNotACrash) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<uint8_t> b(1 + rng() % 64);
+    for (uint8_t& x : b) x = uint8_t(rng());
+    ByteReader in(b.data(), b.size(), "garbage");
+    try {
+      decode_residuals(in, 1000);
+    } catch (const Error&) {
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cobra

@@ -1,0 +1,81 @@
+// Integration: every animation in COBRA_DATA round-trips through cobra_enc and cobra_dec, with every vertex in input
+// order, every triangle with its orientation, and the KG error the encoder's --stats claimed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cobra/cobra.hpp"
+#include "test_paths.hpp"
+
+namespace cobra {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> data_set_names() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(data_directory(), ec)) {
+    std::string name = entry.path().filename().string();
+    if (fs::exists(entry.path() / (name + ".pc2"))) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  if (names.empty()) names.push_back("(no data)");
+  return names;
+}
+
+int run(const std::string& command) {
+  int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<Triangle> canonical(std::vector<Triangle> t) {
+  for (Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+class RealAnimation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RealAnimation, RoundTripsThroughTheTools) {
+  const std::string name = GetParam();
+  const fs::path dir = data_directory() / name;
+  if (!fs::exists(dir / (name + ".pc2")))
+    GTEST_SKIP() << "no animations in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  TempDir tmp;
+  const std::string source = (dir / name).string();
+  ASSERT_EQ(run(std::string(COBRA_ENC_PATH) + " -q '" + source + ".pc2' --mesh '" + source + ".obj' -o '" +
+                (tmp / "a.cobra") + "' --stats '" + (tmp / "a.json") + "'"),
+            0);
+  ASSERT_EQ(run(std::string(COBRA_DEC_PATH) + " -q '" + (tmp / "a.cobra") + "' -o '" + (tmp / "a.pc2") +
+                "' --mesh '" + (tmp / "a.obj") + "'"),
+            0);
+  nlohmann::json stats = nlohmann::json::parse(std::ifstream(tmp / "a.json"));
+  Animation original = read_animation(source + ".pc2", source + ".obj");
+  Animation decoded = read_animation(tmp / "a.pc2", tmp / "a.obj");
+  ASSERT_EQ(decoded.frames, original.frames);
+  ASSERT_EQ(decoded.vertices, original.vertices);
+  EXPECT_EQ(canonical(decoded.triangles), canonical(original.triangles));
+  const double kg = kg_error(original, decoded);
+  EXPECT_NEAR(kg, stats["kg_error"].get<double>(), 1e-12 * kg) << "decoder differs from the encoder's reconstruction";
+  EXPECT_LE(kg, stats["target_kg"].get<double>());
+  EXPECT_NEAR(max_vertex_error(original, decoded), stats["max_error"].get<double>(), 1e-9);
+  EXPECT_EQ(stats["total_bytes"].get<size_t>(), fs::file_size(tmp / "a.cobra"));
+}
+
+std::string data_set_test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, RealAnimation, ::testing::ValuesIn(data_set_names()), data_set_test_name);
+
+}  // namespace
+}  // namespace cobra

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/coefficients/traversal_plan.hpp"
+#include "coders/connectivity/connectivity.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+Connectivity connectivity_of(const Animation& a) {
+  ByteWriter out;
+  return encode_connectivity(a.vertices, a.triangles, out);
+}
+
+void expect_valid_plan(const TraversalPlan& plan, uint32_t vertices) {
+  std::vector<uint32_t> sorted = plan.order;
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_EQ(sorted.size(), vertices);
+  for (uint32_t v = 0; v < vertices; ++v) ASSERT_EQ(sorted[v], v) << "every vertex exactly once";
+  std::vector<int> position(vertices);
+  for (size_t s = 0; s < plan.order.size(); ++s) position[plan.order[s]] = int(s);
+  for (size_t s = 0; s < plan.order.size(); ++s)
+    for (uint32_t i = plan.ref_begin[s]; i < plan.ref_begin[s + 1]; ++i)
+      ASSERT_LT(position[plan.refs[i]], int(s)) << "a prediction may only use vertices coded before";
+}
+
+class TraversalOnMessyMeshes : public ::testing::TestWithParam<procedural::SheetOptions> {};
+
+TEST_P(TraversalOnMessyMeshes, CoversEveryVertexOnceAndIsDeterministic) {
+  Animation a = procedural::make_sheet_animation(GetParam());
+  Connectivity c = connectivity_of(a);
+  TraversalPlan plan = plan_traversal(c);
+  expect_valid_plan(plan, a.vertices);
+  TraversalPlan again = plan_traversal(c);
+  EXPECT_EQ(plan.order, again.order);
+  EXPECT_EQ(plan.refs, again.refs);
+  EXPECT_EQ(plan.kind, again.kind);
+}
+
+std::vector<procedural::SheetOptions> messy_meshes() {
+  std::vector<procedural::SheetOptions> list(5);
+  list[1].components = 4;
+  list[2].unreferenced = 9;
+  list[3].components = 2, list[3].bow_tie = true;
+  list[4].shuffle_vertices = true, list[4].degenerate = 3, list[4].components = 3;
+  return list;
+}
+
+std::string mesh_name(const ::testing::TestParamInfo<procedural::SheetOptions>& info) {
+  static const char* const kNames[] = {"Plain", "Components", "Unreferenced", "BowTie", "Shuffled"};
+  return kNames[info.index];
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, TraversalOnMessyMeshes, ::testing::ValuesIn(messy_meshes()), mesh_name);
+
+TEST(Traversal, InteriorVerticesUseParallelograms) {
+  Animation a = procedural::make_sheet_animation({20, 20, 2});
+  TraversalPlan plan = plan_traversal(connectivity_of(a));
+  size_t parallelograms = std::count(plan.kind.begin(), plan.kind.end(), PredictionKind::kParallelogram);
+  EXPECT_GT(parallelograms, plan.order.size() * 8 / 10);
+}
+
+TEST(Traversal, RoundedMeanIsExactAndRoundsHalfUp) {
+  EXPECT_EQ(rounded_mean(7, 2), 4);
+  EXPECT_EQ(rounded_mean(-7, 2), -3);
+  EXPECT_EQ(rounded_mean(-8, 3), -3);
+  EXPECT_EQ(rounded_mean(8, 3), 3);
+  EXPECT_EQ(rounded_mean(0, 5), 0);
+}
+
+TEST(CoefficientCoder, IntegerRoundTripOnAMessyMesh) {
+  procedural::SheetOptions o;
+  o.components = 3, o.unreferenced = 4, o.bow_tie = true, o.shuffle_vertices = true;
+  Animation a = procedural::make_sheet_animation(o);
+  TraversalPlan plan = plan_traversal(connectivity_of(a));
+  const uint32_t bases = 5;
+  std::vector<int32_t> q(size_t(a.vertices) * bases);
+  for (uint32_t v = 0; v < a.vertices; ++v)
+    for (uint32_t i = 0; i < bases; ++i) q[v * bases + i] = int32_t(1000 * a.vertex(0, v)[i % 3]) / int32_t(i + 1);
+  ByteWriter out;
+  encode_coefficients(plan, q, bases, out);
+  std::vector<uint8_t> bytes = out.take();
+  ByteReader in(bytes.data(), bytes.size(), "COEF");
+  EXPECT_EQ(decode_coefficients(in, plan, bases, a.vertices), q);
+  EXPECT_TRUE(in.at_end());
+}
+
+}  // namespace
+}  // namespace cobra

@@ -1,0 +1,22 @@
+// Small procedural animations (a waving sheet, with optional messes of real assets) for the example and the tests.
+#pragma once
+#include <cstdint>
+
+#include "cobra/animation.hpp"
+
+namespace cobra::procedural {
+
+struct SheetOptions {
+  uint32_t columns = 12, rows = 10, frames = 30;
+  uint32_t components = 1;           // copies of the sheet, side by side
+  uint32_t unreferenced = 0;         // extra vertices no triangle uses (placed after the sheets)
+  uint32_t degenerate = 0;           // extra triangles with a repeated corner
+  bool bow_tie = false;              // glue two sheets' corners into one non-manifold vertex
+  bool shuffle_vertices = false;     // permute the vertex order (an incoherent input order)
+  uint32_t seed = 1;
+};
+
+// A sheet of columns x rows vertices (boundary on all sides), waving and drifting over the frames.
+Animation make_sheet_animation(const SheetOptions& options = SheetOptions());
+
+}  // namespace cobra::procedural
