@@ -116,7 +116,7 @@ void Decoder::decode_frame(uint32_t frame, float* out) const {
     throw Error(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " of " + std::to_string(frames()));
   for (const SegmentModel& s : state_->segments)
     if (frame >= s.first_frame && frame < s.first_frame + s.frames) {
-      reconstruct_frame(s, frame - s.first_frame, s.basis.cols(), out);
+      reconstruct_frames(s, frame - s.first_frame, 1, s.basis.cols(), out);
       return;
     }
   throw Error(ErrorCode::kInternal, "no segment holds frame " + std::to_string(frame));
@@ -130,7 +130,8 @@ Animation Decoder::decode_all() const {
   a.start_frame = state_->header.start_frame;
   a.sample_rate = state_->header.sample_rate;
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
-  for (uint32_t f = 0; f < a.frames; ++f) decode_frame(f, a.positions.data() + size_t(f) * a.vertices * 3);
+  for (const SegmentModel& s : state_->segments)
+    reconstruct_frames(s, 0, s.frames, s.basis.cols(), a.positions.data() + size_t(s.first_frame) * a.vertices * 3);
   return a;
 }
 

@@ -161,8 +161,8 @@ Animation reconstruct(const Animation& original, const SegmentModel& model) {
   out.frames = original.frames;
   out.vertices = original.vertices;
   out.positions.resize(original.positions.size());
-  for (uint32_t f = 0; f < model.frames; ++f)
-    reconstruct_frame(model, f, model.basis.cols(), out.positions.data() + size_t(model.first_frame + f) * out.vertices * 3);
+  reconstruct_frames(model, 0, model.frames, model.basis.cols(),
+                     out.positions.data() + size_t(model.first_frame) * out.vertices * 3);
   return out;
 }
 

@@ -16,9 +16,10 @@ struct SegmentModel {
   RowMajorMatrix coefficients;  // N_B x V, decoded (step * index)
 };
 
-// Frame `local_frame` of the segment into out (V * 3 floats, xyz interleaved). Uses the first `bases` basis vectors
-// (fewer gives a coarser preview). Cost O(N_B * V); the summation order is fixed, so results do not depend on which
-// frames are decoded or in what order.
-void reconstruct_frame(const SegmentModel& segment, uint32_t local_frame, Eigen::Index bases, float* out);
+// Frames [first, first + count) of the segment (segment-local numbering) into out, count * V * 3 floats, xyz
+// interleaved, using the first `bases` basis vectors (fewer gives a coarser preview). Each value is
+// m + sum_{i < bases} b_i c_i summed in that order in double precision, whatever the frame range: a frame decodes to
+// the same floats alone or with others. Cost O(count * bases * V); vertex blocks keep the coefficients in cache.
+void reconstruct_frames(const SegmentModel& segment, uint32_t first, uint32_t count, Eigen::Index bases, float* out);
 
 }  // namespace cobra
