@@ -11,6 +11,7 @@ add_executable(cobra_tests
   codec_test.cpp
   tools_test.cpp
   real_data_test.cpp
+  bad_input_test.cpp
 )
 target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE

@@ -1,6 +1,9 @@
 // The tools behave like zstd / draco_encoder: -o, refuse to overwrite without -f, '-' for stdout/stdin, exit codes.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -67,6 +70,57 @@ TEST_F(Tools, BadInputFailsWithCodeOneAndLeavesNoOutput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "y.cobra"));
   for (const auto& entry : std::filesystem::directory_iterator(dir.path))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "temporary left behind";
+}
+
+// Starts a tool, signals it after `delay_ms`, waits for it; returns its wait status.
+int run_and_signal(const std::vector<std::string>& args, int signal_number, int delay_ms) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    int null = open("/dev/null", O_WRONLY);
+    dup2(null, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  usleep(useconds_t(delay_ms) * 1000);
+  kill(pid, signal_number);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST_F(Tools, InterruptedEncodeLeavesNoPartialOutput) {
+  procedural::SheetOptions big;
+  big.columns = 120, big.rows = 100, big.frames = 150;
+  write_animation(dir / "big.pc2", procedural::make_sheet_animation(big), dir / "big.obj");
+  const std::string out = dir / "big.cobra";
+  for (int signal_number : {SIGTERM, SIGINT, SIGKILL})
+    for (int delay_ms : {5, 60, 250, 700}) {
+      std::filesystem::remove(out);
+      run_and_signal({COBRA_ENC_PATH, "-q", dir / "big.pc2", "--mesh", dir / "big.obj", "-o", out}, signal_number,
+                     delay_ms);
+      if (std::filesystem::exists(out)) {
+        EXPECT_NO_THROW(Decoder(read_file_bytes(out))) << "a complete stream or none";
+      }
+      if (signal_number != SIGKILL) {
+        for (const auto& entry : std::filesystem::directory_iterator(dir.path))
+          EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "temporary left behind";
+      }
+    }
+}
+
+TEST_F(Tools, KilledOverwriteKeepsTheOldFileWhole) {
+  const std::string out = dir / "a.cobra";
+  ASSERT_EQ(run(enc + dir / "in.pc2" + " --mesh " + dir / "in.obj" + " -o " + out + " --kg 1"), 0);
+  std::vector<uint8_t> before = read_file_bytes(out);
+  for (int delay_ms : {1, 10, 40}) {
+    run_and_signal({COBRA_ENC_PATH, "-q", "-f", dir / "in.pc2", "--mesh", dir / "in.obj", "-o", out, "--kg", "0.01"},
+                   SIGKILL, delay_ms);
+    std::vector<uint8_t> after = read_file_bytes(out);
+    EXPECT_NO_THROW(Decoder{after}) << "the old stream or the new one, never a mix";
+  }
 }
 
 TEST_F(Tools, UnknownOptionIsAUsageError) {

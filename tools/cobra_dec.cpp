@@ -55,7 +55,10 @@ int main(int argc, char** argv) {
     }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + output);
-    write_animation(output, animation, mesh);
+    {
+      DeferInterrupts hold;
+      write_animation(output, animation, mesh);
+    }
     progress.done();
     if (!quiet)
       std::fprintf(stderr, "%s: %u frames x %u vertices, %zu triangles (%.3f s)\n", input.c_str(), animation.frames,

@@ -1,5 +1,6 @@
 #include "tool_support.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -25,12 +26,22 @@ std::vector<uint8_t> read_input_bytes(const std::string& path) {
 
 void write_output_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
   if (path != "-") {
+    DeferInterrupts hold;
     write_file_atomically(path, bytes);
     return;
   }
   if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
     throw Error(ErrorCode::kIo, "standard output: write failed");
 }
+
+DeferInterrupts::DeferInterrupts() {
+  sigset_t block;
+  sigemptyset(&block);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&block, s);
+  sigprocmask(SIG_BLOCK, &block, &previous_);
+}
+
+DeferInterrupts::~DeferInterrupts() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
 
 Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)) {}
 Progress::~Progress() { done(); }

@@ -1,5 +1,7 @@
 // What cobra_enc and cobra_dec share: overwrite policy, stdin/stdout, progress on a terminal, exit codes.
 #pragma once
+#include <signal.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,6 +19,20 @@ void refuse_to_overwrite(const std::string& path, bool force);
 std::vector<uint8_t> read_input_bytes(const std::string& path);
 // "-" writes standard output; otherwise atomically (temporary file beside it, then rename).
 void write_output_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
+
+// Holds back SIGINT, SIGTERM, SIGHUP and SIGQUIT for its lifetime: wrapped around writing outputs (temporary file,
+// then rename), an interrupted run leaves neither a partial output nor a stray temporary. Only SIGKILL can still
+// leave the temporary behind, never a partial output.
+class DeferInterrupts {
+ public:
+  DeferInterrupts();
+  ~DeferInterrupts();
+  DeferInterrupts(const DeferInterrupts&) = delete;
+  DeferInterrupts& operator=(const DeferInterrupts&) = delete;
+
+ private:
+  sigset_t previous_;
+};
 
 // A status line on stderr, only when stderr is a terminal and not quiet; cleared by done().
 class Progress {

@@ -41,6 +41,15 @@ class Decoder {
   std::unique_ptr<State> state_;
 };
 
+// What a stream declares, from its header alone (all section checksums are verified, nothing else is decoded).
+struct StreamInfo {
+  uint32_t frames = 0, vertices = 0, triangles = 0;
+  uint32_t segments = 0;
+  float start_frame = 0, sample_rate = 1;
+  size_t bytes = 0;
+};
+StreamInfo inspect_stream(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits());
+
 // Convenience: decode everything.
 Animation decode(const std::vector<uint8_t>& stream);
 

@@ -135,6 +135,23 @@ Animation Decoder::decode_all() const {
   return a;
 }
 
+StreamInfo inspect_stream(const uint8_t* data, size_t size, const DecodeLimits& limits) {
+  std::vector<Section> sections = read_sections(data, size);
+  if (sections.empty() || sections.front().tag != kHeaderTag)
+    throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
+  ByteReader head = section_reader(sections.front());
+  StreamHeader h = read_stream_header(head, limits);
+  StreamInfo info;
+  info.frames = h.frames;
+  info.vertices = h.vertices;
+  info.triangles = h.triangles;
+  info.segments = uint32_t(h.segments.size());
+  info.start_frame = h.start_frame;
+  info.sample_rate = h.sample_rate;
+  info.bytes = size;
+  return info;
+}
+
 Animation decode(const std::vector<uint8_t>& stream) { return Decoder(stream).decode_all(); }
 
 }  // namespace cobra

@@ -54,8 +54,13 @@ std::vector<Section> read_sections(const uint8_t* data, size_t size) {
       throw Error(ErrorCode::kCorrupt, name + ": truncated (declares " + std::to_string(s.size) + " bytes, " +
                                            std::to_string(in.remaining()) + " left)");
     s.payload = in.get_bytes(s.size);
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // fuzzers must reach the decoders behind the checksums
     if (section_checksum(head, s.payload, s.size) != checksum)
       throw Error(ErrorCode::kCorrupt, name + ": checksum mismatch");
+#else
+    (void)checksum;
+    (void)head;
+#endif
     sections.push_back(s);
   }
   return sections;

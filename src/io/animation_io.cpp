@@ -40,10 +40,11 @@ Animation read_animation(const std::string& path, const std::string& mesh_path) 
   if (mesh_path.empty())
     throw Error(ErrorCode::kInvalidArgument, path + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
   Animation a;
+  std::vector<uint8_t> bytes = read_file_bytes(path);
   if (format == AnimationFormat::kPc2)
-    read_pc2(path, a);
+    parse_pc2(bytes.data(), bytes.size(), path, a);
   else
-    read_mdd(path, a);
+    parse_mdd(bytes.data(), bytes.size(), path, a);
   ObjMesh mesh = read_obj(mesh_path);
   if (mesh.vertex_count() != a.vertices)
     throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices but " +

@@ -15,6 +15,11 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 ObjMesh read_obj(const std::string& path) {
   std::vector<uint8_t> bytes = read_file_bytes(path);
+  return parse_obj(bytes.data(), bytes.size(), path);
+}
+
+ObjMesh parse_obj(const uint8_t* data, size_t size, const std::string& path) {
+  std::vector<uint8_t> bytes(data, data + size);
   bytes.push_back('\n');
   bytes.push_back('\0');  // strtof/strtol stop at the terminator
   ObjMesh mesh;
@@ -51,6 +56,7 @@ ObjMesh read_obj(const std::string& path) {
         long vertices_so_far = long(mesh.positions.size() / 3);
         long zero_based = index > 0 ? index - 1 : vertices_so_far + index;
         if (zero_based < 0) fail("face index " + std::to_string(index) + " before the first vertex");
+        if (zero_based > long(UINT32_MAX) - 1) fail("face index " + std::to_string(index) + " is too large");
         polygon.push_back(zero_based);
         q = next;
         while (q < eol && !is_space(*q)) ++q;  // skip /vt/vn

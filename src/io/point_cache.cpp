@@ -4,7 +4,6 @@
 
 #include "cobra/error.hpp"
 #include "common/byte_stream.hpp"
-#include "cobra/io.hpp"
 
 namespace cobra {
 namespace {
@@ -29,11 +28,10 @@ float be_float(const uint8_t* p) {
 
 }  // namespace
 
-void read_pc2(const std::string& path, Animation& animation) {
-  std::vector<uint8_t> bytes = read_file_bytes(path);
-  if (bytes.size() < kPc2HeaderBytes || std::memcmp(bytes.data(), kPc2Signature, 12) != 0)
+void parse_pc2(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
+  if (size < kPc2HeaderBytes || std::memcmp(data, kPc2Signature, 12) != 0)
     bad(path, "not a PC2 file (no POINTCACHE2 signature)");
-  ByteReader in(bytes.data() + 12, bytes.size() - 12, path);
+  ByteReader in(data + 12, size - 12, path);
   uint32_t version = in.get_u32();
   int32_t points = int32_t(in.get_u32());
   float start = in.get_f32(), rate = in.get_f32();
@@ -54,19 +52,18 @@ void read_pc2(const std::string& path, Animation& animation) {
   std::memcpy(animation.positions.data(), in.cursor(), size_t(values) * 4);  // little-endian host assumed (x86, ARM)
 }
 
-void read_mdd(const std::string& path, Animation& animation) {
-  std::vector<uint8_t> bytes = read_file_bytes(path);
-  if (bytes.size() < 8) bad(path, "too short for an MDD header");
-  int32_t frames = int32_t(load_be32(bytes.data())), points = int32_t(load_be32(bytes.data() + 4));
+void parse_mdd(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
+  if (size < 8) bad(path, "too short for an MDD header");
+  int32_t frames = int32_t(load_be32(data)), points = int32_t(load_be32(data + 4));
   if (frames <= 0 || points <= 0)
     bad(path, "MDD header declares " + std::to_string(frames) + " frames and " + std::to_string(points) + " points");
   uint64_t values = uint64_t(frames) * uint64_t(points) * 3;
   uint64_t expected = 8 + uint64_t(frames) * 4 + values * 4;
-  if (bytes.size() != expected)
+  if (size != expected)
     bad(path, "MDD header declares " + std::to_string(frames) + " frames of " + std::to_string(points) +
-                  " points (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(bytes.size()));
-  const uint8_t* times = bytes.data() + 8;
-  const uint8_t* data = times + size_t(frames) * 4;
+                  " points (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(size));
+  const uint8_t* times = data + 8;
+  const uint8_t* values_start = times + size_t(frames) * 4;
   animation.frames = uint32_t(frames);
   animation.vertices = uint32_t(points);
   animation.start_frame = 0.0f;
@@ -74,7 +71,7 @@ void read_mdd(const std::string& path, Animation& animation) {
   // MDD stores a time per frame; keep the frame rate it implies.
   animation.sample_rate = (frames > 1 && t1 > t0) ? 1.0f / (t1 - t0) : 1.0f;
   animation.positions.resize(size_t(values));
-  for (size_t i = 0; i < values; ++i) animation.positions[i] = be_float(data + 4 * i);
+  for (size_t i = 0; i < values; ++i) animation.positions[i] = be_float(values_start + 4 * i);
 }
 
 std::vector<uint8_t> pc2_bytes(const Animation& a) {

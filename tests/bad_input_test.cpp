@@ -1,0 +1,392 @@
+// A table of hostile inputs for the decoder, the readers and the encoder, each with the error category it must get.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "cobra/cobra.hpp"
+#include "codec/stream_header.hpp"
+#include "common/byte_stream.hpp"
+#include "container/container.hpp"
+#include "procedural_animation.hpp"
+#include "test_paths.hpp"
+
+namespace cobra {
+namespace {
+
+// ---- streams: a valid one, taken apart into sections and put back together with fresh checksums ----
+
+struct Parts {
+  std::vector<std::pair<SectionTag, std::vector<uint8_t>>> sections;
+
+  static Parts of(const std::vector<uint8_t>& stream) {
+    Parts p;
+    for (const Section& s : read_sections(stream.data(), stream.size()))
+      p.sections.push_back({s.tag, std::vector<uint8_t>(s.payload, s.payload + s.size)});
+    return p;
+  }
+  std::vector<uint8_t>& payload(const SectionTag& tag) {
+    for (auto& s : sections)
+      if (s.first == tag) return s.second;
+    throw std::logic_error("no such section");
+  }
+  void remove(const SectionTag& tag) {
+    sections.erase(std::remove_if(sections.begin(), sections.end(), [&](auto& s) { return s.first == tag; }),
+                   sections.end());
+  }
+  std::vector<uint8_t> bytes() const {
+    ContainerWriter w;
+    for (const auto& s : sections) w.add(s.first, s.second);
+    return w.finish();
+  }
+};
+
+const std::vector<uint8_t>& valid_stream() {
+  static const std::vector<uint8_t> stream = [] {
+    procedural::SheetOptions o;
+    o.columns = 6, o.rows = 5, o.frames = 8;
+    return encode(procedural::make_sheet_animation(o), EncodeOptions());
+  }();
+  return stream;
+}
+
+StreamHeader valid_header() {
+  Parts p = Parts::of(valid_stream());
+  std::vector<uint8_t>& head = p.payload(kHeaderTag);
+  ByteReader in(head.data(), head.size(), "HEAD");
+  return read_stream_header(in, DecodeLimits());
+}
+
+std::vector<uint8_t> with_header(const std::function<void(StreamHeader&)>& change) {
+  Parts p = Parts::of(valid_stream());
+  StreamHeader h = valid_header();
+  change(h);
+  p.payload(kHeaderTag) = write_stream_header(h);
+  return p.bytes();
+}
+
+std::vector<uint8_t> with_parts(const std::function<void(Parts&)>& change) {
+  Parts p = Parts::of(valid_stream());
+  change(p);
+  return p.bytes();
+}
+
+std::vector<uint8_t> flipped(size_t byte_from_end_of_section, const SectionTag& tag) {
+  // Flip a payload byte of the given section without fixing its checksum.
+  std::vector<uint8_t> s = valid_stream();
+  for (const Section& sec : read_sections(s.data(), s.size()))
+    if (sec.tag == tag) {
+      size_t at = size_t(sec.payload - s.data()) + sec.size - 1 - byte_from_end_of_section;
+      s[at] ^= 0x10;
+      return s;
+    }
+  throw std::logic_error("no such section");
+}
+
+// Rewrites the leading varints of BASE (segment, N_B) or COEF (segment, N_B, then f64 step).
+std::vector<uint8_t> with_segment_fields(const SectionTag& tag, uint64_t segment, uint64_t bases,
+                                         const double* step = nullptr) {
+  return with_parts([&](Parts& p) {
+    std::vector<uint8_t>& payload = p.payload(tag);
+    ByteReader in(payload.data(), payload.size(), "x");
+    in.get_varint();
+    in.get_varint();
+    if (step) in.get_f64();
+    ByteWriter out;
+    out.put_varint(segment);
+    out.put_varint(bases);
+    if (step) out.put_f64(*step);
+    out.put_bytes(in.cursor(), in.remaining());
+    payload = out.take();
+  });
+}
+
+std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_order) {
+  return with_parts([&](Parts& p) {
+    std::vector<uint8_t>& payload = p.payload(kBasisTag);
+    ByteReader in(payload.data(), payload.size(), "x");
+    uint64_t segment = in.get_varint(), bases = in.get_varint();
+    in.get_f64(), in.get_f64(), in.get_f64();
+    double means_step = in.get_f64();
+    in.get_u8();
+    ByteWriter out;
+    out.put_varint(segment);
+    out.put_varint(bases);
+    out.put_f64(k), out.put_f64(q), out.put_f64(a), out.put_f64(means_step);
+    out.put_u8(uint8_t(first_order));
+    out.put_bytes(in.cursor(), in.remaining());
+    payload = out.take();
+  });
+}
+
+std::vector<uint8_t> with_draco_byte_changed() {
+  return with_parts([](Parts& p) {
+    std::vector<uint8_t>& c = p.payload(kConnectivityTag);
+    c[c.size() / 3] ^= 0x5a;  // inside the edgebreaker blob or the map; checksum recomputed: only decoding can tell
+  });
+}
+
+struct StreamCase {
+  const char* name;
+  std::function<std::vector<uint8_t>()> make;
+  ErrorCode expected;
+};
+
+const std::vector<StreamCase>& stream_cases() {
+  static const std::vector<StreamCase> cases = {
+      {"Empty", [] { return std::vector<uint8_t>(); }, ErrorCode::kNotCobra},
+      {"MagicOnlyPart", [] { return std::vector<uint8_t>(kMagic.begin(), kMagic.begin() + 7); }, ErrorCode::kNotCobra},
+      {"WrongMagic", [] { auto s = valid_stream(); s[2] ^= 1; return s; }, ErrorCode::kNotCobra},
+      {"TextModeDamage", [] { auto s = valid_stream(); s.erase(s.begin() + 4); return s; }, ErrorCode::kNotCobra},
+      {"VersionTwo", [] { auto s = valid_stream(); s[8] = 2; return s; }, ErrorCode::kUnsupportedVersion},
+      {"VersionZero", [] { auto s = valid_stream(); s[8] = 0; return s; }, ErrorCode::kUnsupportedVersion},
+      {"NoSections", [] { auto s = valid_stream(); s.resize(12); return s; }, ErrorCode::kCorrupt},
+      {"TruncatedSectionHeader", [] { auto s = valid_stream(); s.resize(17); return s; }, ErrorCode::kCorrupt},
+      {"TruncatedPayload", [] { auto s = valid_stream(); s.resize(s.size() - 1); return s; }, ErrorCode::kCorrupt},
+      {"TrailingGarbage", [] { auto s = valid_stream(); s.push_back(0); return s; }, ErrorCode::kCorrupt},
+      {"LengthTooLong", [] { auto s = valid_stream(); s[16] = 0xff, s[17] = 0xff; return s; }, ErrorCode::kCorrupt},
+      {"FlippedHeaderBit", [] { return flipped(0, kHeaderTag); }, ErrorCode::kCorrupt},
+      {"FlippedConnectivityBit", [] { return flipped(3, kConnectivityTag); }, ErrorCode::kCorrupt},
+      {"FlippedBasisBit", [] { return flipped(5, kBasisTag); }, ErrorCode::kCorrupt},
+      {"FlippedCoefficientBit", [] { return flipped(2, kCoefficientsTag); }, ErrorCode::kCorrupt},
+      {"MissingConnectivity", [] { return with_parts([](Parts& p) { p.remove(kConnectivityTag); }); }, ErrorCode::kCorrupt},
+      {"MissingBasis", [] { return with_parts([](Parts& p) { p.remove(kBasisTag); }); }, ErrorCode::kCorrupt},
+      {"MissingCoefficients", [] { return with_parts([](Parts& p) { p.remove(kCoefficientsTag); }); }, ErrorCode::kCorrupt},
+      {"HeaderNotFirst", [] { return with_parts([](Parts& p) { std::swap(p.sections[0], p.sections[1]); }); },
+       ErrorCode::kCorrupt},
+      {"DuplicateBasis",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({kBasisTag, p.payload(kBasisTag)}); }); },
+       ErrorCode::kCorrupt},
+      {"UnknownRequiredSection",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({{'X', 'T', 'R', 'A'}, {1, 2, 3}}); }); },
+       ErrorCode::kUnsupportedVersion},
+      {"UnknownOptionalSectionIsSkipped",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({{'x', 't', 'r', 'a'}, {1, 2, 3}}); }); },
+       ErrorCode::kOk},
+      {"FramesAboveLimit", [] { return with_header([](StreamHeader& h) { h.frames = (1u << 20) + 1; }); },
+       ErrorCode::kLimit},
+      {"VerticesAboveLimit", [] { return with_header([](StreamHeader& h) { h.vertices = (1u << 26) + 1; }); },
+       ErrorCode::kLimit},
+      {"OutputAboveLimit",
+       [] { return with_header([](StreamHeader& h) { h.frames = 1u << 20, h.vertices = 1u << 20; }); },
+       ErrorCode::kLimit},
+      {"TrianglesAboveLimit", [] { return with_header([](StreamHeader& h) { h.triangles = (1u << 27) + 1; }); },
+       ErrorCode::kLimit},
+      {"ZeroFrames", [] { return with_header([](StreamHeader& h) { h.frames = 0; h.segments.clear(); }); },
+       ErrorCode::kCorrupt},
+      {"SegmentsWithAGap", [] { return with_header([](StreamHeader& h) { h.segments[0].first_frame = 1; }); },
+       ErrorCode::kCorrupt},
+      {"SegmentsTooShort", [] { return with_header([](StreamHeader& h) { h.segments[0].frames -= 1; }); },
+       ErrorCode::kCorrupt},
+      {"NoSegments", [] { return with_header([](StreamHeader& h) { h.segments.clear(); }); }, ErrorCode::kCorrupt},
+      {"TriangleCountDisagrees", [] { return with_header([](StreamHeader& h) { h.triangles += 1; }); },
+       ErrorCode::kCorrupt},
+      {"VertexCountDisagrees", [] { return with_header([](StreamHeader& h) { h.vertices -= 1; }); },
+       ErrorCode::kCorrupt},
+      {"HeaderTrailingBytes",
+       [] { return with_parts([](Parts& p) { p.payload(kHeaderTag).push_back(0); }); }, ErrorCode::kCorrupt},
+      {"BasisSegmentOutOfRange", [] { return with_segment_fields(kBasisTag, 1, 2); }, ErrorCode::kCorrupt},
+      {"BasisCountAboveThreeF", [] { return with_segment_fields(kBasisTag, 0, 25); }, ErrorCode::kCorrupt},
+      {"CoefficientCountDisagrees",
+       [] { double step = 0.01; return with_segment_fields(kCoefficientsTag, 0, 1, &step); }, ErrorCode::kCorrupt},
+      {"NegativeCoefficientStep",
+       [] {
+         Decoder d(valid_stream());
+         double step = -1;
+         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
+       },
+       ErrorCode::kCorrupt},
+      {"NaNCoefficientStep",
+       [] {
+         Decoder d(valid_stream());
+         double step = std::nan("");
+         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
+       },
+       ErrorCode::kCorrupt},
+      {"NegativeBasisSteps", [] { return with_basis_law(-1, 1, 0, 2); }, ErrorCode::kCorrupt},
+      {"InfiniteBasisSteps", [] { return with_basis_law(INFINITY, 1, 0, 2); }, ErrorCode::kCorrupt},
+      {"PredictorOrderZero", [] { return with_basis_law(1e-3, 1, 0, 0); }, ErrorCode::kCorrupt},
+      {"PredictorOrderFive", [] { return with_basis_law(1e-3, 1, 0, 5); }, ErrorCode::kCorrupt},
+      {"ConnectivityContentDamaged", with_draco_byte_changed, ErrorCode::kCorrupt},
+      {"UnknownConnectivityMethod",
+       [] { return with_parts([](Parts& p) { p.payload(kConnectivityTag)[0] = 7; }); }, ErrorCode::kCorrupt},
+      {"EmptyCoefficientPayload",
+       [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},
+  };
+  return cases;
+}
+
+class BadStream : public ::testing::TestWithParam<StreamCase> {};
+
+TEST_P(BadStream, IsRefusedWithItsCategory) {
+  const StreamCase& c = GetParam();
+  std::vector<uint8_t> stream = c.make();
+  try {
+    Decoder d(stream);
+    d.decode_all();
+    EXPECT_EQ(c.expected, ErrorCode::kOk) << c.name << " was decoded";
+  } catch (const Error& e) {
+    EXPECT_EQ(error_code_name(e.code()), std::string(error_code_name(c.expected))) << e.what();
+  }
+}
+
+std::string stream_case_name(const ::testing::TestParamInfo<StreamCase>& info) { return info.param.name; }
+INSTANTIATE_TEST_SUITE_P(Table, BadStream, ::testing::ValuesIn(stream_cases()), stream_case_name);
+
+// ---- files: the readers ----
+
+struct FileCase {
+  const char* name;
+  const char* file;       // file name in the temp folder: its extension picks the reader
+  std::function<std::vector<uint8_t>()> bytes;
+  ErrorCode expected;
+};
+
+std::vector<uint8_t> text(const std::string& s) { return std::vector<uint8_t>(s.begin(), s.end()); }
+
+std::vector<uint8_t> pc2_header(int32_t version, int32_t points, int32_t samples, size_t payload_floats) {
+  ByteWriter w;
+  const char sig[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
+  w.put_bytes(reinterpret_cast<const uint8_t*>(sig), 12);
+  w.put_u32(uint32_t(version)), w.put_u32(uint32_t(points)), w.put_f32(0), w.put_f32(1), w.put_u32(uint32_t(samples));
+  for (size_t i = 0; i < payload_floats; ++i) w.put_f32(0.5f);
+  return w.take();
+}
+
+std::vector<uint8_t> mdd_header(int32_t frames, int32_t points, size_t extra_bytes) {
+  std::vector<uint8_t> b;
+  for (int32_t v : {frames, points})
+    for (int s = 24; s >= 0; s -= 8) b.push_back(uint8_t(uint32_t(v) >> s));
+  b.resize(b.size() + extra_bytes, 0);
+  return b;
+}
+
+const std::vector<FileCase>& file_cases() {
+  static const std::vector<FileCase> cases = {
+      {"Pc2Empty", "a.pc2", [] { return std::vector<uint8_t>(); }, ErrorCode::kBadInput},
+      {"Pc2BadSignature", "a.pc2", [] { auto b = pc2_header(1, 4, 1, 12); b[0] = 'Q'; return b; }, ErrorCode::kBadInput},
+      {"Pc2VersionTwo", "a.pc2", [] { return pc2_header(2, 4, 1, 12); }, ErrorCode::kBadInput},
+      {"Pc2ZeroPoints", "a.pc2", [] { return pc2_header(1, 0, 1, 0); }, ErrorCode::kBadInput},
+      {"Pc2NegativeSamples", "a.pc2", [] { return pc2_header(1, 4, -3, 12); }, ErrorCode::kBadInput},
+      {"Pc2Short", "a.pc2", [] { return pc2_header(1, 4, 2, 23); }, ErrorCode::kBadInput},
+      {"Pc2Long", "a.pc2", [] { return pc2_header(1, 4, 1, 13); }, ErrorCode::kBadInput},
+      {"Pc2HugeCountsSmallFile", "a.pc2", [] { return pc2_header(1, INT32_MAX, INT32_MAX, 3); }, ErrorCode::kBadInput},
+      {"MddEmpty", "a.mdd", [] { return std::vector<uint8_t>(); }, ErrorCode::kBadInput},
+      {"MddZeroFrames", "a.mdd", [] { return mdd_header(0, 4, 0); }, ErrorCode::kBadInput},
+      {"MddShort", "a.mdd", [] { return mdd_header(2, 4, 2 * 4 + 2 * 4 * 12 - 1); }, ErrorCode::kBadInput},
+      {"MddHugeCountsSmallFile", "a.mdd", [] { return mdd_header(INT32_MAX, INT32_MAX, 16); }, ErrorCode::kBadInput},
+      {"ObjVertexWithTwoCoordinates", "a_%d.obj", [] { return text("v 1 2\nv 0 0 0\nv 1 1 1\nf 1 2 3\n"); },
+       ErrorCode::kBadInput},
+      {"ObjFaceIndexZero", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"); },
+       ErrorCode::kBadInput},
+      {"ObjFaceIndexOutOfRange", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"); },
+       ErrorCode::kBadInput},
+      {"ObjFaceIndexHuge", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967298\n"); },
+       ErrorCode::kBadInput},
+      {"ObjFaceWithTwoCorners", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"); },
+       ErrorCode::kBadInput},
+      {"ObjFaceNotANumber", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 two 3\n"); },
+       ErrorCode::kBadInput},
+      {"ObjNegativeIndexBeforeFirst", "a_%d.obj", [] { return text("v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"); },
+       ErrorCode::kBadInput},
+      {"ObjNaNVertex", "a_%d.obj", [] { return text("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"); },
+       ErrorCode::kInvalidArgument},
+      {"ObjNoVertices", "a_%d.obj", [] { return text("# nothing\n"); }, ErrorCode::kInvalidArgument},
+  };
+  return cases;
+}
+
+class BadFile : public ::testing::TestWithParam<FileCase> {};
+
+TEST_P(BadFile, IsRefusedWithItsCategoryAndName) {
+  const FileCase& c = GetParam();
+  TempDir dir;
+  std::string file = c.file;
+  std::string path = dir / file;
+  std::string on_disk = path;
+  if (file.find('%') != std::string::npos) on_disk = dir / "a_0.obj";
+  write_file_atomically(on_disk, c.bytes());
+  // Point caches take a valid 4-vertex mesh so that only the cache is at fault.
+  write_file_atomically(dir / "mesh.obj", text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n"));
+  try {
+    read_animation(path, file.find('%') == std::string::npos ? dir / "mesh.obj" : "");
+    FAIL() << c.name << " was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(error_code_name(e.code()), std::string(error_code_name(c.expected))) << e.what();
+    if (c.expected == ErrorCode::kBadInput) {
+      const std::string named = std::filesystem::path(on_disk).filename().string();
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << "the message names the file: " << e.what();
+    }
+  }
+}
+
+std::string file_case_name(const ::testing::TestParamInfo<FileCase>& info) { return info.param.name; }
+INSTANTIATE_TEST_SUITE_P(Table, BadFile, ::testing::ValuesIn(file_cases()), file_case_name);
+
+TEST(BadFile, MissingFileIsAnIoError) {
+  TempDir dir;
+  try {
+    read_animation(dir / "nope.pc2", dir / "nope.obj");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kIo);
+    EXPECT_NE(std::string(e.what()).find("nope.pc2"), std::string::npos);
+  }
+  EXPECT_THROW(read_animation(dir.path.string()), Error) << "an empty directory";
+}
+
+// ---- the encoder's input checks ----
+
+struct EncoderCase {
+  const char* name;
+  std::function<void(Animation&, EncodeOptions&)> damage;
+};
+
+const std::vector<EncoderCase>& encoder_cases() {
+  static const std::vector<EncoderCase> cases = {
+      {"NaNPosition", [](Animation& a, EncodeOptions&) { a.positions[10] = std::nanf(""); }},
+      {"InfinitePosition", [](Animation& a, EncodeOptions&) { a.positions.back() = -INFINITY; }},
+      {"ZeroFrames", [](Animation& a, EncodeOptions&) { a.frames = 0, a.positions.clear(); }},
+      {"ZeroVertices", [](Animation& a, EncodeOptions&) { a.vertices = 0, a.positions.clear(), a.triangles.clear(); }},
+      {"IndexOutOfRange", [](Animation& a, EncodeOptions&) { a.triangles[3][2] = a.vertices + 5; }},
+      {"PositionCountMismatch", [](Animation& a, EncodeOptions&) { a.positions.pop_back(); }},
+      {"ZeroTarget", [](Animation&, EncodeOptions& o) { o.target_kg = 0; }},
+      {"NaNTarget", [](Animation&, EncodeOptions& o) { o.target_kg = std::nan(""); }},
+      {"NegativeStep", [](Animation&, EncodeOptions& o) { o.coefficient_step = -1; }},
+      {"CoefficientStepTooFine", [](Animation&, EncodeOptions& o) { o.coefficient_step = 1e-300; }},
+  };
+  return cases;
+}
+
+class BadEncoderInput : public ::testing::TestWithParam<EncoderCase> {};
+
+TEST_P(BadEncoderInput, IsAnInvalidArgument) {
+  Animation a = procedural::make_sheet_animation({5, 4, 6});
+  EncodeOptions o;
+  GetParam().damage(a, o);
+  try {
+    encode(a, o);
+    FAIL() << GetParam().name << " was encoded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument) << e.what();
+  }
+}
+
+std::string encoder_case_name(const ::testing::TestParamInfo<EncoderCase>& info) { return info.param.name; }
+INSTANTIATE_TEST_SUITE_P(Table, BadEncoderInput, ::testing::ValuesIn(encoder_cases()), encoder_case_name);
+
+TEST(EncoderInput, HugeCoordinatesRoundTripWithRelativeError) {
+  // Documented behaviour: scale does not matter, the error is relative to the animation's own spread.
+  Animation a = procedural::make_sheet_animation({5, 4, 6});
+  for (float& p : a.positions) p *= 1e30f;
+  EncodeReport r;
+  Animation back = decode(encode(a, EncodeOptions(), &r));
+  EXPECT_LE(r.kg_error, EncodeOptions().target_kg);
+  EXPECT_LE(kg_error(a, back), EncodeOptions().target_kg);
+}
+
+}  // namespace
+}  // namespace cobra
