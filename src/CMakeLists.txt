@@ -1,5 +1,5 @@
-# libcobra: folders follow the data flow (io -> analysis -> coders -> container -> codec).
-add_library(cobra STATIC
+# libcobra: folders follow the data flow (io -> analysis -> coders -> container -> codec), capi/ on top.
+add_library(cobra_objects OBJECT
   common/checksum.cpp
   common/error.cpp
   io/animation_io.cpp
@@ -28,15 +28,31 @@ add_library(cobra STATIC
   codec/encoder.cpp
   codec/decoder.cpp
   metrics/error_metrics.cpp
+  capi/cobra_c.cpp
 )
-add_library(cobra::cobra ALIAS cobra)
-target_include_directories(cobra
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+target_include_directories(cobra_objects
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cobra PRIVATE Eigen3::Eigen OpenMeshCore draco::draco_static PkgConfig::XXHASH)
-target_compile_definitions(cobra PRIVATE _USE_MATH_DEFINES)
-set_target_properties(cobra PROPERTIES POSITION_INDEPENDENT_CODE ON)
-cobra_target_warnings(cobra)
+target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen OpenMeshCore draco::draco_static PkgConfig::XXHASH)
+set_target_properties(cobra_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cobra_target_warnings(cobra_objects)
+
+# The static library: the C++ API (include/cobra/cobra.hpp) and the C ABI.
+add_library(cobra STATIC $<TARGET_OBJECTS:cobra_objects>)
+add_library(cobra::cobra ALIAS cobra)
+target_include_directories(cobra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(cobra PRIVATE Eigen3::Eigen PUBLIC OpenMeshCore $<BUILD_INTERFACE:draco::draco_static>
+                      $<BUILD_INTERFACE:PkgConfig::XXHASH>)
+
+# The shared library: the C ABI only (include/cobra/cobra.h); a version script hides every other symbol, Draco and
+# xxHash are linked in statically.
+add_library(cobra_shared SHARED $<TARGET_OBJECTS:cobra_objects>)
+target_include_directories(cobra_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH)
+target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
+                    -Wl,--no-undefined)
+set_target_properties(cobra_shared PROPERTIES OUTPUT_NAME cobra VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
 
 # Internal headers for tests and benchmarks that exercise components directly.
 add_library(cobra_internal INTERFACE)

@@ -136,3 +136,18 @@ TEST(AnimationValidation, RejectsNonFiniteAndInconsistentInput) {
 
 }  // namespace
 }  // namespace cobra
+
+namespace cobra {
+namespace {
+
+TEST(AnimationIo, SequenceFileNamesAreSubstitutedSafely) {
+  EXPECT_EQ(sequence_file_name("out/f_%04d.obj", 7), "out/f_0007.obj");
+  EXPECT_EQ(sequence_file_name("f%d.obj", 123), "f123.obj");
+  EXPECT_EQ(sequence_file_name("f_%3d.obj", 5), "f_  5.obj");
+  EXPECT_EQ(sequence_file_name("50%_%s_%02d.obj", 3), "50%_%s_03.obj") << "other % text is left alone, never formatted";
+  EXPECT_EQ(sequence_file_name("dir%d/f_%d.obj", 2), "dir%d/f_2.obj") << "only the file name is a pattern";
+  EXPECT_THROW(sequence_file_name("f.obj", 1), Error);
+}
+
+}  // namespace
+}  // namespace cobra

@@ -14,9 +14,7 @@ namespace {
 // The first file a write would create, for the overwrite check of OBJ sequences.
 std::string first_output_file(const std::string& output) {
   if (format_from_path(output) != AnimationFormat::kObjSequence) return output;
-  std::vector<char> name(output.size() + 32);
-  std::snprintf(name.data(), name.size(), output.c_str(), 0);
-  return name.data();
+  return sequence_file_name(output, 0);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ struct DecodeLimits {
   uint64_t max_output_values = uint64_t(1) << 32;  // F * V * 3 floats of decoded positions
 };
 
+// All const member functions may run concurrently on one Decoder (e.g. several threads decoding different frames).
 class Decoder {
  public:
   // Parses and verifies the whole stream (checksums, structure); throws cobra::Error (kCorrupt, kLimit, ...) if bad.
@@ -28,13 +29,30 @@ class Decoder {
 
   uint32_t frames() const;
   uint32_t vertices() const;
-  uint32_t bases() const;
+  uint32_t bases() const;  // the largest N_B of any segment
+  float start_frame() const;
+  float sample_rate() const;
   const std::vector<Triangle>& triangles() const;
 
-  // Positions of one frame, V * 3 floats, in input vertex order. Safe to call concurrently.
-  void decode_frame(uint32_t frame, float* out) const;
+  // Positions of one frame, V * 3 floats (xyz interleaved), in input vertex order, at O(N_B * V) cost without
+  // touching other frames. With max_bases < N_B, only the first max_bases basis vectors are used: a cheaper, coarser
+  // preview. A frame decodes to the same floats whichever call produced it.
+  void decode_frame(uint32_t frame, float* out, uint32_t max_bases = UINT32_MAX) const;
+  // Frames [first, first + count) into out (count * V * 3 floats).
+  void decode_frames(uint32_t first, uint32_t count, float* out, uint32_t max_bases = UINT32_MAX) const;
   // The whole animation, with triangles and timing metadata.
   Animation decode_all() const;
+
+  // The decoded PCA model of each temporal segment, for renderers that evaluate t = B c + m themselves (e.g. in a
+  // vertex shader). Pointers stay valid while the Decoder lives.
+  struct Segment {
+    uint32_t first_frame = 0, frames = 0, bases = 0;
+    const double* basis = nullptr;         // 3 * frames x bases, column-major: rows x_1..x_F, y_1..y_F, z_1..z_F
+    const double* means = nullptr;         // 3 * frames
+    const double* coefficients = nullptr;  // bases x V, row-major: coefficients[i * V + v]
+  };
+  uint32_t segment_count() const;
+  Segment segment(uint32_t index) const;
 
  private:
   struct State;

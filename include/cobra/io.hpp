@@ -21,6 +21,9 @@ Animation read_animation(const std::string& path, const std::string& mesh_path =
 // Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.
 void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");
 
+// The file of frame `frame` in an OBJ sequence pattern such as "out/f_%04d.obj" (%d, %Nd and %0Nd are understood).
+std::string sequence_file_name(const std::string& pattern, uint32_t frame);
+
 // Whole-file read; throws kIo naming the file.
 std::vector<uint8_t> read_file_bytes(const std::string& path);
 // Writes to a temporary file in the same folder, fsyncs, renames over path; removes the temporary on failure.

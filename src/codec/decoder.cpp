@@ -109,17 +109,43 @@ Decoder& Decoder::operator=(Decoder&&) noexcept = default;
 uint32_t Decoder::frames() const { return state_->header.frames; }
 uint32_t Decoder::vertices() const { return state_->header.vertices; }
 uint32_t Decoder::bases() const { return state_->bases; }
+float Decoder::start_frame() const { return state_->header.start_frame; }
+float Decoder::sample_rate() const { return state_->header.sample_rate; }
 const std::vector<Triangle>& Decoder::triangles() const { return state_->triangles; }
 
-void Decoder::decode_frame(uint32_t frame, float* out) const {
-  if (frame >= frames())
-    throw Error(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " of " + std::to_string(frames()));
-  for (const SegmentModel& s : state_->segments)
-    if (frame >= s.first_frame && frame < s.first_frame + s.frames) {
-      reconstruct_frames(s, frame - s.first_frame, 1, s.basis.cols(), out);
-      return;
-    }
-  throw Error(ErrorCode::kInternal, "no segment holds frame " + std::to_string(frame));
+void Decoder::decode_frame(uint32_t frame, float* out, uint32_t max_bases) const {
+  decode_frames(frame, 1, out, max_bases);
+}
+
+void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t max_bases) const {
+  if (uint64_t(first) + count > frames())
+    throw Error(ErrorCode::kInvalidArgument, "frames " + std::to_string(first) + ".." +
+                                                 std::to_string(uint64_t(first) + count) + " of " +
+                                                 std::to_string(frames()));
+  const size_t frame_values = size_t(vertices()) * 3;
+  for (const SegmentModel& s : state_->segments) {
+    const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
+    if (begin >= end) continue;
+    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, s.basis.cols());
+    reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values);
+  }
+}
+
+uint32_t Decoder::segment_count() const { return uint32_t(state_->segments.size()); }
+
+Decoder::Segment Decoder::segment(uint32_t index) const {
+  if (index >= segment_count())
+    throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
+                                                 std::to_string(segment_count()));
+  const SegmentModel& m = state_->segments[index];
+  Segment s;
+  s.first_frame = m.first_frame;
+  s.frames = m.frames;
+  s.bases = uint32_t(m.basis.cols());
+  s.basis = m.basis.data();
+  s.means = m.means.data();
+  s.coefficients = m.coefficients.data();
+  return s;
 }
 
 Animation Decoder::decode_all() const {
@@ -130,8 +156,7 @@ Animation Decoder::decode_all() const {
   a.start_frame = state_->header.start_frame;
   a.sample_rate = state_->header.sample_rate;
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
-  for (const SegmentModel& s : state_->segments)
-    reconstruct_frames(s, 0, s.frames, s.basis.cols(), a.positions.data() + size_t(s.first_frame) * a.vertices * 3);
+  decode_frames(0, a.frames, a.positions.data());
   return a;
 }
 

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
-#include <regex>
 
 #include "cobra/error.hpp"
 #include "cobra/io.hpp"
@@ -39,25 +37,41 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
-std::string format_pattern(const std::string& pattern, long frame) {
-  std::vector<char> buffer(pattern.size() + 32);
-  std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), frame);
-  return buffer.data();
-}
-
 }  // namespace
 
+// Substitutes the pattern's %d / %Nd / %0Nd conversion by hand: the pattern is user text, never a printf format.
+std::string sequence_file_name(const std::string& pattern, uint32_t frame) {
+  const size_t name_start = pattern.size() - fs::path(pattern).filename().string().size();
+  for (size_t at = pattern.find('%', name_start); at != std::string::npos; at = pattern.find('%', at + 1)) {
+    size_t i = at + 1;
+    const bool zero_pad = i < pattern.size() && pattern[i] == '0';
+    size_t width = 0;
+    while (i < pattern.size() && std::isdigit(uint8_t(pattern[i]))) width = std::min<size_t>(width * 10 + size_t(pattern[i++] - '0'), 64);
+    if (i >= pattern.size() || pattern[i] != 'd') continue;
+    std::string number = std::to_string(frame);
+    if (number.size() < width) number.insert(0, width - number.size(), zero_pad ? '0' : ' ');
+    return pattern.substr(0, at) + number + pattern.substr(i + 1);
+  }
+  throw Error(ErrorCode::kInvalidArgument, pattern + ": no %d conversion in the file name");
+}
+
+// A "%d", "%4d" or "%04d" conversion in the file name.
 bool is_printf_pattern(const std::string& path) {
-  static const std::regex conversion("%0?[0-9]*d");
-  return std::regex_search(fs::path(path).filename().string(), conversion);
+  const std::string name = fs::path(path).filename().string();
+  for (size_t at = name.find('%'); at != std::string::npos; at = name.find('%', at + 1)) {
+    size_t i = at + 1;
+    while (i < name.size() && std::isdigit(uint8_t(name[i]))) ++i;
+    if (i < name.size() && name[i] == 'd') return true;
+  }
+  return false;
 }
 
 std::vector<std::string> obj_sequence_files(const std::string& path) {
   std::vector<std::string> files;
   if (is_printf_pattern(path)) {
     // Frames may start at 0 or 1; stop at the first gap after the first hit.
-    long first = fs::exists(format_pattern(path, 0)) ? 0 : 1;
-    for (long f = first; fs::exists(format_pattern(path, f)); ++f) files.push_back(format_pattern(path, f));
+    uint32_t first = fs::exists(sequence_file_name(path, 0)) ? 0 : 1;
+    for (uint32_t f = first; fs::exists(sequence_file_name(path, f)); ++f) files.push_back(sequence_file_name(path, f));
     if (files.empty()) throw Error(ErrorCode::kIo, path + ": no file matches the pattern (tried frames 0 and 1)");
     return files;
   }
@@ -96,7 +110,7 @@ Animation read_obj_sequence(const std::string& path) {
 }
 
 void write_obj_sequence(const std::string& pattern, const Animation& a) {
-  for (uint32_t f = 0; f < a.frames; ++f) write_file_atomically(format_pattern(pattern, f), obj_bytes(a, f));
+  for (uint32_t f = 0; f < a.frames; ++f) write_file_atomically(sequence_file_name(pattern, f), obj_bytes(a, f));
 }
 
 }  // namespace cobra

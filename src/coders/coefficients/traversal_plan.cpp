@@ -1,5 +1,8 @@
 #include "coders/coefficients/traversal_plan.hpp"
 
+// GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property containers instantiated here.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <OpenMesh/Core/Mesh/PolyConnectivity.hh>
 #include <OpenMesh/Core/Mesh/TriConnectivity.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>

@@ -1,0 +1,121 @@
+/* cobra: the stable C ABI (C99). Opaque handles, status codes, no C++ types or exceptions across the boundary.
+ *
+ * Every function returns a cobra_status; on failure cobra_last_error() gives a message naming the problem, kept per
+ * thread until that thread's next failing call. Memory the library hands out (encoded streams) is released with
+ * cobra_free.
+ *
+ * Thread safety: independent handles may be used from any threads. On one cobra_decoder, every call except
+ * cobra_decoder_close may run concurrently (e.g. threads decoding different frames). */
+#ifndef COBRA_H_
+#define COBRA_H_
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define COBRA_VERSION_MAJOR 0
+#define COBRA_VERSION_MINOR 1
+#define COBRA_VERSION_PATCH 0
+#define COBRA_VERSION_NUMBER (COBRA_VERSION_MAJOR * 10000 + COBRA_VERSION_MINOR * 100 + COBRA_VERSION_PATCH)
+
+#if defined(_WIN32)
+#define COBRA_API __declspec(dllexport)
+#else
+#define COBRA_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum cobra_status {
+  COBRA_OK = 0,
+  COBRA_ERROR_INVALID_ARGUMENT = 1,
+  COBRA_ERROR_IO = 2,
+  COBRA_ERROR_BAD_INPUT = 3,
+  COBRA_ERROR_NOT_COBRA = 4,
+  COBRA_ERROR_UNSUPPORTED_VERSION = 5,
+  COBRA_ERROR_CORRUPT = 6,
+  COBRA_ERROR_LIMIT = 7,
+  COBRA_ERROR_INTERNAL = 8,
+  COBRA_ERROR_OUT_OF_MEMORY = 9
+} cobra_status;
+
+/* Runtime version, COBRA_VERSION_NUMBER of the library actually linked. */
+COBRA_API unsigned cobra_version(void);
+COBRA_API const char* cobra_version_string(void);
+/* Stable lowercase name of a status, e.g. "corrupt stream". */
+COBRA_API const char* cobra_status_name(cobra_status status);
+/* Message of this thread's last failing call ("" if none). */
+COBRA_API const char* cobra_last_error(void);
+COBRA_API void cobra_free(void* pointer);
+
+/* ---- encoding ---- */
+
+/* struct_size lets later versions add fields without breaking callers: cobra_encode_options_init sets it. */
+typedef struct cobra_encode_options {
+  uint32_t struct_size;
+  double target_kg;        /* KG error to reach with the knobs left at 0 (default 0.15) */
+  uint32_t bases;          /* N_B, 0 = chosen by the encoder */
+  double coefficient_step; /* scene units, 0 = chosen */
+  double basis_step;       /* COBRA's Q, 0 = chosen */
+} cobra_encode_options;
+
+COBRA_API void cobra_encode_options_init(cobra_encode_options* options);
+
+/* What the encoder's own reconstruction measures (the decoder reproduces it bit for bit). */
+typedef struct cobra_encode_report {
+  size_t bytes;
+  double bpfv;
+  double kg_error;
+  double max_error;
+  uint32_t bases;
+  double coefficient_step;
+  double basis_step;
+} cobra_encode_report;
+
+/* positions: frames * vertices * 3 floats, frame-major (xyz of vertex 0 of frame 0 first); triangles: triangle_count * 3
+ * vertex indices. On success *stream (free with cobra_free) holds *stream_size bytes. options and report may be NULL. */
+COBRA_API cobra_status cobra_encode(const float* positions, uint32_t frames, uint32_t vertices,
+                                    const uint32_t* triangles, uint32_t triangle_count,
+                                    const cobra_encode_options* options, uint8_t** stream, size_t* stream_size,
+                                    cobra_encode_report* report);
+
+/* ---- decoding ---- */
+
+typedef struct cobra_decoder cobra_decoder;
+
+typedef struct cobra_stream_info {
+  uint32_t frames, vertices, triangles, bases, segments;
+  float start_frame, sample_rate;
+} cobra_stream_info;
+
+/* Opens and verifies a stream (copied: the caller's buffer may be freed afterwards). */
+COBRA_API cobra_status cobra_decoder_open(const uint8_t* data, size_t size, cobra_decoder** decoder);
+COBRA_API cobra_status cobra_decoder_open_file(const char* path, cobra_decoder** decoder);
+COBRA_API void cobra_decoder_close(cobra_decoder* decoder);
+COBRA_API cobra_status cobra_decoder_info(const cobra_decoder* decoder, cobra_stream_info* info);
+/* triangle_count * 3 indices into out; capacity counts uint32_t values. */
+COBRA_API cobra_status cobra_decoder_triangles(const cobra_decoder* decoder, uint32_t* out, size_t capacity);
+/* Frame `frame` (vertices * 3 floats) at O(N_B * V), without decoding other frames. max_bases 0 = all; fewer is a
+ * cheaper, coarser preview. capacity counts floats. */
+COBRA_API cobra_status cobra_decoder_frame(const cobra_decoder* decoder, uint32_t frame, uint32_t max_bases, float* out,
+                                           size_t capacity);
+/* Frames [first, first + count) into out (count * vertices * 3 floats). */
+COBRA_API cobra_status cobra_decoder_frames(const cobra_decoder* decoder, uint32_t first, uint32_t count,
+                                            uint32_t max_bases, float* out, size_t capacity);
+
+/* The decoded PCA model of one temporal segment, for t = B c + m on the GPU. Pointers stay valid until close. */
+typedef struct cobra_segment {
+  uint32_t first_frame, frames, bases;
+  const double* basis;        /* 3 * frames x bases, column-major (rows x_1..x_F, y_1..y_F, z_1..z_F) */
+  const double* means;        /* 3 * frames */
+  const double* coefficients; /* bases x vertices, row-major */
+} cobra_segment;
+
+COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* COBRA_H_ */
