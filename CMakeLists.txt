@@ -19,6 +19,7 @@ include(CobraWarnings)
 
 add_subdirectory(src)
 add_subdirectory(tools)
+include(CobraInstall)
 if(COBRA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

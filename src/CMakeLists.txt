@@ -34,24 +34,26 @@ target_include_directories(cobra_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen OpenMeshCore draco::draco_static PkgConfig::XXHASH)
-set_target_properties(cobra_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden by default: only COBRA_EXPORT (C++) and COBRA_API (C) symbols are visible outside the shared library.
+set_target_properties(cobra_objects PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
 cobra_target_warnings(cobra_objects)
 
 # The static library: the C++ API (include/cobra/cobra.hpp) and the C ABI.
 add_library(cobra STATIC $<TARGET_OBJECTS:cobra_objects>)
 add_library(cobra::cobra ALIAS cobra)
 target_include_directories(cobra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(cobra PRIVATE Eigen3::Eigen PUBLIC OpenMeshCore $<BUILD_INTERFACE:draco::draco_static>
-                      $<BUILD_INTERFACE:PkgConfig::XXHASH>)
+target_link_libraries(cobra PUBLIC OpenMeshCore draco::draco_static
+                      $<BUILD_INTERFACE:PkgConfig::XXHASH> $<INSTALL_INTERFACE:xxhash>)
 
-# The shared library: the C ABI only (include/cobra/cobra.h); a version script hides every other symbol, Draco and
-# xxHash are linked in statically.
+# The shared library: the C ABI and the C++ API; a version script hides every other symbol (Draco and xxHash are
+# linked in statically).
 add_library(cobra_shared SHARED $<TARGET_OBJECTS:cobra_objects>)
 target_include_directories(cobra_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH)
 target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
                     -Wl,--no-undefined)
-set_target_properties(cobra_shared PROPERTIES OUTPUT_NAME cobra VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+set_target_properties(cobra_shared PROPERTIES OUTPUT_NAME cobra EXPORT_NAME cobra_shared VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                       LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
 
 # Internal headers for tests and benchmarks that exercise components directly.

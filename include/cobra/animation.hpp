@@ -1,5 +1,6 @@
 // An animated triangle mesh: F frames of V float32 positions over one triangle list.
 #pragma once
+#include "cobra/export.hpp"
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +25,6 @@ struct Animation {
 };
 
 // Throws cobra::Error (kInvalidArgument) naming the first problem: sizes, indices out of range, non-finite values.
-void validate(const Animation& animation);
+COBRA_EXPORT void validate(const Animation& animation);
 
 }  // namespace cobra

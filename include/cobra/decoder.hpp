@@ -1,5 +1,6 @@
 // Decoding a cobra stream: everything, or any single frame at O(N_B * V) cost.
 #pragma once
+#include "cobra/export.hpp"
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,7 +19,7 @@ struct DecodeLimits {
 };
 
 // All const member functions may run concurrently on one Decoder (e.g. several threads decoding different frames).
-class Decoder {
+class COBRA_EXPORT Decoder {
  public:
   // Parses and verifies the whole stream (checksums, structure); throws cobra::Error (kCorrupt, kLimit, ...) if bad.
   explicit Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits = DecodeLimits());
@@ -66,9 +67,9 @@ struct StreamInfo {
   float start_frame = 0, sample_rate = 1;
   size_t bytes = 0;
 };
-StreamInfo inspect_stream(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits());
+COBRA_EXPORT StreamInfo inspect_stream(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits());
 
 // Convenience: decode everything.
-Animation decode(const std::vector<uint8_t>& stream);
+COBRA_EXPORT Animation decode(const std::vector<uint8_t>& stream);
 
 }  // namespace cobra

@@ -1,5 +1,6 @@
 // Encoding an animation into a cobra stream.
 #pragma once
+#include "cobra/export.hpp"
 #include <cstdint>
 #include <map>
 #include <string>
@@ -37,6 +38,6 @@ struct EncodeReport {
 };
 
 // Encodes; throws cobra::Error on invalid input. report may be null.
-std::vector<uint8_t> encode(const Animation& animation, const EncodeOptions& options, EncodeReport* report = nullptr);
+COBRA_EXPORT std::vector<uint8_t> encode(const Animation& animation, const EncodeOptions& options, EncodeReport* report = nullptr);
 
 }  // namespace cobra

@@ -1,5 +1,6 @@
 // Errors as codes with a name lookup (zstd style); the C++ API throws cobra::Error carrying one.
 #pragma once
+#include "cobra/export.hpp"
 #include <stdexcept>
 #include <string>
 
@@ -18,9 +19,9 @@ enum class ErrorCode {
 };
 
 // Stable, lowercase name of a code, e.g. "corrupt".
-const char* error_code_name(ErrorCode code);
+COBRA_EXPORT const char* error_code_name(ErrorCode code);
 
-class Error : public std::runtime_error {
+class COBRA_EXPORT Error : public std::runtime_error {
  public:
   Error(ErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
   ErrorCode code() const { return code_; }

@@ -1,5 +1,6 @@
 // Animation files: PC2 and MDD point caches (with an OBJ for the triangles) and OBJ sequences.
 #pragma once
+#include "cobra/export.hpp"
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,22 +12,22 @@ namespace cobra {
 enum class AnimationFormat { kPc2, kMdd, kObjSequence };
 
 // The format implied by a path: *.pc2, *.mdd, a directory, or an OBJ name with a printf pattern ("f_%04d.obj").
-AnimationFormat format_from_path(const std::string& path);
+COBRA_EXPORT AnimationFormat format_from_path(const std::string& path);
 
 // Reads an animation. Point caches need mesh_path (an OBJ whose triangles are used and whose vertex count must match).
 // Throws cobra::Error naming the file and the problem.
-Animation read_animation(const std::string& path, const std::string& mesh_path = "");
+COBRA_EXPORT Animation read_animation(const std::string& path, const std::string& mesh_path = "");
 
 // Writes an animation; for point caches the triangles go to mesh_path as an OBJ of frame 0 (skipped when empty).
 // Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.
-void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");
+COBRA_EXPORT void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");
 
 // The file of frame `frame` in an OBJ sequence pattern such as "out/f_%04d.obj" (%d, %Nd and %0Nd are understood).
-std::string sequence_file_name(const std::string& pattern, uint32_t frame);
+COBRA_EXPORT std::string sequence_file_name(const std::string& pattern, uint32_t frame);
 
 // Whole-file read; throws kIo naming the file.
-std::vector<uint8_t> read_file_bytes(const std::string& path);
+COBRA_EXPORT std::vector<uint8_t> read_file_bytes(const std::string& path);
 // Writes to a temporary file in the same folder, fsyncs, renames over path; removes the temporary on failure.
-void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
+COBRA_EXPORT void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace cobra

@@ -1,7 +1,8 @@
 #pragma once
+#include "cobra/export.hpp"
 namespace cobra {
 constexpr int kVersionMajor = 0;
 constexpr int kVersionMinor = 1;
 constexpr int kVersionPatch = 0;
-const char* version_string();
+COBRA_EXPORT const char* version_string();
 }  // namespace cobra

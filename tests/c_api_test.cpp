@@ -1,0 +1,137 @@
+// The C ABI: status codes and messages instead of exceptions, buffer capacities checked, concurrent frame decoding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include "cobra/cobra.h"
+#include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+struct CStream {
+  Animation animation = procedural::make_sheet_animation({9, 7, 20});
+  uint8_t* data = nullptr;
+  size_t size = 0;
+  cobra_encode_report report{};
+  CStream() {
+    cobra_encode_options options;
+    cobra_encode_options_init(&options);
+    options.target_kg = 0.2;
+    EXPECT_EQ(cobra_encode(animation.positions.data(), animation.frames, animation.vertices,
+                           animation.triangles.front().data(), uint32_t(animation.triangles.size()), &options, &data,
+                           &size, &report),
+              COBRA_OK)
+        << cobra_last_error();
+  }
+  ~CStream() { cobra_free(data); }
+};
+
+TEST(CApi, VersionMatchesTheHeader) {
+  EXPECT_EQ(cobra_version(), unsigned(COBRA_VERSION_NUMBER));
+  EXPECT_STREQ(cobra_version_string(), version_string());
+}
+
+TEST(CApi, EncodeDecodeMatchesTheCppApi) {
+  CStream s;
+  EXPECT_EQ(s.report.bytes, s.size);
+  EXPECT_LE(s.report.kg_error, 0.2);
+  cobra_decoder* d = nullptr;
+  ASSERT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_OK);
+  cobra_stream_info info;
+  ASSERT_EQ(cobra_decoder_info(d, &info), COBRA_OK);
+  EXPECT_EQ(info.frames, s.animation.frames);
+  EXPECT_EQ(info.vertices, s.animation.vertices);
+  EXPECT_EQ(info.triangles, s.animation.triangles.size());
+  std::vector<float> all(size_t(info.frames) * info.vertices * 3);
+  ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 0, all.data(), all.size()), COBRA_OK);
+  Animation cpp = decode(std::vector<uint8_t>(s.data, s.data + s.size));
+  EXPECT_EQ(all, cpp.positions);
+  std::vector<uint32_t> triangles(size_t(info.triangles) * 3);
+  ASSERT_EQ(cobra_decoder_triangles(d, triangles.data(), triangles.size()), COBRA_OK);
+  EXPECT_EQ(0, std::memcmp(triangles.data(), cpp.triangles.data(), triangles.size() * 4));
+  cobra_segment seg;
+  ASSERT_EQ(cobra_decoder_segment(d, 0, &seg), COBRA_OK);
+  EXPECT_EQ(seg.frames, info.frames);
+  EXPECT_EQ(seg.bases, info.bases);
+  // t = B c + m by hand for vertex 3, frame 5, x: the same model the decoder evaluates.
+  double x = seg.means[5];
+  for (uint32_t i = 0; i < seg.bases; ++i) x += seg.basis[i * 3 * seg.frames + 5] * seg.coefficients[i * info.vertices + 3];
+  EXPECT_FLOAT_EQ(float(x), all[(size_t(5) * info.vertices + 3) * 3]);
+  cobra_decoder_close(d);
+}
+
+TEST(CApi, PreviewWithFewerBasesIsCoarserButClose) {
+  CStream s;
+  cobra_decoder* d = nullptr;
+  ASSERT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_OK);
+  cobra_stream_info info;
+  cobra_decoder_info(d, &info);
+  ASSERT_GE(info.bases, 2u);
+  Animation full = s.animation, preview = s.animation;
+  ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 0, full.positions.data(), full.positions.size()), COBRA_OK);
+  ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 1, preview.positions.data(), preview.positions.size()), COBRA_OK);
+  EXPECT_GT(kg_error(s.animation, preview), kg_error(s.animation, full));
+  cobra_decoder_close(d);
+}
+
+TEST(CApi, ErrorsAreStatusesWithMessages) {
+  cobra_decoder* d = reinterpret_cast<cobra_decoder*>(1);
+  const uint8_t junk[] = {1, 2, 3, 4};
+  EXPECT_EQ(cobra_decoder_open(junk, sizeof junk, &d), COBRA_ERROR_NOT_COBRA);
+  EXPECT_EQ(d, nullptr);
+  EXPECT_NE(std::string(cobra_last_error()).find("magic"), std::string::npos) << cobra_last_error();
+  EXPECT_STREQ(cobra_status_name(COBRA_ERROR_CORRUPT), "corrupt stream");
+  EXPECT_EQ(cobra_decoder_open_file("/nonexistent/x.cobra", &d), COBRA_ERROR_IO);
+  EXPECT_NE(std::string(cobra_last_error()).find("/nonexistent/x.cobra"), std::string::npos);
+  EXPECT_EQ(cobra_decoder_open(nullptr, 10, &d), COBRA_ERROR_INVALID_ARGUMENT);
+
+  CStream s;
+  s.data[s.size / 2] ^= 4;
+  EXPECT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_ERROR_CORRUPT);
+  s.data[s.size / 2] ^= 4;
+  ASSERT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_OK);
+  std::vector<float> small(10);
+  EXPECT_EQ(cobra_decoder_frame(d, 0, 0, small.data(), small.size()), COBRA_ERROR_INVALID_ARGUMENT);
+  std::vector<float> frame(size_t(s.animation.vertices) * 3);
+  EXPECT_EQ(cobra_decoder_frame(d, s.animation.frames, 0, frame.data(), frame.size()), COBRA_ERROR_INVALID_ARGUMENT);
+  uint32_t one[3];
+  EXPECT_EQ(cobra_decoder_triangles(d, one, 3), COBRA_ERROR_INVALID_ARGUMENT);
+  cobra_segment seg;
+  EXPECT_EQ(cobra_decoder_segment(d, 1, &seg), COBRA_ERROR_INVALID_ARGUMENT);
+  cobra_decoder_close(d);
+
+  float nan_positions[9] = {0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0};
+  uint32_t tri[3] = {0, 1, 2};
+  uint8_t* out = nullptr;
+  size_t size = 0;
+  EXPECT_EQ(cobra_encode(nan_positions, 1, 3, tri, 1, nullptr, &out, &size, nullptr), COBRA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(out, nullptr);
+  cobra_encode_options raw{};
+  EXPECT_EQ(cobra_encode(nan_positions, 1, 3, tri, 1, &raw, &out, &size, nullptr), COBRA_ERROR_INVALID_ARGUMENT)
+      << "options not initialised";
+}
+
+TEST(CApi, FramesDecodeConcurrentlyFromOneDecoder) {
+  CStream s;
+  cobra_decoder* d = nullptr;
+  ASSERT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_OK);
+  const size_t per_frame = size_t(s.animation.vertices) * 3;
+  std::vector<float> serial(per_frame * s.animation.frames), parallel(serial.size());
+  ASSERT_EQ(cobra_decoder_frames(d, 0, s.animation.frames, 0, serial.data(), serial.size()), COBRA_OK);
+  std::vector<std::thread> threads;
+  for (uint32_t t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (uint32_t f = t; f < s.animation.frames; f += 4)
+        cobra_decoder_frame(d, f, 0, parallel.data() + f * per_frame, per_frame);
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(parallel, serial);
+  cobra_decoder_close(d);
+}
+
+}  // namespace
+}  // namespace cobra
