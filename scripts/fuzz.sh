@@ -13,6 +13,11 @@ mkdir -p "$corpus"
 build-fuzz/fuzz/cobra_fuzz_corpus "$corpus"
 status=0
 for target in decode_stream read_pc2 read_mdd read_obj roundtrip; do
+  # Inputs that once failed (fuzz/regressions/TARGET/) must keep passing.
+  if [ -d "fuzz/regressions/$target" ]; then
+    build-fuzz/fuzz/${target}_fuzzer fuzz/regressions/$target/* >build-fuzz/$target-regressions.log 2>&1 ||
+      { echo "fuzz $target: a regression input fails again"; tail -n 40 build-fuzz/$target-regressions.log; status=1; }
+  fi
   log=build-fuzz/$target.log
   if build-fuzz/fuzz/${target}_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -artifact_prefix=build-fuzz/${target}- "$corpus/$target" >"$log" 2>&1; then

@@ -51,8 +51,10 @@ target_link_libraries(cobra PUBLIC OpenMeshCore draco::draco_static
 add_library(cobra_shared SHARED $<TARGET_OBJECTS:cobra_objects>)
 target_include_directories(cobra_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH)
-target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
-                    -Wl,--no-undefined)
+target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map")
+if(NOT COBRA_SANITIZE AND NOT COBRA_BUILD_FUZZERS)  # sanitizer runtimes are only linked into executables
+  target_link_options(cobra_shared PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(cobra_shared PROPERTIES OUTPUT_NAME cobra EXPORT_NAME cobra_shared VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                       LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
 

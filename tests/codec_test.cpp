@@ -107,6 +107,19 @@ TEST(Codec, OneFrameAndOneVertexAnimations) {
   EXPECT_LT(max_vertex_error(dot, back), 0.1);
 }
 
+TEST(Codec, SingleVertexWithLargeMotionEncodes) {
+  // Found by the round-trip fuzzer: no spread means an absolute error budget, and the steps it implied were finer
+  // than the coders' integer range. Chosen steps are now floored at 2^-26 of the values' magnitude.
+  Animation dot;
+  dot.frames = 9;
+  dot.vertices = 1;
+  for (uint32_t f = 0; f < dot.frames; ++f)
+    for (float v : {6.5f - f, -0.06f * f * f, 8.0f * (f % 2)}) dot.positions.push_back(v);
+  EncodeReport r;
+  Animation back = decode(encode(dot, EncodeOptions(), &r));
+  EXPECT_LT(max_vertex_error(dot, back), 1e-4);
+}
+
 TEST(Codec, StaticAnimationEncodes) {
   Animation a = procedural::make_sheet_animation({6, 6, 10});
   for (uint32_t f = 1; f < a.frames; ++f)

@@ -20,6 +20,9 @@ namespace cobra {
 namespace {
 
 constexpr int kMaxEncodePasses = 6;
+// Steps the encoder chooses itself never resolve values finer than 2^-26 of their magnitude: beyond float32's
+// precision there is nothing to gain, and integer indices stay far inside the coders' ranges.
+constexpr double kFinestRelativeStep = 1.0 / (1 << 26);
 
 struct Knobs {
   uint32_t bases = 0;
@@ -60,6 +63,24 @@ class SegmentEncoder {
     std::vector<double> sums(n);
     for (uint32_t i = 0; i < n; ++i) sums[i] = c.row(i).cwiseAbs().sum();
     return sums;
+  }
+
+  // The finest steps worth choosing for n basis vectors (see kFinestRelativeStep).
+  double finest_coefficient_step(uint32_t n) const {
+    Eigen::MatrixXd c = pca_.basis.leftCols(n).transpose() * (trajectories_.colwise() - pca_.means);
+    return std::max(c.cwiseAbs().maxCoeff(), 1e-30) * kFinestRelativeStep;
+  }
+  double finest_basis_step(uint32_t n) const {
+    std::vector<double> sums = coefficient_abs_sums(n);
+    double total = 0;
+    for (double s : sums) total += s;
+    PowerLaw unit = fit_power_law(exact_basis_steps(sums, 1.0));
+    double smallest_unit = INFINITY;
+    for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.step(i));
+    // Basis entries are at most 1 in magnitude; the means are positions.
+    double q = kFinestRelativeStep / smallest_unit;
+    double means_magnitude = std::max(pca_.means.cwiseAbs().maxCoeff(), 1e-30);
+    return std::max(q, means_magnitude * kFinestRelativeStep / means_step(1.0, total, n, uint32_t(trajectories_.cols())));
   }
 
   SegmentEncoding encode(const Knobs& knobs) const {
@@ -180,6 +201,13 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
   const double budget = error_budget(a, options.target_kg);
   Knobs knobs = initial_knobs(options, segment, budget, a.frames, a.vertices);
   const bool steps_free = options.coefficient_step == 0 || options.basis_step == 0;
+  const double finest_coefficient = segment.finest_coefficient_step(knobs.bases);
+  const double finest_basis = segment.finest_basis_step(knobs.bases);
+  auto clamp_free_steps = [&] {
+    if (options.coefficient_step == 0) knobs.coefficient_step = std::max(knobs.coefficient_step, finest_coefficient);
+    if (options.basis_step == 0) knobs.basis_step = std::max(knobs.basis_step, finest_basis);
+  };
+  clamp_free_steps();
 
   SegmentEncoding encoded;
   double kg = 0;
@@ -195,6 +223,7 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
     double shrink = std::clamp(options.target_kg / kg * 0.97, 0.25, 0.99);
     if (options.coefficient_step == 0) knobs.coefficient_step *= shrink;
     if (options.basis_step == 0) knobs.basis_step *= shrink;
+    clamp_free_steps();
   }
 
   StreamHeader header;

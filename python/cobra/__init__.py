@@ -1,0 +1,167 @@
+"""cobra: compression of animated triangle meshes, through the library's C ABI (ctypes), with numpy in and out.
+
+    import cobra
+    data = cobra.encode(positions, triangles, kg=0.1)   # positions (F, V, 3), triangles (T, 3)
+    d = cobra.Decoder(data)
+    len(d), d.vertex_count, d.triangles, d.frame(0), d.frames(10, 20), d.frame(5, bases=4)
+
+Errors raised by the library arrive as cobra.CobraError with the library's message and status name.
+"""
+import ctypes
+import ctypes.util
+import os
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["encode", "Decoder", "CobraError", "library_version"]
+
+
+class CobraError(Exception):
+    """A failing library call: .status is the library's status name (e.g. 'corrupt stream')."""
+
+    def __init__(self, status, message):
+        super().__init__(f"{status}: {message}")
+        self.status = status
+
+
+def _load():
+    candidates = [os.environ.get("COBRA_LIBRARY"), str(Path(__file__).with_name("libcobra.so")),
+                  ctypes.util.find_library("cobra")]
+    errors = []
+    for c in candidates:
+        if not c:
+            continue
+        try:
+            return ctypes.CDLL(c)
+        except OSError as e:
+            errors.append(f"{c}: {e}")
+    raise ImportError("cobra: libcobra.so not found; build the library and set COBRA_LIBRARY, or reinstall this "
+                      "package after building (" + "; ".join(errors) + ")")
+
+
+_lib = _load()
+
+
+class _EncodeOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("target_kg", ctypes.c_double), ("bases", ctypes.c_uint32),
+                ("coefficient_step", ctypes.c_double), ("basis_step", ctypes.c_double)]
+
+
+class _EncodeReport(ctypes.Structure):
+    _fields_ = [("bytes", ctypes.c_size_t), ("bpfv", ctypes.c_double), ("kg_error", ctypes.c_double),
+                ("max_error", ctypes.c_double), ("bases", ctypes.c_uint32), ("coefficient_step", ctypes.c_double),
+                ("basis_step", ctypes.c_double)]
+
+
+class _StreamInfo(ctypes.Structure):
+    _fields_ = [("frames", ctypes.c_uint32), ("vertices", ctypes.c_uint32), ("triangles", ctypes.c_uint32),
+                ("bases", ctypes.c_uint32), ("segments", ctypes.c_uint32), ("start_frame", ctypes.c_float),
+                ("sample_rate", ctypes.c_float)]
+
+
+_u8p = ctypes.POINTER(ctypes.c_uint8)
+_f32p = ctypes.POINTER(ctypes.c_float)
+_u32p = ctypes.POINTER(ctypes.c_uint32)
+_lib.cobra_last_error.restype = ctypes.c_char_p
+_lib.cobra_status_name.restype = ctypes.c_char_p
+_lib.cobra_status_name.argtypes = [ctypes.c_int]
+_lib.cobra_version_string.restype = ctypes.c_char_p
+_lib.cobra_free.argtypes = [ctypes.c_void_p]
+_lib.cobra_encode_options_init.argtypes = [ctypes.POINTER(_EncodeOptions)]
+_lib.cobra_encode.argtypes = [_f32p, ctypes.c_uint32, ctypes.c_uint32, _u32p, ctypes.c_uint32,
+                              ctypes.POINTER(_EncodeOptions), ctypes.POINTER(_u8p), ctypes.POINTER(ctypes.c_size_t),
+                              ctypes.POINTER(_EncodeReport)]
+_lib.cobra_decoder_open.argtypes = [_u8p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p)]
+_lib.cobra_decoder_close.argtypes = [ctypes.c_void_p]
+_lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)]
+_lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
+_lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
+                                      ctypes.c_size_t]
+
+
+def _check(status):
+    if status != 0:
+        raise CobraError(_lib.cobra_status_name(status).decode(), _lib.cobra_last_error().decode(errors="replace"))
+
+
+def library_version():
+    return _lib.cobra_version_string().decode()
+
+
+def encode(positions, triangles, kg=0.15, bases=0, coefficient_step=0.0, basis_step=0.0, report=None):
+    """Encodes positions (F, V, 3) over triangles (T, 3) to bytes. kg is the target KG error for the knobs left 0.
+    If report is a dict, it receives bytes, bpfv, kg_error, max_error, bases and the steps."""
+    p = np.ascontiguousarray(positions, dtype=np.float32)
+    if p.ndim != 3 or p.shape[2] != 3:
+        raise ValueError(f"positions must have shape (frames, vertices, 3), not {p.shape}")
+    t = np.ascontiguousarray(triangles, dtype=np.uint32).reshape(-1, 3) if len(triangles) else np.zeros((0, 3), np.uint32)
+    options = _EncodeOptions()
+    _lib.cobra_encode_options_init(ctypes.byref(options))
+    options.target_kg, options.bases = float(kg), int(bases)
+    options.coefficient_step, options.basis_step = float(coefficient_step), float(basis_step)
+    out, size, rep = _u8p(), ctypes.c_size_t(), _EncodeReport()
+    _check(_lib.cobra_encode(p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], t.ctypes.data_as(_u32p), t.shape[0],
+                             ctypes.byref(options), ctypes.byref(out), ctypes.byref(size), ctypes.byref(rep)))
+    try:
+        data = ctypes.string_at(out, size.value)
+    finally:
+        _lib.cobra_free(out)
+    if report is not None:
+        report.update({name: getattr(rep, name) for name, _ in _EncodeReport._fields_})
+    return data
+
+
+class Decoder:
+    """An opened stream. len() is the frame count; frame(i) and frames(a, b) decode at O(N_B * V) per frame."""
+
+    def __init__(self, data):
+        buffer = np.frombuffer(bytes(data), dtype=np.uint8)
+        handle = ctypes.c_void_p()
+        _check(_lib.cobra_decoder_open(buffer.ctypes.data_as(_u8p), buffer.size, ctypes.byref(handle)))
+        self._handle = handle
+        info = _StreamInfo()
+        _check(_lib.cobra_decoder_info(self._handle, ctypes.byref(info)))
+        self.frame_count, self.vertex_count, self.bases = info.frames, info.vertices, info.bases
+        self.sample_rate = info.sample_rate
+        self._triangle_count = info.triangles
+
+    def close(self):
+        if getattr(self, "_handle", None):
+            _lib.cobra_decoder_close(self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __len__(self):
+        return self.frame_count
+
+    @property
+    def triangles(self):
+        t = np.empty((self._triangle_count, 3), dtype=np.uint32)
+        _check(_lib.cobra_decoder_triangles(self._handle, t.ctypes.data_as(_u32p), t.size))
+        return t
+
+    def frames(self, first, last, bases=0):
+        """Frames [first, last) as an array (last - first, V, 3); bases > 0 uses only that many basis vectors."""
+        if not 0 <= first <= last <= self.frame_count:
+            raise IndexError(f"frames {first}..{last} of {self.frame_count}")
+        out = np.empty((last - first, self.vertex_count, 3), dtype=np.float32)
+        _check(_lib.cobra_decoder_frames(self._handle, first, last - first, int(bases), out.ctypes.data_as(_f32p),
+                                         out.size))
+        return out
+
+    def frame(self, index, bases=0):
+        """Frame `index` as an array (V, 3)."""
+        if index < 0:
+            index += self.frame_count
+        if not 0 <= index < self.frame_count:
+            raise IndexError(f"frame {index} of {self.frame_count}")
+        return self.frames(index, index + 1, bases)[0]

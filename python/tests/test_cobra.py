@@ -1,0 +1,82 @@
+import numpy as np
+import pytest
+
+import cobra
+
+
+def sheet(frames=20, columns=12, rows=9):
+    x, y = np.meshgrid(np.linspace(0, 1, columns), np.linspace(0, 1, rows))
+    t = np.arange(frames)[:, None] * 0.15
+    px = x.ravel()[None, :] + 0.2 * np.sin(t)
+    py = y.ravel()[None, :] + 0.1 * t
+    pz = 0.15 * np.sin(6 * x.ravel()[None, :] + 2 * t) * np.cos(4 * y.ravel()[None, :] - t)
+    positions = np.stack([px, py, pz], axis=-1).astype(np.float32)
+    tris = []
+    for r in range(rows - 1):
+        for c in range(columns - 1):
+            v = r * columns + c
+            tris += [(v, v + 1, v + columns), (v + 1, v + columns + 1, v + columns)]
+    return positions, np.array(tris, dtype=np.uint32)
+
+
+def kg(a, b):
+    centroid = a.mean(axis=1, keepdims=True)
+    return 100 * np.linalg.norm(a - b) / np.linalg.norm(a - centroid)
+
+
+def test_round_trip_meets_the_target():
+    positions, triangles = sheet()
+    report = {}
+    data = cobra.encode(positions, triangles, kg=0.1, report=report)
+    assert isinstance(data, bytes) and len(data) == report["bytes"]
+    d = cobra.Decoder(data)
+    assert len(d) == positions.shape[0] and d.vertex_count == positions.shape[1]
+    decoded = d.frames(0, len(d))
+    assert decoded.shape == positions.shape and decoded.dtype == np.float32
+    assert kg(positions.astype(np.float64), decoded.astype(np.float64)) <= 0.1
+    assert report["kg_error"] <= 0.1
+
+
+def test_single_frames_match_the_full_decode_and_triangles_come_back():
+    positions, triangles = sheet()
+    d = cobra.Decoder(cobra.encode(positions, triangles))
+    everything = d.frames(0, len(d))
+    assert np.array_equal(d.frame(7), everything[7])
+    assert np.array_equal(d.frame(-1), everything[-1])
+    assert np.array_equal(d.frames(3, 6), everything[3:6])
+    canon = lambda t: sorted(tuple(np.roll(r, -int(np.argmin(r)))) for r in t)
+    assert canon(d.triangles) == canon(triangles)
+
+
+def test_preview_with_fewer_bases():
+    positions, triangles = sheet()
+    d = cobra.Decoder(cobra.encode(positions, triangles, kg=0.05))
+    assert d.bases >= 2
+    full = d.frames(0, len(d))
+    coarse = d.frames(0, len(d), bases=1)
+    assert kg(positions, coarse) > kg(positions, full)
+
+
+def test_library_errors_become_exceptions_with_the_message():
+    with pytest.raises(cobra.CobraError) as e:
+        cobra.Decoder(b"definitely not a stream")
+    assert e.value.status == "not a cobra stream" and "magic" in str(e.value)
+    positions, triangles = sheet()
+    data = bytearray(cobra.encode(positions, triangles))
+    data[len(data) // 2] ^= 1
+    with pytest.raises(cobra.CobraError) as e:
+        cobra.Decoder(bytes(data))
+    assert e.value.status == "corrupt stream"
+    bad = positions.copy()
+    bad[0, 0, 0] = np.nan
+    with pytest.raises(cobra.CobraError) as e:
+        cobra.encode(bad, triangles)
+    assert e.value.status == "invalid argument" and "non-finite" in str(e.value)
+    with pytest.raises(IndexError):
+        cobra.Decoder(cobra.encode(positions, triangles)).frame(len(positions))
+    with pytest.raises(ValueError):
+        cobra.encode(positions[:, :, :2], triangles)
+
+
+def test_version():
+    assert cobra.library_version().count(".") == 2
