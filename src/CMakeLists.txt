@@ -24,7 +24,8 @@ add_library(cobra_objects OBJECT
   container/container.cpp
   codec/segment_model.cpp
   codec/stream_header.cpp
-  codec/parameter_choice.cpp
+  codec/segment_encoder.cpp
+  codec/rate_control.cpp
   codec/encoder.cpp
   codec/decoder.cpp
   metrics/error_metrics.cpp

@@ -22,7 +22,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["bpfv"] = r.bpfv;
   j["kg_error"] = r.kg_error;
   j["max_error"] = r.max_error;
-  j["target_kg"] = o.target_kg;
+  j["target_kg"] = o.target_max_error > 0 || o.target_bpfv > 0 || o.target_bytes ? 0.0 : o.target_kg;
   j["bases"] = r.bases;
   j["coefficient_step"] = r.coefficient_step;
   j["basis_step"] = r.basis_step;
@@ -30,7 +30,9 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["power_law"] = {{"k", r.power_law_k}, {"q", r.power_law_q}, {"a", r.power_law_a}};
   j["predictor_orders"] = r.predictor_orders;
   j["means_predictor_order"] = r.means_predictor_order;
-  j["encode_passes"] = r.encode_passes;
+  j["target"] = r.target;
+  j["target_met"] = r.target_met;
+  j["search"] = {{"trial_encodes", r.trial_encodes}, {"bases_tried", r.bases_tried}};
   j["encode_seconds"] = seconds;
   return j;
 }
@@ -42,8 +44,9 @@ int main(int argc, char** argv) {
       "cobra_enc: compress an animated triangle mesh (PCA + COBRA basis coding).\n"
       "INPUT is a .pc2 or .mdd point cache (with --mesh for the triangles), a directory of per-frame .obj files, or a\n"
       "printf pattern such as frames/f_%04d.obj.\n"
-      "By default the encoder chooses N_B and both quantisation steps to reach KG error <= --kg (default 0.15);\n"
-      "each of --bases, --coef-step, --basis-step fixes that knob instead.\n"
+      "Give one target: --kg (default 0.15), --max-error, --bpfv or --size. The encoder searches N_B and both\n"
+      "quantisation steps for the lowest rate that meets it (for --bpfv/--size: the lowest error that fits); each of\n"
+      "--bases, --coef-step, --basis-step fixes that knob instead.\n"
       "Exit codes: 0 success, 1 bad input or I/O error, 2 bad usage or output exists (use -f)."};
   std::string input, mesh, output, stats_path;
   EncodeOptions options;
@@ -51,8 +54,18 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", input, "animation to encode")->required();
   app.add_option("--mesh", mesh, "OBJ with the triangles (and frame 0) of a point cache");
   app.add_option("-o,--output", output, "output stream, '-' for standard output")->required();
-  app.add_option("--kg", options.target_kg, "target KG error for the knobs left free (default 0.15)")
-      ->check(CLI::PositiveNumber);
+  auto* kg = app.add_option("--kg", options.target_kg, "target: KG error at most this (default 0.15)")
+                 ->check(CLI::PositiveNumber);
+  auto* max_error = app.add_option("--max-error", options.target_max_error,
+                                   "target: no vertex further than this from its input, scene units")
+                        ->check(CLI::PositiveNumber);
+  auto* bpfv = app.add_option("--bpfv", options.target_bpfv, "target: at most this many bits per frame per vertex")
+                   ->check(CLI::PositiveNumber);
+  auto* size = app.add_option("--size", options.target_bytes, "target: a stream of at most this many bytes")
+                   ->check(CLI::PositiveNumber);
+  kg->excludes(max_error)->excludes(bpfv)->excludes(size);
+  max_error->excludes(bpfv)->excludes(size);
+  bpfv->excludes(size);
   app.add_option("--bases", options.bases, "number of PCA basis vectors N_B")->check(CLI::PositiveNumber);
   app.add_option("--coef-step", options.coefficient_step, "coefficient quantisation step, scene units")
       ->check(CLI::PositiveNumber);
@@ -85,6 +98,9 @@ int main(int argc, char** argv) {
       write_output_bytes(stats_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
     progress.done();
+    if (!report.target_met)
+      std::fprintf(stderr, "cobra_enc: warning: %s: target %s cannot be reached; wrote the closest (KG %.4g, max error %.4g)\n",
+                   input.c_str(), report.target.c_str(), report.kg_error, report.max_error);
     if (!quiet)
       std::fprintf(stderr, "%s: %u frames x %u vertices -> %zu bytes, %.4f bpfv, KG %.4f, max error %.4g, N_B %u (%.2f s)\n",
                    input.c_str(), report.frames, report.vertices, report.total_bytes, report.bpfv, report.kg_error,

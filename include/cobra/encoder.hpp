@@ -10,10 +10,15 @@
 
 namespace cobra {
 
-// The three knobs of the method. A zero leaves that knob to the encoder, which derives it from target_kg.
+// One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
+// for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
-  // Aimed-at KG error when a knob is left open. 0.15 keeps motion visually faithful on character animation.
+  // Targets: the first non-zero of target_max_error, target_bpfv, target_bytes wins; otherwise target_kg.
+  // KG 0.15 (the default) keeps motion visually faithful on character animation.
   double target_kg = 0.15;
+  double target_max_error = 0;  // no vertex in any frame further than this from its input position (scene units)
+  double target_bpfv = 0;       // bits per frame per vertex, everything counted
+  uint64_t target_bytes = 0;    // the whole stream
   uint32_t bases = 0;           // N_B, the number of PCA basis vectors kept
   double coefficient_step = 0;  // quantisation step of the PCA coefficients, scene units
   double basis_step = 0;        // COBRA's Q: the basis and means quantisation constant (Eq. 19)
@@ -34,7 +39,10 @@ struct EncodeReport {
   double power_law_k = 0, power_law_q = 0, power_law_a = 0;  // Q_i = k * i^q + a
   std::vector<int> predictor_orders;                          // per basis vector, 1..4
   int means_predictor_order = 0;
-  int encode_passes = 0;  // encodes needed to meet the target
+  std::string target;       // e.g. "kg<=0.15", "max_error<=0.01", "bytes<=100000"
+  bool target_met = false;  // false only if no setting could reach it (e.g. a max error below float precision)
+  int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA
+  int bases_tried = 0;
 };
 
 // Encodes; throws cobra::Error on invalid input. report may be null.

@@ -15,8 +15,9 @@ namespace cobra {
 
 namespace {
 
-// Draco's symbol coder fails on symbols of 2^31 and above; rare large values travel as an escape symbol plus a varint.
-constexpr uint32_t kEscapeSymbol = 1u << 24;
+// Draco's symbol coder fails on symbols of 2^31 and above and sizes its tables by the largest symbol (2^24 took
+// seconds): rare large values travel as an escape symbol plus a varint.
+constexpr uint32_t kEscapeSymbol = 1u << 16;
 
 }  // namespace
 

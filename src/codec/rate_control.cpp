@@ -1,0 +1,232 @@
+#include "codec/rate_control.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+
+namespace cobra {
+namespace {
+
+constexpr int kScaleTrialsPerBases = 4;
+constexpr double kBasesFactor = 1.25;  // N_B search moves in steps of 25%, then refines between neighbours
+// A trial within this fraction under the goal is taken as hitting it (closer would cost more trials than bits).
+constexpr double kCloseEnough = 0.985;
+
+class Search {
+ public:
+  Search(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed, RateControlStats& stats)
+      : segment_(segment), goal_(goal), fixed_(fixed), stats_(stats) {}
+
+  SegmentEncoding run() {
+    if (fixed_.bases) {
+      best_at(std::min(fixed_.bases, segment_.max_bases()));
+    } else {
+      search_bases();
+    }
+    return verified();
+  }
+
+ private:
+  struct AtBases {
+    std::optional<double> objective;  // of the best feasible trial (none: the goal was not met at these bases)
+    double scale = 1;
+  };
+
+  bool error_goal() const { return goal_.kind != RateGoal::Kind::kBytes; }
+  double measure(const SegmentEncoding& e) const {
+    switch (goal_.kind) {
+      case RateGoal::Kind::kSquaredError: return e.squared_error;
+      case RateGoal::Kind::kMaxError: return e.max_error;
+      case RateGoal::Kind::kBytes: return double(e.bytes());
+    }
+    return 0;
+  }
+  bool meets(const SegmentEncoding& e) const { return measure(e) <= goal_.value; }
+  // What is minimised among trials that meet the goal: the rate, or for a size goal the error.
+  double objective(const SegmentEncoding& e) const { return error_goal() ? double(e.bytes()) : e.squared_error; }
+
+  // The squared error a first trial at these bases aims for.
+  double aimed_squared_error() const {
+    const double samples = 3.0 * segment_.frames() * segment_.vertices();
+    switch (goal_.kind) {
+      case RateGoal::Kind::kSquaredError: return goal_.value;
+      case RateGoal::Kind::kMaxError: return samples * goal_.value * goal_.value / 27.0;  // RMS ~ max / 3 per vertex
+      case RateGoal::Kind::kBytes:
+        // Start near KG 0.3 (a 1e-5 share of the energy); the secant steps then find the size.
+        return 1e-5 * segment_.eigenvalues().sum();
+    }
+    return goal_.value;
+  }
+
+  Knobs knobs_at(uint32_t n, double scale) const {
+    const double aimed = aimed_squared_error();
+    const double rest = std::max(aimed - segment_.truncation_error(n), 0.05 * aimed);
+    const double coefficient_symbols = double(segment_.vertices()) * n;
+    const double basis_symbols = 3.0 * segment_.frames() * (n + 1);
+    const double coefficient_share = coefficient_symbols / (coefficient_symbols + basis_symbols);
+    Knobs k;
+    k.bases = n;
+    k.coefficient_step = fixed_.coefficient_step;
+    if (k.coefficient_step == 0) {
+      double unit = segment_.modelled_coefficient_error(n, 1.0);
+      k.coefficient_step = std::max(scale * std::sqrt(coefficient_share * rest / unit), segment_.finest_coefficient_step(n));
+    }
+    k.basis_step = fixed_.basis_step;
+    if (k.basis_step == 0) {
+      double unit = segment_.modelled_basis_error(n, 1.0);
+      k.basis_step = std::max(scale * std::sqrt((1 - coefficient_share) * rest / unit), segment_.finest_basis_step(n));
+    }
+    return k;
+  }
+
+  SegmentEncoder::Measure trial_measure() const {
+    return goal_.kind == RateGoal::Kind::kMaxError ? SegmentEncoder::Measure::kExact : SegmentEncoder::Measure::kModelled;
+  }
+
+  // The winner measured exactly, as the decoder will reproduce it. Modelled errors skip only the rounding to float32,
+  // so a winner that then misses the goal is a hair away: tighten the free steps by 0.5% until it holds.
+  SegmentEncoding verified() {
+    SegmentEncoding* winner = best_ ? &*best_ : &*closest_;
+    Knobs k = winner->knobs;
+    SegmentEncoding e = segment_.encode(k);
+    ++stats_.trials;
+    const bool free_steps = fixed_.coefficient_step == 0 || fixed_.basis_step == 0;
+    for (int t = 0; best_ && free_steps && !meets(e) && t < 8; ++t) {
+      if (fixed_.coefficient_step == 0) k.coefficient_step *= 0.995;
+      if (fixed_.basis_step == 0) k.basis_step *= 0.995;
+      e = segment_.encode(k);
+      ++stats_.trials;
+    }
+    stats_.met = meets(e);
+    return e;
+  }
+
+  void keep(SegmentEncoding&& e) {
+    ++stats_.trials;
+    if (meets(e)) {
+      if (!best_ || objective(e) < objective(*best_)) best_ = std::move(e);
+    } else if (!closest_ || measure(e) < measure(*closest_)) {
+      closest_ = std::move(e);
+    }
+  }
+
+  // The best trial at n bases: secant steps on log(scale) against the measure until it sits just under the goal.
+  AtBases best_at(uint32_t n) {
+    auto cached = tried_.find(n);
+    if (cached != tried_.end()) return cached->second;
+    ++stats_.bases_tried;
+    const bool free_steps = fixed_.coefficient_step == 0 || fixed_.basis_step == 0;
+    AtBases result;
+    double scale = nearest_scale(n);
+    double previous_log_scale = 0, previous_log_measure = 0;
+    bool have_previous = false;
+    for (int t = 0; t < (free_steps ? kScaleTrialsPerBases : 1); ++t) {
+      SegmentEncoding e = segment_.encode(knobs_at(n, scale), trial_measure());
+      const double m = std::max(measure(e), 1e-300);
+      const bool ok = m <= goal_.value;
+      if (ok && (!result.objective || objective(e) < *result.objective)) {
+        result.objective = objective(e);
+        result.scale = scale;
+      }
+      keep(std::move(e));
+      if (ok && m >= kCloseEnough * goal_.value) break;
+      // Errors grow about linearly with the steps (slope 1 in log-log), sizes fall; learn the slope as we go.
+      const double log_scale = std::log(scale), log_measure = std::log(m);
+      double slope = error_goal() ? 1.0 : -0.4;
+      if (have_previous && std::fabs(log_scale - previous_log_scale) > 1e-9) {
+        double measured = (log_measure - previous_log_measure) / (log_scale - previous_log_scale);
+        if (error_goal() ? measured > 0.1 : measured < -0.02) slope = measured;
+      }
+      const double aim = std::log(goal_.value * (1 + kCloseEnough) / 2);
+      double step = std::clamp((aim - log_measure) / slope, std::log(0.25), std::log(4.0));
+      previous_log_scale = log_scale;
+      previous_log_measure = log_measure;
+      have_previous = true;
+      scale *= std::exp(step);
+    }
+    tried_[n] = result;
+    return result;
+  }
+
+  double nearest_scale(uint32_t n) const {
+    double scale = 1;
+    uint32_t distance = UINT32_MAX;
+    for (const auto& [m, r] : tried_)
+      if (r.objective && uint32_t(std::abs(int64_t(m) - int64_t(n))) < distance) {
+        distance = uint32_t(std::abs(int64_t(m) - int64_t(n)));
+        scale = r.scale;
+      }
+    return scale;
+  }
+
+  double value_at(uint32_t n) {
+    AtBases r = best_at(n);
+    return r.objective ? *r.objective : std::numeric_limits<double>::infinity();
+  }
+
+  // Bracket the best N_B by steps of kBasesFactor from a model-based start, then refine between neighbours.
+  void search_bases() {
+    const uint32_t most = segment_.max_bases();
+    uint32_t start = 1;
+    const double aimed = aimed_squared_error();
+    while (start < most && segment_.truncation_error(start) > 0.3 * aimed) ++start;
+    auto up = [&](uint32_t n) { return std::min(most, std::max(n + 1, uint32_t(std::lround(n * kBasesFactor)))); };
+    auto down = [&](uint32_t n) { return std::max(1u, std::min(n - 1, uint32_t(std::lround(n / kBasesFactor)))); };
+
+    uint32_t best = start;
+    double best_value = value_at(start);
+    // Walk upwards while the value improves (or while nothing met the goal yet), then downwards.
+    for (uint32_t n = up(best); n > best && n <= most; n = up(n)) {
+      double v = value_at(n);
+      if (v < best_value) {
+        best = n, best_value = v;
+      } else if (std::isfinite(best_value)) {
+        break;
+      }
+      if (n == most) break;
+    }
+    if (best == start)
+      for (uint32_t n = down(best); n < best && n >= 1; n = down(n)) {
+        double v = value_at(n);
+        if (!(v < best_value)) break;
+        best = n, best_value = v;
+        if (n == 1) break;
+      }
+    // Refine between the best and its evaluated neighbours.
+    for (int round = 0; round < 2; ++round) {
+      uint32_t below = 0, above = most + 1;
+      for (const auto& [n, r] : tried_) {
+        if (n < best) below = std::max(below, n);
+        if (n > best) above = std::min(above, n);
+      }
+      bool refined = false;
+      for (uint32_t n : {below ? (below + best) / 2 : 0u, above <= most ? (best + above + 1) / 2 : 0u}) {
+        if (n == 0 || n == best || tried_.count(n)) continue;
+        refined = true;
+        double v = value_at(n);
+        if (v < best_value) best = n, best_value = v;
+      }
+      if (!refined) break;
+    }
+  }
+
+  const SegmentEncoder& segment_;
+  const RateGoal& goal_;
+  const RateControlFixed& fixed_;
+  RateControlStats& stats_;
+  std::map<uint32_t, AtBases> tried_;
+  std::optional<SegmentEncoding> best_, closest_;
+};
+
+}  // namespace
+
+SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
+                             RateControlStats* stats) {
+  RateControlStats local;
+  Search search(segment, goal, fixed, stats ? *stats : local);
+  return search.run();
+}
+
+}  // namespace cobra

@@ -1,0 +1,42 @@
+// Rate control: the lowest-rate knobs (N_B, coefficient step, basis step) that meet a KG or maximum-error target, or
+// the best KG that fits a size. PCA runs once; every trial is a real encode of the segment measured on its own
+// reconstruction, so the result always meets the target.
+//
+// For a given N_B the two steps keep the ratio that equalises the rate-distortion slopes of coefficients and basis
+// (at high rate each stream's bits fall by 1/2 log2 per halving of its squared error, so the optimal errors are in
+// proportion to the symbol counts, V*N_B : 3F*(N_B+1)); one scale then moves both. The scale is found by secant
+// steps on the measured error (or size), N_B by a bracketing search on the rate (or KG). Typical cost: 8-14 trial
+// encodes, each a fraction of the PCA's cost.
+#pragma once
+#include <cstdint>
+
+#include "codec/segment_encoder.hpp"
+
+namespace cobra {
+
+struct RateGoal {
+  enum class Kind {
+    kSquaredError,  // ||A - A^||^2 at most value (a KG target, squared and scaled by the caller)
+    kMaxError,      // no vertex further than value from its input position
+    kBytes,         // basis + coefficient payloads within value bytes, with the least squared error
+  };
+  Kind kind = Kind::kSquaredError;
+  double value = 0;
+};
+
+struct RateControlFixed {  // knobs the caller fixed (0 = free)
+  uint32_t bases = 0;
+  double coefficient_step = 0;
+  double basis_step = 0;
+};
+
+struct RateControlStats {
+  int trials = 0;
+  int bases_tried = 0;
+  bool met = false;
+};
+
+SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
+                             RateControlStats* stats);
+
+}  // namespace cobra
