@@ -1,0 +1,93 @@
+// Rate control meets every kind of target on its own reconstruction, and what it reports is what decodes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+Animation wave() {
+  procedural::SheetOptions o;
+  o.columns = 20, o.rows = 16, o.frames = 48, o.components = 2;
+  return procedural::make_sheet_animation(o);
+}
+
+TEST(RateControl, KgTargetIsMetAndNotOvershotByMuch) {
+  Animation a = wave();
+  for (double target : {0.5, 0.2, 0.05}) {
+    EncodeOptions o;
+    o.target_kg = target;
+    EncodeReport r;
+    Animation back = decode(encode(a, o, &r));
+    EXPECT_TRUE(r.target_met);
+    EXPECT_LE(kg_error(a, back), target);
+    EXPECT_GE(kg_error(a, back), 0.9 * target) << "a KG far under the target wastes bits";
+    EXPECT_EQ(r.target.rfind("kg<=", 0), 0u) << r.target;
+  }
+}
+
+TEST(RateControl, MaxErrorTargetIsMet) {
+  Animation a = wave();
+  const double diagonal = bounding_box_diagonal(a);
+  for (double fraction : {1e-2, 1e-3}) {
+    EncodeOptions o;
+    o.target_max_error = fraction * diagonal;
+    EncodeReport r;
+    Animation back = decode(encode(a, o, &r));
+    EXPECT_TRUE(r.target_met);
+    EXPECT_LE(max_vertex_error(a, back), o.target_max_error);
+    EXPECT_EQ(max_vertex_error(a, back), r.max_error);
+  }
+}
+
+TEST(RateControl, SizeTargetsFitAndFinerBudgetsGiveLowerError) {
+  Animation a = wave();
+  double previous_kg = INFINITY;
+  for (uint64_t bytes : {2000u, 3000u, 5000u}) {
+    EncodeOptions o;
+    o.target_bytes = bytes;
+    EncodeReport r;
+    std::vector<uint8_t> stream = encode(a, o, &r);
+    EXPECT_TRUE(r.target_met);
+    EXPECT_LE(stream.size(), bytes);
+    EXPECT_GE(stream.size(), bytes * 8 / 10) << "most of the budget is used";
+    EXPECT_LT(r.kg_error, previous_kg);
+    previous_kg = r.kg_error;
+  }
+  EncodeOptions o;
+  o.target_bpfv = 2.0;
+  EncodeReport r;
+  std::vector<uint8_t> stream = encode(a, o, &r);
+  EXPECT_LE(8.0 * double(stream.size()) / (double(a.frames) * a.vertices), 2.0);
+}
+
+TEST(RateControl, ImpossibleSizeIsAnInvalidArgument) {
+  EncodeOptions o;
+  o.target_bytes = 40;
+  EXPECT_THROW(encode(wave(), o), Error);
+}
+
+TEST(RateControl, FixedBasesAreKeptWhileStepsAreSearched) {
+  EncodeOptions o;
+  o.bases = 12;
+  o.target_kg = 0.3;
+  EncodeReport r;
+  Animation a = wave();
+  Animation back = decode(encode(a, o, &r));
+  EXPECT_EQ(r.bases, 12u);
+  EXPECT_TRUE(r.target_met);
+  EXPECT_LE(kg_error(a, back), 0.3);
+}
+
+TEST(RateControl, SearchCostIsBounded) {
+  EncodeReport r;
+  encode(wave(), EncodeOptions(), &r);
+  EXPECT_LE(r.trial_encodes, 30);
+  EXPECT_GE(r.bases_tried, 2);
+}
+
+}  // namespace
+}  // namespace cobra
