@@ -29,6 +29,7 @@ add_library(cobra_objects OBJECT
   codec/encoder.cpp
   codec/decoder.cpp
   metrics/error_metrics.cpp
+  metrics/sted.cpp
   capi/cobra_c.cpp
 )
 target_include_directories(cobra_objects
