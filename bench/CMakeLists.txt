@@ -9,3 +9,10 @@ add_executable(cobra_random_access_bench random_access_bench.cpp)
 target_link_libraries(cobra_random_access_bench PRIVATE cobra benchmark::benchmark)
 target_compile_definitions(cobra_random_access_bench PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cobra_target_warnings(cobra_random_access_bench)
+
+# Rate-distortion against Draco per frame and meshoptimizer.
+find_package(meshoptimizer REQUIRED)
+add_executable(cobra_rd_bench rd_bench.cpp peer_codecs.cpp)
+target_link_libraries(cobra_rd_bench PRIVATE cobra_internal benchmark::benchmark meshoptimizer::meshoptimizer)
+target_compile_definitions(cobra_rd_bench PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cobra_target_warnings(cobra_rd_bench)

@@ -27,7 +27,10 @@ struct StedParameters {
   int window = 5;
   double dt = 0.0003;
   double c = 0.3048 * 0.0003;
+  double normalisation = 0;  // D if already known (sted_normalisation), else 0 to compute it
 };
+// D: the largest distance between two vertices of frame 0, O(V^2).
+COBRA_EXPORT double sted_normalisation(const Animation& original);
 struct Sted {
   double spatial = 0, temporal = 0, combined = 0;
 };

@@ -17,12 +17,16 @@ double distance(const float* a, const float* b) {
   return std::sqrt(d2);
 }
 
-double largest_distance_in_frame0(const Animation& a) {
+}  // namespace
+
+double sted_normalisation(const Animation& a) {
   double best = 0;
   for (uint32_t i = 0; i < a.vertices; ++i)
     for (uint32_t j = i + 1; j < a.vertices; ++j) best = std::max(best, distance(a.vertex(0, i), a.vertex(0, j)));
   return best;
 }
+
+namespace {
 
 // Undirected edges of the triangles, each once, and per vertex the edges around it.
 std::vector<std::vector<std::pair<uint32_t, uint32_t>>> edges_around(const Animation& a) {
@@ -66,7 +70,7 @@ double rms_vertex_error(const Animation& a, const Animation& b) {
 Sted sted(const Animation& a, const Animation& b, const StedParameters& p) {
   if (a.frames != b.frames || a.vertices != b.vertices || a.positions.size() != b.positions.size())
     throw Error(ErrorCode::kInvalidArgument, "animations differ in shape");
-  const double scale = largest_distance_in_frame0(a);
+  const double scale = p.normalisation > 0 ? p.normalisation : sted_normalisation(a);
   const double unit = scale > 0 ? 1.0 / scale : 1.0;
   Sted s;
 
