@@ -16,3 +16,8 @@ add_executable(cobra_rd_bench rd_bench.cpp peer_codecs.cpp)
 target_link_libraries(cobra_rd_bench PRIVATE cobra_internal benchmark::benchmark meshoptimizer::meshoptimizer)
 target_compile_definitions(cobra_rd_bench PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cobra_target_warnings(cobra_rd_bench)
+
+add_executable(cobra_rate_control_sweep rate_control_sweep.cpp)
+target_link_libraries(cobra_rate_control_sweep PRIVATE cobra_internal)
+target_compile_definitions(cobra_rate_control_sweep PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cobra_target_warnings(cobra_rate_control_sweep)

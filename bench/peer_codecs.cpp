@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "coders/connectivity/draco_mesh.hpp"
@@ -17,15 +18,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Draco's quantiser (core/quantization_utils.h): q = floor((v - origin) * max / range + 0.5), v' = q * range / max
-// + origin. Edgebreaker and its predictors are lossless on q, so this is what a decoder returns for each vertex.
-float draco_dequantised(float v, float origin, float range, int bits) {
-  const float max_quantized = float((1u << bits) - 1);
-  const float inverse_delta = max_quantized / range;
-  const int32_t q = int32_t(std::floor((v - origin) * inverse_delta + 0.5f));
-  return float(q) * (range / max_quantized) + origin;
 }
 
 uint16_t grid_index(float v, float origin, float range, int bits) {
@@ -45,15 +37,30 @@ QuantisationCube sequence_cube(const Animation& a) {
   return c;
 }
 
-PeerResult draco_per_frame(const Animation& a, int bits, bool connectivity_once) {
-  const QuantisationCube cube = sequence_cube(a);
-  draco::Mesh mesh;
-  mesh.set_num_points(a.vertices);
+// The animation's triangles over V points with a float position attribute (id 0), optionally each point's index as
+// a generic attribute (id 1).
+std::unique_ptr<draco::Mesh> draco_mesh(const Animation& a, bool with_index) {
+  auto mesh = std::make_unique<draco::Mesh>();
+  mesh->set_num_points(a.vertices);
   for (const Triangle& t : a.triangles)
-    mesh.AddFace({draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
+    mesh->AddFace({draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
   draco::GeometryAttribute position;
   position.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, 12, 0);
-  draco::PointAttribute* attribute = mesh.attribute(mesh.AddAttribute(position, true, a.vertices));
+  mesh->AddAttribute(position, true, a.vertices);
+  if (with_index) {
+    draco::GeometryAttribute index;
+    index.Init(draco::GeometryAttribute::GENERIC, nullptr, 1, draco::DT_UINT32, false, 4, 0);
+    draco::PointAttribute* attribute = mesh->attribute(mesh->AddAttribute(index, true, a.vertices));
+    for (uint32_t v = 0; v < a.vertices; ++v) attribute->SetAttributeValue(draco::AttributeValueIndex(v), &v);
+  }
+  return mesh;
+}
+
+PeerResult draco_per_frame(const Animation& a, int bits, bool connectivity_once) {
+  const QuantisationCube cube = sequence_cube(a);
+  std::unique_ptr<draco::Mesh> frame_mesh = draco_mesh(a, false);
+  draco::Mesh& mesh = *frame_mesh;
+  draco::PointAttribute* attribute = mesh.attribute(0);
   draco::Encoder encoder;
   encoder.SetAttributeExplicitQuantization(draco::GeometryAttribute::POSITION, bits, 3, cube.origin, cube.range);
   encoder.SetSpeedOptions(3, 3);
@@ -91,33 +98,30 @@ PeerResult draco_per_frame(const Animation& a, int bits, bool connectivity_once)
   r.decode_seconds = seconds_since(start);
   if (decoded_points == 0) throw std::runtime_error("Draco decoded nothing");
 
-  // Positions come back renumbered; Draco's quantiser gives each input vertex's decoded position directly.
-  r.decoded.resize(a.positions.size());
-  for (size_t i = 0; i < a.positions.size(); ++i)
-    r.decoded[i] = draco_dequantised(a.positions[i], cube.origin[i % 3], cube.range, bits);
-  // Check that claim on frame 0: the decoded positions, as a sorted multiset, are the dequantised ones.
-  {
-    draco::DecoderBuffer buffer;
-    buffer.Init(frames[0].data(), frames[0].size());
+  // Positions come back renumbered. A probe encode per frame with the same quantisation plus each point's input
+  // index as a generic attribute (its bytes are not counted) tells which decoded position belongs to which vertex.
+  // Vertices Draco drops (none in the shared data) are given their exact position.
+  r.decoded = a.positions;
+  std::unique_ptr<draco::Mesh> probe_mesh = draco_mesh(a, true);
+  draco::Mesh& probe = *probe_mesh;
+  draco::PointAttribute* probe_position = probe.attribute(0);
+  for (uint32_t f = 0; f < a.frames; ++f) {
+    for (uint32_t v = 0; v < a.vertices; ++v)
+      probe_position->SetAttributeValue(draco::AttributeValueIndex(v), a.vertex(f, v));
+    draco::EncoderBuffer buffer;
+    if (!encoder.EncodeMeshToBuffer(probe, &buffer).ok()) throw std::runtime_error("Draco failed to encode a probe");
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
     draco::Decoder decoder;
-    auto decoded = std::move(decoder.DecodeMeshFromBuffer(&buffer)).value();
-    const draco::PointAttribute* p = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
-    std::vector<std::array<float, 3>> got, expected;
-    for (uint32_t i = 0; i < decoded->num_points(); ++i) {
-      std::array<float, 3> x;
-      p->GetMappedValue(draco::PointIndex(i), x.data());
-      got.push_back(x);
+    auto decoded = std::move(decoder.DecodeMeshFromBuffer(&in)).value();
+    const draco::PointAttribute* positions = decoded->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    const draco::PointAttribute* indices = decoded->GetNamedAttribute(draco::GeometryAttribute::GENERIC);
+    for (uint32_t p = 0; p < decoded->num_points(); ++p) {
+      uint32_t v;
+      indices->GetMappedValue(draco::PointIndex(p), &v);
+      if (v >= a.vertices) throw std::runtime_error("Draco's probe returned a bad vertex index");
+      positions->GetMappedValue(draco::PointIndex(p), &r.decoded[(size_t(f) * a.vertices + v) * 3]);
     }
-    for (uint32_t v = 0; v < a.vertices; ++v) expected.push_back({r.decoded[v * 3], r.decoded[v * 3 + 1], r.decoded[v * 3 + 2]});
-    std::sort(got.begin(), got.end());
-    got.erase(std::unique(got.begin(), got.end()), got.end());
-    std::sort(expected.begin(), expected.end());
-    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
-    if (got.size() != expected.size()) throw std::runtime_error("Draco decoded a different number of positions");
-    for (size_t i = 0; i < got.size(); ++i)
-      for (int k = 0; k < 3; ++k)
-        if (std::fabs(got[i][k] - expected[i][k]) > 1e-5f * cube.range)
-          throw std::runtime_error("Draco's decoded positions differ from its quantiser's");
   }
   return r;
 }
