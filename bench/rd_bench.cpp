@@ -1,5 +1,5 @@
 // Rate-distortion against the peers, on every animation in COBRA_DATA (COBRA_BENCH_ONLY=a,b restricts): cobra at
-// KG targets 1.0, 0.5, 0.3, 0.1 and 0.05; Draco per frame and meshoptimizer (per frame and on deltas) at 8-16 bits.
+// KG targets 1.0, 0.5, 0.3, 0.1 and 0.05 (and the same with a raw float32 basis); Draco per frame and meshoptimizer (per frame and on deltas) at 8-16 bits.
 // Each point's counters: bpfv, KG, STED, max error, encode and decode time. The run also writes every point to a CSV
 // (COBRA_RD_CSV, default rd_results.csv) for scripts/rd_report.py.
 //   build/bench/cobra_rd_bench [--benchmark_filter=...]
@@ -74,10 +74,11 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void cobra_point(benchmark::State& state, const std::string& name, double target_kg) {
+void cobra_point(benchmark::State& state, const std::string& name, double target_kg, BasisCoding coding) {
   const Animation& a = load(name).animation;
   EncodeOptions o;
   o.target_kg = target_kg;
+  o.basis_coding = coding;
   std::vector<uint8_t> stream;
   Animation decoded;
   double encode_s = 0, decode_s = 0;
@@ -91,7 +92,8 @@ void cobra_point(benchmark::State& state, const std::string& name, double target
   }
   char setting[32];
   std::snprintf(setting, sizeof setting, "kg%g", target_kg);
-  record(state, name, "cobra", setting, stream.size(), decoded.positions, encode_s, decode_s);
+  record(state, name, coding == BasisCoding::kCobra ? "cobra" : "cobra_float_basis", setting, stream.size(),
+         decoded.positions, encode_s, decode_s);
 }
 
 void draco_point(benchmark::State& state, const std::string& name, int bits, bool once) {
@@ -119,9 +121,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& n : names) {
-    for (double kg : {1.0, 0.5, 0.3, 0.1, 0.05})
-      benchmark::RegisterBenchmark(("cobra/" + n + "/kg" + std::to_string(kg).substr(0, 4)).c_str(), cobra_point, n, kg)
+    for (double kg : {1.0, 0.5, 0.3, 0.1, 0.05}) {
+      benchmark::RegisterBenchmark(("cobra/" + n + "/kg" + std::to_string(kg).substr(0, 4)).c_str(), cobra_point, n, kg,
+                                   cobra::BasisCoding::kCobra)
           ->Iterations(1)->Unit(benchmark::kMillisecond);
+      // The same codec with the basis stored as float32, as most PCA codecs ship it.
+      benchmark::RegisterBenchmark(("cobra_float_basis/" + n + "/kg" + std::to_string(kg).substr(0, 4)).c_str(),
+                                   cobra_point, n, kg, cobra::BasisCoding::kFloat32)
+          ->Iterations(1)->Unit(benchmark::kMillisecond);
+    }
     for (int bits = 8; bits <= 16; ++bits) {
       for (bool once : {false, true})
         benchmark::RegisterBenchmark(("draco" + std::string(once ? "_once/" : "/") + n + "/q" + std::to_string(bits)).c_str(),

@@ -28,8 +28,8 @@ def main(path, out_dir):
         ok = [bpfv for kg, bpfv, _ in curve if kg <= target + 1e-12]
         return min(ok) if ok else math.nan
 
-    lines = ["| animation | F | KG target | cobra | " + " | ".join(PEERS) + " | best peer / cobra |",
-             "|---|---|---|---|" + "---|" * len(PEERS) + "---|"]
+    lines = ["| animation | F | KG target | cobra | cobra, float32 basis | " + " | ".join(PEERS) + " | best peer / cobra |",
+             "|---|---|---|---|---|" + "---|" * len(PEERS) + "---|"]
     ratios = defaultdict(list)
     for name in sorted(points):
         codecs = points[name]
@@ -51,7 +51,9 @@ def main(path, out_dir):
             if not math.isnan(ratio):
                 ratios[target].append((name, ratio))
             cell = lambda v: "–" if math.isnan(v) else f"{v:.3f}"
-            lines.append(f"| {name} | {frames[name]} | {target} | {cell(cobra)} | " + " | ".join(cell(p) for p in peers)
+            float_basis = rate_at(codecs.get("cobra_float_basis", []), target)
+            lines.append(f"| {name} | {frames[name]} | {target} | {cell(cobra)} | {cell(float_basis)} | "
+                         + " | ".join(cell(p) for p in peers)
                          + f" | {'–' if math.isnan(ratio) else f'{ratio:.1f}×'} |")
     lines.append("")
     for target in (0.3, 0.1):

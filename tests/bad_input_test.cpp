@@ -109,12 +109,14 @@ std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_orde
     std::vector<uint8_t>& payload = p.payload(kBasisTag);
     ByteReader in(payload.data(), payload.size(), "x");
     uint64_t segment = in.get_varint(), bases = in.get_varint();
+    const uint8_t method = in.get_u8();
     in.get_f64(), in.get_f64(), in.get_f64();
     double means_step = in.get_f64();
     in.get_u8();
     ByteWriter out;
     out.put_varint(segment);
     out.put_varint(bases);
+    out.put_u8(method);
     out.put_f64(k), out.put_f64(q), out.put_f64(a), out.put_f64(means_step);
     out.put_u8(uint8_t(first_order));
     out.put_bytes(in.cursor(), in.remaining());
@@ -211,6 +213,14 @@ const std::vector<StreamCase>& stream_cases() {
       {"PredictorOrderZero", [] { return with_basis_law(1e-3, 1, 0, 0); }, ErrorCode::kCorrupt},
       {"PredictorOrderFive", [] { return with_basis_law(1e-3, 1, 0, 5); }, ErrorCode::kCorrupt},
       {"ConnectivityContentDamaged", with_draco_byte_changed, ErrorCode::kCorrupt},
+      {"UnknownBasisMethod",
+       [] {
+         return with_parts([](Parts& p) {
+           std::vector<uint8_t>& b = p.payload(kBasisTag);
+           b[2] = 9;  // after the one-byte segment index and basis count
+         });
+       },
+       ErrorCode::kCorrupt},
       {"UnknownConnectivityMethod",
        [] { return with_parts([](Parts& p) { p.payload(kConnectivityTag)[0] = 7; }); }, ErrorCode::kCorrupt},
       {"EmptyCoefficientPayload",

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "cobra/cobra.hpp"
 #include "procedural_animation.hpp"
@@ -82,6 +83,18 @@ TEST(Codec, EveryVertexAndTriangleComesBackOnAMessyAsset) {
   EXPECT_LE(kg_error(e.original, d), EncodeOptions().target_kg);
 }
 
+TEST(Codec, RawFloatBasisRoundTripsAndCostsMore) {
+  EncodeOptions raw;
+  raw.basis_coding = BasisCoding::kFloat32;
+  Encoded cobra_basis = encode_sheet({16, 12, 40}), float_basis = encode_sheet({16, 12, 40}, raw);
+  EXPECT_LE(float_basis.report.kg_error, raw.target_kg);
+  EXPECT_EQ(kg_error(float_basis.original, decode(float_basis.stream)), float_basis.report.kg_error);
+  EXPECT_GT(float_basis.report.section_bytes["basis"], 2 * cobra_basis.report.section_bytes["basis"]);
+  raw.basis_coding = BasisCoding::kFloat64;
+  Encoded double_basis = encode_sheet({16, 12, 40}, raw);
+  EXPECT_EQ(kg_error(double_basis.original, decode(double_basis.stream)), double_basis.report.kg_error);
+}
+
 TEST(Codec, SingleFrameDecodeEqualsTheFullDecode) {
   Encoded e = encode_sheet({});
   Decoder decoder(e.stream);
@@ -153,6 +166,8 @@ TEST(Container, EverySingleBitFlipIsDetected) {
     }
   }
   EXPECT_EQ(undetected, 0u);
+  std::printf("single-bit flips: %zu of %zu detected over a %zu-byte stream\n", e.stream.size() * 8 - undetected,
+              e.stream.size() * 8, e.stream.size());
 }
 
 TEST(Container, EveryTruncationIsDetected) {

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cobra/cobra.hpp"
@@ -28,6 +29,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["basis_step"] = r.basis_step;
   j["means_step"] = r.means_step;
   j["power_law"] = {{"k", r.power_law_k}, {"q", r.power_law_q}, {"a", r.power_law_a}};
+  j["basis_coding"] = o.basis_coding == BasisCoding::kCobra ? "cobra" : o.basis_coding == BasisCoding::kFloat32 ? "float32" : "float64";
   j["predictor_orders"] = r.predictor_orders;
   j["means_predictor_order"] = r.means_predictor_order;
   j["target"] = r.target;
@@ -71,6 +73,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--basis-step", options.basis_step, "COBRA basis quantisation constant Q (Eq. 19)")
       ->check(CLI::PositiveNumber);
+  std::map<std::string, BasisCoding> codings{{"cobra", BasisCoding::kCobra}, {"float32", BasisCoding::kFloat32},
+                                             {"float64", BasisCoding::kFloat64}};
+  app.add_option("--basis-coding", options.basis_coding,
+                 "cobra (default), or float32/float64: the basis stored raw, as most PCA codecs do")
+      ->transform(CLI::CheckedTransformer(codings, CLI::ignore_case));
   app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
   app.add_flag("-f,--force", force, "overwrite existing output files");
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");

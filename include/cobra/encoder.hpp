@@ -10,6 +10,10 @@
 
 namespace cobra {
 
+// How the basis and means travel. COBRA (the default) is the paper's method; raw floats are what most PCA codecs ship,
+// kept as a comparison point.
+enum class BasisCoding { kCobra, kFloat32, kFloat64 };
+
 // One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
 // for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
@@ -22,6 +26,7 @@ struct EncodeOptions {
   uint32_t bases = 0;           // N_B, the number of PCA basis vectors kept
   double coefficient_step = 0;  // quantisation step of the PCA coefficients, scene units
   double basis_step = 0;        // COBRA's Q: the basis and means quantisation constant (Eq. 19)
+  BasisCoding basis_coding = BasisCoding::kCobra;
 };
 
 // What the encoder did and what its own reconstruction (bit-identical to the decoder's) measures.

@@ -83,7 +83,10 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
   }
 
   SegmentEncoder segment(a, 0, a.frames, plan, 0);
-  RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step};
+  const BasisMethod basis_method = options.basis_coding == BasisCoding::kFloat32   ? BasisMethod::kFloat32
+                                   : options.basis_coding == BasisCoding::kFloat64 ? BasisMethod::kFloat64
+                                                                                   : BasisMethod::kCobra;
+  RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method};
   RateControlStats stats;
   SegmentEncoding encoded = rate_control(segment, goal, fixed, &stats);
 

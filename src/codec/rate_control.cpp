@@ -34,6 +34,10 @@ class Search {
     double scale = 1;
   };
 
+  // Whether a step is left to the search (a raw basis has no step).
+  bool free_steps() const {
+    return fixed_.coefficient_step == 0 || (fixed_.basis_step == 0 && fixed_.basis_method == BasisMethod::kCobra);
+  }
   bool error_goal() const { return goal_.kind != RateGoal::Kind::kBytes; }
   double measure(const SegmentEncoding& e) const {
     switch (goal_.kind) {
@@ -65,16 +69,20 @@ class Search {
     const double rest = std::max(aimed - segment_.truncation_error(n), 0.05 * aimed);
     const double coefficient_symbols = double(segment_.vertices()) * n;
     const double basis_symbols = 3.0 * segment_.frames() * (n + 1);
-    const double coefficient_share = coefficient_symbols / (coefficient_symbols + basis_symbols);
+    const bool raw_basis = fixed_.basis_method != BasisMethod::kCobra;  // its error is float rounding only
+    const double coefficient_share = raw_basis ? 1.0 : coefficient_symbols / (coefficient_symbols + basis_symbols);
     Knobs k;
     k.bases = n;
+    k.basis_method = fixed_.basis_method;
     k.coefficient_step = fixed_.coefficient_step;
     if (k.coefficient_step == 0) {
       double unit = segment_.modelled_coefficient_error(n, 1.0);
       k.coefficient_step = std::max(scale * std::sqrt(coefficient_share * rest / unit), segment_.finest_coefficient_step(n));
     }
     k.basis_step = fixed_.basis_step;
-    if (k.basis_step == 0) {
+    if (raw_basis) {
+      k.basis_step = 0;
+    } else if (k.basis_step == 0) {
       double unit = segment_.modelled_basis_error(n, 1.0);
       k.basis_step = std::max(scale * std::sqrt((1 - coefficient_share) * rest / unit), segment_.finest_basis_step(n));
     }
@@ -92,8 +100,7 @@ class Search {
     Knobs k = winner->knobs;
     SegmentEncoding e = segment_.encode(k);
     ++stats_.trials;
-    const bool free_steps = fixed_.coefficient_step == 0 || fixed_.basis_step == 0;
-    for (int t = 0; best_ && free_steps && !meets(e) && t < 8; ++t) {
+    for (int t = 0; best_ && free_steps() && !meets(e) && t < 8; ++t) {
       if (fixed_.coefficient_step == 0) k.coefficient_step *= 0.995;
       if (fixed_.basis_step == 0) k.basis_step *= 0.995;
       e = segment_.encode(k);
@@ -117,12 +124,11 @@ class Search {
     auto cached = tried_.find(n);
     if (cached != tried_.end()) return cached->second;
     ++stats_.bases_tried;
-    const bool free_steps = fixed_.coefficient_step == 0 || fixed_.basis_step == 0;
     AtBases result;
     double scale = nearest_scale(n);
     double previous_log_scale = 0, previous_log_measure = 0;
     bool have_previous = false;
-    for (int t = 0; t < (free_steps ? kScaleTrialsPerBases : 1); ++t) {
+    for (int t = 0; t < (free_steps() ? kScaleTrialsPerBases : 1); ++t) {
       SegmentEncoding e = segment_.encode(knobs_at(n, scale), trial_measure());
       const double m = std::max(measure(e), 1e-300);
       const bool ok = m <= goal_.value;

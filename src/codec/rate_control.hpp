@@ -28,6 +28,7 @@ struct RateControlFixed {  // knobs the caller fixed (0 = free)
   uint32_t bases = 0;
   double coefficient_step = 0;
   double basis_step = 0;
+  BasisMethod basis_method = BasisMethod::kCobra;
 };
 
 struct RateControlStats {

@@ -108,18 +108,21 @@ double SegmentEncoder::finest_basis_step(uint32_t n) const {
 
 SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) const {
   const uint32_t n = knobs.bases, v_count = vertices();
-  std::vector<double> sums = coefficient_abs_sums(n);
-  double total = 0;
-  for (double s : sums) total += s;
-  PowerLaw law = fit_power_law(exact_basis_steps(sums, knobs.basis_step));
-
   SegmentEncoding e;
   e.knobs = knobs;
   ByteWriter basis_out;
   basis_out.put_varint(segment_index_);
   basis_out.put_varint(n);
-  e.coded = encode_basis(pca_.basis.leftCols(n), pca_.means, law, means_step(knobs.basis_step, total, n, v_count),
-                         basis_out);
+  if (knobs.basis_method == BasisMethod::kCobra) {
+    std::vector<double> sums = coefficient_abs_sums(n);
+    double total = 0;
+    for (double s : sums) total += s;
+    PowerLaw law = fit_power_law(exact_basis_steps(sums, knobs.basis_step));
+    e.coded = encode_basis(pca_.basis.leftCols(n), pca_.means, law, means_step(knobs.basis_step, total, n, v_count),
+                           basis_out);
+  } else {
+    e.coded = encode_basis_raw(pca_.basis.leftCols(n), pca_.means, knobs.basis_method, basis_out);
+  }
   e.basis_payload = basis_out.take();
 
   ClosedLoop loop = closed_loop_coefficients(trajectories_, e.coded);

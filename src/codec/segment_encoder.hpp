@@ -16,7 +16,8 @@ namespace cobra {
 struct Knobs {
   uint32_t bases = 0;
   double coefficient_step = 0;
-  double basis_step = 0;
+  double basis_step = 0;  // unused by the raw basis methods
+  BasisMethod basis_method = BasisMethod::kCobra;
 };
 
 struct SegmentEncoding {

@@ -1,8 +1,10 @@
-// COBRA coding of the PCA basis (3F x N_B) and the means (3F): per vector the physical predictor of order 1-4 with the
-// lowest trial entropy, quantisation steps from the power law (basis) and Q_m (means).
+// Coding of the PCA basis (3F x N_B) and the means (3F).
 //
-// Stream: f64 k, q, a (power law), f64 Q_m, u8 means order, u8 order per basis vector,
-//         residuals of all basis vectors (N_B * 3F), residuals of the means (3F).
+// Stream: u8 method, then
+//   COBRA (the default): per vector the physical predictor of order 1-4 with the lowest trial entropy, quantisation
+//     steps from the power law (basis) and Q_m (means): f64 k, q, a, f64 Q_m, u8 means order, u8 order per basis
+//     vector, residuals of all basis vectors (N_B * 3F), residuals of the means (3F);
+//   raw float32 / float64 (what most PCA codecs ship, a comparison point): the basis column by column, then the means.
 #pragma once
 #include <Eigen/Dense>
 #include <vector>
@@ -12,6 +14,8 @@
 
 namespace cobra {
 
+enum class BasisMethod : uint8_t { kCobra = 0, kFloat32 = 1, kFloat64 = 2 };
+
 // What encoder and decoder both end up with: the decoded basis and means and how they were coded.
 struct CodedBasis {
   Eigen::MatrixXd basis;  // decoded B^
@@ -20,10 +24,13 @@ struct CodedBasis {
   double means_step = 0;
   std::vector<int> orders;  // per basis vector
   int means_order = 1;
+  BasisMethod method = BasisMethod::kCobra;
 };
 
 CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
                         double means_step, ByteWriter& out);
+CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
+                            ByteWriter& out);
 CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases);
 
 }  // namespace cobra

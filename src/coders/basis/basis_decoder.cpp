@@ -13,10 +13,33 @@ int read_order(ByteReader& in) {
   return order;
 }
 
+
+CodedBasis decode_raw(ByteReader& in, size_t rows, uint32_t bases, BasisMethod precision) {
+  CodedBasis coded;
+  coded.method = precision;
+  const size_t value_bytes = precision == BasisMethod::kFloat32 ? 4 : 8;
+  if ((rows * bases + rows) * value_bytes > in.remaining()) in.fail("raw basis is truncated");
+  auto get = [&] {
+    double v = precision == BasisMethod::kFloat32 ? double(in.get_f32()) : in.get_f64();
+    if (!std::isfinite(v)) in.fail("raw basis value is not finite");
+    return v;
+  };
+  coded.basis.resize(Eigen::Index(rows), bases);
+  for (uint32_t i = 0; i < bases; ++i)
+    for (size_t r = 0; r < rows; ++r) coded.basis(Eigen::Index(r), i) = get();
+  coded.means.resize(Eigen::Index(rows));
+  for (size_t r = 0; r < rows; ++r) coded.means(Eigen::Index(r)) = get();
+  return coded;
+}
+
 }  // namespace
 
 CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
   const size_t rows = size_t(frames) * 3;
+  const uint8_t method = in.get_u8();
+  if (method == uint8_t(BasisMethod::kFloat32) || method == uint8_t(BasisMethod::kFloat64))
+    return decode_raw(in, rows, bases, BasisMethod(method));
+  if (method != uint8_t(BasisMethod::kCobra)) in.fail("unknown basis coding method " + std::to_string(method));
   CodedBasis coded;
   coded.law.k = in.get_f64();
   coded.law.q = in.get_f64();

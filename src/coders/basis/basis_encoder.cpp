@@ -62,6 +62,7 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   coded.means_order = m.order;
   for (Eigen::Index r = 0; r < rows; ++r) coded.means(r) = double(m.indices[size_t(r)]) * means_step;
 
+  out.put_u8(uint8_t(BasisMethod::kCobra));
   out.put_f64(law.k);
   out.put_f64(law.q);
   out.put_f64(law.a);
@@ -70,6 +71,27 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   for (int order : coded.orders) out.put_u8(uint8_t(order));
   encode_residuals(basis_residuals, out);
   encode_residuals(m.residuals, out);
+  return coded;
+}
+
+CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
+                            ByteWriter& out) {
+  CodedBasis coded;
+  coded.method = precision;
+  coded.basis = basis;
+  coded.means = means;
+  out.put_u8(uint8_t(precision));
+  auto put = [&](double& v) {
+    if (precision == BasisMethod::kFloat32) {
+      out.put_f32(float(v));
+      v = double(float(v));  // what the decoder will read
+    } else {
+      out.put_f64(v);
+    }
+  };
+  for (Eigen::Index i = 0; i < coded.basis.cols(); ++i)
+    for (Eigen::Index r = 0; r < coded.basis.rows(); ++r) put(coded.basis(r, i));
+  for (Eigen::Index r = 0; r < coded.means.size(); ++r) put(coded.means(r));
   return coded;
 }
 
