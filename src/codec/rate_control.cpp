@@ -11,6 +11,7 @@ namespace {
 
 constexpr int kScaleTrialsPerBases = 4;
 constexpr double kBasesFactor = 1.25;  // N_B search moves in steps of 25%, then refines between neighbours
+constexpr int kRefineRounds = 2;  // one round costs ~2% of rate on pdance at KG 0.1
 // A trial within this fraction under the goal is taken as hitting it (closer would cost more trials than bits).
 constexpr double kCloseEnough = 0.985;
 
@@ -201,7 +202,7 @@ class Search {
         if (n == 1) break;
       }
     // Refine between the best and its evaluated neighbours.
-    for (int round = 0; round < 2; ++round) {
+    for (int round = 0; round < kRefineRounds; ++round) {
       uint32_t below = 0, above = most + 1;
       for (const auto& [n, r] : tried_) {
         if (n < best) below = std::max(below, n);
