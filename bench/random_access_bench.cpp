@@ -62,9 +62,8 @@ void whole_animation_per_frame(benchmark::State& state, const std::string& name)
     d.decode_frames(0, d.frames(), out.data());
     benchmark::DoNotOptimize(out.data());
   }
-  // Reported per frame, to compare with single_frame directly.
-  state.counters["per_frame_ms"] =
-      benchmark::Counter(1e3 / d.frames(), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  // Frames per second, to compare with single_frame (1 / its time) directly.
+  state.counters["frames_per_s"] = benchmark::Counter(d.frames(), benchmark::Counter::kIsIterationInvariantRate);
   frame_counters(state, d, d.bases());
 }
 
