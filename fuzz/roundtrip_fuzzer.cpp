@@ -36,12 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<uint8_t> stream = cobra::encode(a, options, &report);
   cobra::Animation b = cobra::decode(stream);
   if (b.frames != a.frames || b.vertices != a.vertices || b.triangles.size() != a.triangles.size()) __builtin_trap();
-  auto canonical = [](std::vector<cobra::Triangle> t) {
-    for (cobra::Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  if (canonical(a.triangles) != canonical(b.triangles)) __builtin_trap();
+  if (cobra::canonical_triangles(a.triangles) != cobra::canonical_triangles(b.triangles)) __builtin_trap();
   const double kg = cobra::kg_error(a, b);
   if (!(kg == report.kg_error || (std::isnan(kg) && std::isnan(report.kg_error)))) __builtin_trap();
   if (std::isfinite(kg) && kg > options.target_kg) __builtin_trap();

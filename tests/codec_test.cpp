@@ -72,12 +72,7 @@ TEST(Codec, EveryVertexAndTriangleComesBackOnAMessyAsset) {
   Animation d = decode(e.stream);
   ASSERT_EQ(d.vertices, e.original.vertices);
   ASSERT_EQ(d.frames, e.original.frames);
-  auto canonical = [](std::vector<Triangle> t) {
-    for (Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  EXPECT_EQ(canonical(d.triangles), canonical(e.original.triangles));
+  EXPECT_EQ(canonical_triangles(d.triangles), canonical_triangles(e.original.triangles));
   // Input order: each decoded vertex is near its own original position (the unreferenced ones too).
   EXPECT_LT(max_vertex_error(e.original, d), 0.05 * bounding_box_diagonal(e.original));
   EXPECT_LE(kg_error(e.original, d), EncodeOptions().target_kg);

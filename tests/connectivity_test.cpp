@@ -8,12 +8,6 @@
 namespace cobra {
 namespace {
 
-std::vector<Triangle> canonical(std::vector<Triangle> t) {
-  for (Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
-  std::sort(t.begin(), t.end());
-  return t;
-}
-
 Connectivity round_trip(const Animation& a, ConnectivityMethod* method = nullptr) {
   ByteWriter out;
   Connectivity encoded = encode_connectivity(a.vertices, a.triangles, out, method);
@@ -26,7 +20,7 @@ Connectivity round_trip(const Animation& a, ConnectivityMethod* method = nullptr
   EXPECT_EQ(decoded.point_triangles, encoded.point_triangles);
   EXPECT_EQ(decoded.unreferenced, encoded.unreferenced);
   // Every input triangle comes back, with its orientation.
-  EXPECT_EQ(canonical(decoded.triangles), canonical(a.triangles));
+  EXPECT_EQ(canonical_triangles(decoded.triangles), canonical_triangles(a.triangles));
   return decoded;
 }
 

@@ -34,12 +34,6 @@ int run(const std::string& command) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::vector<Triangle> canonical(std::vector<Triangle> t) {
-  for (Triangle& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
-  std::sort(t.begin(), t.end());
-  return t;
-}
-
 class RealAnimation : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RealAnimation, RoundTripsThroughTheTools) {
@@ -60,7 +54,7 @@ TEST_P(RealAnimation, RoundTripsThroughTheTools) {
   Animation decoded = read_animation(tmp / "a.pc2", tmp / "a.obj");
   ASSERT_EQ(decoded.frames, original.frames);
   ASSERT_EQ(decoded.vertices, original.vertices);
-  EXPECT_EQ(canonical(decoded.triangles), canonical(original.triangles));
+  EXPECT_EQ(canonical_triangles(decoded.triangles), canonical_triangles(original.triangles));
   const double kg = kg_error(original, decoded);
   EXPECT_NEAR(kg, stats["kg_error"].get<double>(), 1e-12 * kg) << "decoder differs from the encoder's reconstruction";
   EXPECT_LE(kg, stats["target_kg"].get<double>());

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
-  try {
+  return run_tool("cobra_dec", [&] {
     format_from_path(output);  // reject an unknown output kind before doing any work
     refuse_to_overwrite(first_output_file(output), force);
     if (!mesh.empty()) refuse_to_overwrite(mesh, force);
@@ -62,14 +62,5 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: %u frames x %u vertices, %zu triangles (%.3f s)\n", input.c_str(), animation.frames,
                    animation.vertices, animation.triangles.size(), seconds);
     return kExitOk;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "cobra_dec: %s\n", e.message.c_str());
-    return kExitUsage;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "cobra_dec: %s: %s\n", error_code_name(e.code()), e.what());
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cobra_dec: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }

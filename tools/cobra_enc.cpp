@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
-  try {
+  return run_tool("cobra_enc", [&] {
     refuse_to_overwrite(output, force);
     if (!stats_path.empty()) refuse_to_overwrite(stats_path, force);
     Progress progress(quiet);
@@ -113,14 +113,5 @@ int main(int argc, char** argv) {
                    input.c_str(), report.frames, report.vertices, report.total_bytes, report.bpfv, report.kg_error,
                    report.max_error, report.bases, seconds);
     return kExitOk;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "cobra_enc: %s\n", e.message.c_str());
-    return kExitUsage;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "cobra_enc: %s: %s\n", error_code_name(e.code()), e.what());
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cobra_enc: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
-  try {
+  return run_tool("cobra_eval", [&] {
     Animation original = read_animation(original_path, mesh);
     Animation decoded;
     size_t stream_bytes = 0;
@@ -80,11 +80,5 @@ int main(int argc, char** argv) {
       if (stream_bytes) std::printf("rate              %.4f bpfv (%zu bytes)\n", j["bpfv"].get<double>(), stream_bytes);
     }
     return kExitOk;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "cobra_eval: %s: %s\n", error_code_name(e.code()), e.what());
-    return kExitFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cobra_eval: %s\n", e.what());
-    return kExitFailure;
-  }
+  });
 }

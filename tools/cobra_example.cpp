@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? tools::kExitOk : tools::kExitUsage;
   }
-  try {
+  return tools::run_tool("cobra_example", [&] {
     tools::refuse_to_overwrite(output + ".pc2", force);
     tools::refuse_to_overwrite(output + ".obj", force);
     Animation a = procedural::make_sheet_animation(sheet);
@@ -33,11 +33,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wrote %s.pc2 and %s.obj: %u frames x %u vertices, %zu triangles\n", output.c_str(),
                  output.c_str(), a.frames, a.vertices, a.triangles.size());
     return tools::kExitOk;
-  } catch (const tools::UsageError& e) {
-    std::fprintf(stderr, "cobra_example: %s\n", e.message.c_str());
-    return tools::kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cobra_example: %s\n", e.what());
-    return tools::kExitFailure;
-  }
+  });
 }

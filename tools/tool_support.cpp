@@ -60,4 +60,19 @@ void Progress::done() {
   shown_ = false;
 }
 
+int run_tool(const char* tool, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.message.c_str());
+    return kExitUsage;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: %s: %s\n", tool, error_code_name(e.code()), e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    return kExitFailure;
+  }
+}
+
 }  // namespace cobra::tools

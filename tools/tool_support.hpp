@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,9 @@ class Progress {
 struct UsageError {
   std::string message;
 };
+
+// Runs a tool's work, turning UsageError, cobra::Error and other exceptions into a message on stderr prefixed with
+// the tool's name, and the documented exit code.
+int run_tool(const char* tool, const std::function<int()>& body);
 
 }  // namespace cobra::tools

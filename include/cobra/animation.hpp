@@ -24,6 +24,10 @@ struct Animation {
   float* vertex(uint32_t frame, uint32_t v) { return &positions[(size_t(frame) * vertices + v) * 3]; }
 };
 
+// The triangles sorted, each rotated to start at its smallest index (orientation kept): equal for two triangle lists
+// that hold the same triangles in any order, as a decoder gives them back.
+COBRA_EXPORT std::vector<Triangle> canonical_triangles(std::vector<Triangle> triangles);
+
 // Throws cobra::Error (kInvalidArgument) naming the first problem: sizes, indices out of range, non-finite values.
 COBRA_EXPORT void validate(const Animation& animation);
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -5,6 +6,12 @@
 #include "cobra/error.hpp"
 
 namespace cobra {
+
+std::vector<Triangle> canonical_triangles(std::vector<Triangle> triangles) {
+  for (Triangle& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
 
 void validate(const Animation& a) {
   auto fail = [](const std::string& problem) { throw Error(ErrorCode::kInvalidArgument, problem); };

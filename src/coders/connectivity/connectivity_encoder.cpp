@@ -8,13 +8,6 @@
 namespace cobra {
 namespace {
 
-// Rotation-normalised (orientation kept) sorted triangles, to compare meshes whatever the face order.
-std::vector<Triangle> canonical(std::vector<Triangle> triangles) {
-  for (Triangle& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  std::sort(triangles.begin(), triangles.end());
-  return triangles;
-}
-
 // Edgebreaker with the point map, or nothing if Draco does not give back exactly these triangles.
 bool try_edgebreaker(uint32_t vertices, const std::vector<Triangle>& proper, Connectivity& c,
                      std::vector<uint8_t>& blob) {
@@ -34,7 +27,7 @@ bool try_edgebreaker(uint32_t vertices, const std::vector<Triangle>& proper, Con
   mapped.reserve(c.point_triangles.size());
   for (const Triangle& t : c.point_triangles)
     mapped.push_back({c.point_vertex[t[0]], c.point_vertex[t[1]], c.point_vertex[t[2]]});
-  return canonical(mapped) == canonical(proper);
+  return canonical_triangles(mapped) == canonical_triangles(proper);
 }
 
 }  // namespace
