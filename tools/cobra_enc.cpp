@@ -23,7 +23,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["bpfv"] = r.bpfv;
   j["kg_error"] = r.kg_error;
   j["max_error"] = r.max_error;
-  j["target_kg"] = o.target_max_error > 0 || o.target_bpfv > 0 || o.target_bytes ? 0.0 : o.target_kg;
+  j["target_kg"] = r.target.rfind("kg<=", 0) == 0 ? o.target_kg : 0.0;  // 0: the target was another, or none
   j["bases"] = r.bases;
   j["coefficient_step"] = r.coefficient_step;
   j["basis_step"] = r.basis_step;

@@ -82,6 +82,11 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
     target = "kg<=" + number(options.target_kg);
   }
 
+  // With every knob given there is nothing to search and no target to meet.
+  const bool knobs_fixed = options.bases && options.coefficient_step > 0 &&
+                           (options.basis_step > 0 || options.basis_coding != BasisCoding::kCobra);
+  if (knobs_fixed) target = "none (knobs fixed)";
+
   SegmentEncoder segment(a, 0, a.frames, plan, 0);
   const BasisMethod basis_method = options.basis_coding == BasisCoding::kFloat32   ? BasisMethod::kFloat32
                                    : options.basis_coding == BasisCoding::kFloat64 ? BasisMethod::kFloat64
@@ -124,7 +129,7 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
     r.predictor_orders = encoded.coded.orders;
     r.means_predictor_order = encoded.coded.means_order;
     r.target = target;
-    r.target_met = stats.met;
+    r.target_met = knobs_fixed || stats.met;
     r.trial_encodes = stats.trials;
     r.bases_tried = stats.bases_tried;
   }
