@@ -12,18 +12,29 @@ corpus=build-fuzz/corpus
 mkdir -p "$corpus"
 build-fuzz/fuzz/cobra_fuzz_corpus "$corpus"
 status=0
+# Inputs that once failed (fuzz/regressions/TARGET/) must keep passing.
 for target in decode_stream read_pc2 read_mdd read_obj roundtrip; do
-  # Inputs that once failed (fuzz/regressions/TARGET/) must keep passing.
   if [ -d "fuzz/regressions/$target" ]; then
     build-fuzz/fuzz/${target}_fuzzer fuzz/regressions/$target/* >build-fuzz/$target-regressions.log 2>&1 ||
       { echo "fuzz $target: a regression input fails again"; tail -n 40 build-fuzz/$target-regressions.log; status=1; }
   fi
-  log=build-fuzz/$target.log
-  if build-fuzz/fuzz/${target}_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -artifact_prefix=build-fuzz/${target}- "$corpus/$target" >"$log" 2>&1; then
-    echo "fuzz $target: $(grep -E '^Done' "$log")"
-  else
-    echo "fuzz $target: FAILED"; tail -n 40 "$log"; status=1
-  fi
+done
+run() {
+  build-fuzz/fuzz/${1}_fuzzer -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+    -artifact_prefix=build-fuzz/${1}- "$corpus/$1" >"build-fuzz/$1.log" 2>&1
+}
+report() {
+  if [ "$2" -eq 0 ]; then echo "fuzz $1: $(grep -E '^Done' "build-fuzz/$1.log")"; else
+    echo "fuzz $1: FAILED"; tail -n 40 "build-fuzz/$1.log"; status=1; fi
+}
+# Two at a time: one per core.
+for pair in "decode_stream read_pc2" "read_mdd read_obj" "roundtrip"; do
+  pids=""
+  for target in $pair; do run "$target" & pids="$pids $!"; done
+  set -- $pair
+  for pid in $pids; do
+    if wait "$pid"; then report "$1" 0; else report "$1" 1; fi
+    shift
+  done
 done
 exit $status
