@@ -64,6 +64,29 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   cobra_decoder_close(d);
 }
 
+TEST(CApi, MaxErrorAndSizeTargets) {
+  Animation a = procedural::make_sheet_animation({9, 7, 20});
+  cobra_encode_options options;
+  cobra_encode_options_init(&options);
+  options.target_max_error = 1e-3;
+  uint8_t* data = nullptr;
+  size_t size = 0;
+  cobra_encode_report report{};
+  ASSERT_EQ(cobra_encode(a.positions.data(), a.frames, a.vertices, a.triangles.front().data(),
+                         uint32_t(a.triangles.size()), &options, &data, &size, &report),
+            COBRA_OK);
+  EXPECT_LE(report.max_error, 1e-3);
+  EXPECT_EQ(max_vertex_error(a, decode(std::vector<uint8_t>(data, data + size))), report.max_error);
+  cobra_free(data);
+  cobra_encode_options_init(&options);
+  options.target_bytes = 1200;
+  ASSERT_EQ(cobra_encode(a.positions.data(), a.frames, a.vertices, a.triangles.front().data(),
+                         uint32_t(a.triangles.size()), &options, &data, &size, nullptr),
+            COBRA_OK);
+  EXPECT_LE(size, 1200u);
+  cobra_free(data);
+}
+
 TEST(CApi, PreviewWithFewerBasesIsCoarserButClose) {
   CStream s;
   cobra_decoder* d = nullptr;

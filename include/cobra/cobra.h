@@ -52,9 +52,14 @@ COBRA_API void cobra_free(void* pointer);
 /* ---- encoding ---- */
 
 /* struct_size lets later versions add fields without breaking callers: cobra_encode_options_init sets it. */
+/* One target (the first non-zero of target_max_error, target_bpfv, target_bytes, else target_kg) and the knobs;
+ * the encoder finds the lowest-rate knobs left at 0 that meet the target (for a size, the lowest error that fits). */
 typedef struct cobra_encode_options {
   uint32_t struct_size;
-  double target_kg;        /* KG error to reach with the knobs left at 0 (default 0.15) */
+  double target_kg;        /* KG error at most this (default 0.15) */
+  double target_max_error; /* no vertex further than this from its input, scene units; 0 = unused */
+  double target_bpfv;      /* bits per frame per vertex at most; 0 = unused */
+  uint64_t target_bytes;   /* stream size at most; 0 = unused */
   uint32_t bases;          /* N_B, 0 = chosen by the encoder */
   double coefficient_step; /* scene units, 0 = chosen */
   double basis_step;       /* COBRA's Q, 0 = chosen */

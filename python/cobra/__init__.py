@@ -44,7 +44,8 @@ _lib = _load()
 
 
 class _EncodeOptions(ctypes.Structure):
-    _fields_ = [("struct_size", ctypes.c_uint32), ("target_kg", ctypes.c_double), ("bases", ctypes.c_uint32),
+    _fields_ = [("struct_size", ctypes.c_uint32), ("target_kg", ctypes.c_double), ("target_max_error", ctypes.c_double),
+                ("target_bpfv", ctypes.c_double), ("target_bytes", ctypes.c_uint64), ("bases", ctypes.c_uint32),
                 ("coefficient_step", ctypes.c_double), ("basis_step", ctypes.c_double)]
 
 
@@ -89,9 +90,11 @@ def library_version():
     return _lib.cobra_version_string().decode()
 
 
-def encode(positions, triangles, kg=0.15, bases=0, coefficient_step=0.0, basis_step=0.0, report=None):
-    """Encodes positions (F, V, 3) over triangles (T, 3) to bytes. kg is the target KG error for the knobs left 0.
-    If report is a dict, it receives bytes, bpfv, kg_error, max_error, bases and the steps."""
+def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0,
+           basis_step=0.0, report=None):
+    """Encodes positions (F, V, 3) over triangles (T, 3) to bytes, at the lowest rate that meets one target: max_error
+    (scene units), bpfv or size (bytes) if given, else kg. bases and the steps fix those knobs. If report is a dict,
+    it receives bytes, bpfv, kg_error, max_error, bases and the steps."""
     p = np.ascontiguousarray(positions, dtype=np.float32)
     if p.ndim != 3 or p.shape[2] != 3:
         raise ValueError(f"positions must have shape (frames, vertices, 3), not {p.shape}")
@@ -99,6 +102,7 @@ def encode(positions, triangles, kg=0.15, bases=0, coefficient_step=0.0, basis_s
     options = _EncodeOptions()
     _lib.cobra_encode_options_init(ctypes.byref(options))
     options.target_kg, options.bases = float(kg), int(bases)
+    options.target_max_error, options.target_bpfv, options.target_bytes = float(max_error), float(bpfv), int(size)
     options.coefficient_step, options.basis_step = float(coefficient_step), float(basis_step)
     out, size, rep = _u8p(), ctypes.c_size_t(), _EncodeReport()
     _check(_lib.cobra_encode(p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], t.ctypes.data_as(_u32p), t.shape[0],

@@ -37,6 +37,13 @@ def test_round_trip_meets_the_target():
     assert report["kg_error"] <= 0.1
 
 
+def test_max_error_and_size_targets():
+    positions, triangles = sheet()
+    d = cobra.Decoder(cobra.encode(positions, triangles, max_error=0.002))
+    assert np.sqrt(((d.frames(0, len(d)) - positions) ** 2).sum(-1)).max() <= 0.002
+    assert len(cobra.encode(positions, triangles, size=1500)) <= 1500
+
+
 def test_single_frames_match_the_full_decode_and_triangles_come_back():
     positions, triangles = sheet()
     d = cobra.Decoder(cobra.encode(positions, triangles))

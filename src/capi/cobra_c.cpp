@@ -81,6 +81,9 @@ void cobra_encode_options_init(cobra_encode_options* options) {
   cobra::EncodeOptions defaults;
   options->struct_size = sizeof(cobra_encode_options);
   options->target_kg = defaults.target_kg;
+  options->target_max_error = defaults.target_max_error;
+  options->target_bpfv = defaults.target_bpfv;
+  options->target_bytes = defaults.target_bytes;
   options->bases = defaults.bases;
   options->coefficient_step = defaults.coefficient_step;
   options->basis_step = defaults.basis_step;
@@ -105,6 +108,9 @@ cobra_status cobra_encode(const float* positions, uint32_t frames, uint32_t vert
       if (options->struct_size < sizeof(cobra_encode_options))
         return fail(COBRA_ERROR_INVALID_ARGUMENT, "options were not set up by cobra_encode_options_init");
       o.target_kg = options->target_kg;
+      o.target_max_error = options->target_max_error;
+      o.target_bpfv = options->target_bpfv;
+      o.target_bytes = options->target_bytes;
       o.bases = options->bases;
       o.coefficient_step = options->coefficient_step;
       o.basis_step = options->basis_step;
