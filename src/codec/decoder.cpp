@@ -2,7 +2,6 @@
 #include "cobra/decoder.hpp"
 
 #include <algorithm>
-#include <map>
 
 #include "cobra/error.hpp"
 #include "codec/segment_model.hpp"

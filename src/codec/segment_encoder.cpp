@@ -68,10 +68,11 @@ double SegmentEncoder::truncation_error(uint32_t bases) const {
   return tail;
 }
 
-std::vector<double> SegmentEncoder::coefficient_abs_sums(uint32_t n) const {
-  std::vector<double> sums(n);
-  for (uint32_t i = 0; i < n; ++i) sums[i] = coefficients_.row(i).cwiseAbs().sum();
-  return sums;
+SegmentEncoder::CobraSteps SegmentEncoder::cobra_steps(uint32_t n, double q) const {
+  std::vector<double> sums(n);  // s_i of Eq. 17
+  double total = 0;
+  for (uint32_t i = 0; i < n; ++i) total += sums[i] = coefficients_.row(i).cwiseAbs().sum();
+  return {fit_power_law(exact_basis_steps(sums, q)), means_step(q, total, n, vertices())};
 }
 
 double SegmentEncoder::modelled_coefficient_error(uint32_t bases, double step) const {
@@ -79,13 +80,10 @@ double SegmentEncoder::modelled_coefficient_error(uint32_t bases, double step) c
 }
 
 double SegmentEncoder::modelled_basis_error(uint32_t bases, double q) const {
-  std::vector<double> sums = coefficient_abs_sums(bases);
-  double total = 0;
-  for (double s : sums) total += s;
-  PowerLaw law = fit_power_law(exact_basis_steps(sums, q));
+  const CobraSteps steps = cobra_steps(bases, q);
   const double rows = 3.0 * frames_;
-  double error = rows * vertices() * std::pow(means_step(q, total, bases, vertices()), 2) / 12.0;
-  for (uint32_t i = 0; i < bases; ++i) error += rows * std::pow(law.step(i + 1), 2) / 12.0 * pca_.eigenvalues(i);
+  double error = rows * vertices() * steps.means * steps.means / 12.0;
+  for (uint32_t i = 0; i < bases; ++i) error += rows * std::pow(steps.basis.step(i + 1), 2) / 12.0 * pca_.eigenvalues(i);
   return error;
 }
 
@@ -94,16 +92,13 @@ double SegmentEncoder::finest_coefficient_step(uint32_t bases) const {
 }
 
 double SegmentEncoder::finest_basis_step(uint32_t n) const {
-  std::vector<double> sums = coefficient_abs_sums(n);
-  double total = 0;
-  for (double s : sums) total += s;
-  PowerLaw unit = fit_power_law(exact_basis_steps(sums, 1.0));
+  const CobraSteps unit = cobra_steps(n, 1.0);
   double smallest_unit = INFINITY;
-  for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.step(i));
+  for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.basis.step(i));
   // Basis entries are at most 1 in magnitude; the means are positions.
   const double for_basis = kFinestRelativeStep / smallest_unit;
   const double means_magnitude = std::max(pca_.means.cwiseAbs().maxCoeff(), 1e-30);
-  return std::max(for_basis, means_magnitude * kFinestRelativeStep / means_step(1.0, total, n, vertices()));
+  return std::max(for_basis, means_magnitude * kFinestRelativeStep / unit.means);
 }
 
 SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) const {
@@ -114,12 +109,8 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   basis_out.put_varint(segment_index_);
   basis_out.put_varint(n);
   if (knobs.basis_method == BasisMethod::kCobra) {
-    std::vector<double> sums = coefficient_abs_sums(n);
-    double total = 0;
-    for (double s : sums) total += s;
-    PowerLaw law = fit_power_law(exact_basis_steps(sums, knobs.basis_step));
-    e.coded = encode_basis(pca_.basis.leftCols(n), pca_.means, law, means_step(knobs.basis_step, total, n, v_count),
-                           basis_out);
+    const CobraSteps steps = cobra_steps(n, knobs.basis_step);
+    e.coded = encode_basis(pca_.basis.leftCols(n), pca_.means, steps.basis, steps.means, basis_out);
   } else {
     e.coded = encode_basis_raw(pca_.basis.leftCols(n), pca_.means, knobs.basis_method, basis_out);
   }

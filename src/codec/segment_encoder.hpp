@@ -57,7 +57,12 @@ class SegmentEncoder {
   SegmentEncoding encode(const Knobs& knobs, Measure measure = Measure::kExact) const;
 
  private:
-  std::vector<double> coefficient_abs_sums(uint32_t bases) const;
+  // COBRA's constants for the first n basis vectors at basis step q: the fitted power law (Eq. 17-22) and Q_m.
+  struct CobraSteps {
+    PowerLaw basis;
+    double means;
+  };
+  CobraSteps cobra_steps(uint32_t n, double q) const;
 
   const Animation& animation_;
   uint32_t first_frame_, frames_;
