@@ -22,7 +22,11 @@ int main() {
     Animation a = read_animation(base + ".pc2", base + ".obj");
     ByteWriter unused;
     TraversalPlan plan = plan_traversal(encode_connectivity(a.vertices, a.triangles, unused));
-    SegmentEncoder segment(a, 0, a.frames, plan, 0);
+    TrajectoryView view(a.positions.data(), a.frames, a.vertices);
+    PcaRequest every_vector;
+    every_vector.max_bases = std::min<Eigen::Index>(3 * Eigen::Index(a.frames), a.vertices);
+    SegmentEncoder segment({a.positions.data(), 0, a.frames, a.vertices, 0}, view, trajectory_gram(view, 2),
+                           every_vector, plan, 2);
     const double spread = centroid_spread(a);
     for (double kg : {0.3, 0.1}) {
       RateGoal goal{RateGoal::Kind::kSquaredError, (kg / 100) * (kg / 100) * spread};

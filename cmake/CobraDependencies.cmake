@@ -4,5 +4,7 @@ find_package(OpenMesh REQUIRED)          # Debian ships no version file: no vers
 find_package(draco REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Spectra REQUIRED)             # partial eigen-solves of long segments
+find_package(OpenMP REQUIRED)              # threads (deterministic tiles, see src/common/parallel.hpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)

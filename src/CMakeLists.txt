@@ -8,7 +8,10 @@ add_library(cobra_objects OBJECT
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp
+  io/point_cache_source.cpp
+  analysis/blocked_products.cpp
   analysis/trajectory_pca.cpp
+  analysis/segmentation.cpp
   coders/entropy/symbol_coder.cpp
   coders/basis/basis_quantisation.cpp
   coders/basis/signal_quantisation.cpp
@@ -25,6 +28,7 @@ add_library(cobra_objects OBJECT
   codec/segment_model.cpp
   codec/stream_header.cpp
   codec/segment_encoder.cpp
+  codec/segment_planner.cpp
   codec/rate_control.cpp
   codec/encoder.cpp
   codec/decoder.cpp
@@ -35,7 +39,10 @@ add_library(cobra_objects OBJECT
 target_include_directories(cobra_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen OpenMeshCore draco::draco_static PkgConfig::XXHASH)
+target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen Spectra::Spectra OpenMeshCore draco::draco_static
+                      PkgConfig::XXHASH OpenMP::OpenMP_CXX)
+# Eigen must not thread its own products: its blocking then depends on the thread count, and so would our bits.
+target_compile_definitions(cobra_objects PRIVATE EIGEN_DONT_PARALLELIZE)
 # Hidden by default: only COBRA_EXPORT (C++) and COBRA_API (C) symbols are visible outside the shared library.
 set_target_properties(cobra_objects PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
@@ -45,14 +52,14 @@ cobra_target_warnings(cobra_objects)
 add_library(cobra STATIC $<TARGET_OBJECTS:cobra_objects>)
 add_library(cobra::cobra ALIAS cobra)
 target_include_directories(cobra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(cobra PUBLIC OpenMeshCore draco::draco_static
+target_link_libraries(cobra PUBLIC OpenMeshCore draco::draco_static OpenMP::OpenMP_CXX
                       $<BUILD_INTERFACE:PkgConfig::XXHASH> $<INSTALL_INTERFACE:xxhash>)
 
 # The shared library: the C ABI and the C++ API; a version script hides every other symbol (Draco and xxHash are
 # linked in statically).
 add_library(cobra_shared SHARED $<TARGET_OBJECTS:cobra_objects>)
 target_include_directories(cobra_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH)
+target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH OpenMP::OpenMP_CXX)
 target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map")
 if(NOT COBRA_SANITIZE AND NOT COBRA_BUILD_FUZZERS)  # sanitizer runtimes are only linked into executables
   target_link_options(cobra_shared PRIVATE -Wl,--no-undefined)
@@ -63,4 +70,4 @@ set_target_properties(cobra_shared PROPERTIES OUTPUT_NAME cobra EXPORT_NAME cobr
 # Internal headers for tests and benchmarks that exercise components directly.
 add_library(cobra_internal INTERFACE)
 target_include_directories(cobra_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cobra_internal INTERFACE cobra Eigen3::Eigen OpenMeshCore draco::draco_static PkgConfig::XXHASH)
+target_link_libraries(cobra_internal INTERFACE cobra Eigen3::Eigen Spectra::Spectra OpenMeshCore draco::draco_static PkgConfig::XXHASH)

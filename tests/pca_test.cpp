@@ -1,21 +1,32 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
 #include "analysis/trajectory_pca.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
 namespace {
 
+Eigen::MatrixXd centred_matrix(const TrajectoryView& x) { return x.columns(0, x.cols()); }
+
+TrajectoryPca full_rank_pca(const TrajectoryView& x, int threads = 1) {
+  PcaRequest request;
+  request.max_bases = std::min(x.rows(), x.cols());
+  return trajectory_pca(x, trajectory_gram(x, threads), request, threads);
+}
+
 void expect_exact_at_full_rank(const Animation& a) {
-  Eigen::MatrixXd m = trajectory_matrix(a);
-  TrajectoryPca pca = trajectory_pca(m, std::min(m.rows(), m.cols()));
-  Eigen::MatrixXd centred = m.colwise() - pca.means;
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  TrajectoryPca pca = full_rank_pca(x);
+  Eigen::MatrixXd centred = centred_matrix(x);
   Eigen::MatrixXd coefficients = pca.basis.transpose() * centred;
-  Eigen::MatrixXd rebuilt = (pca.basis * coefficients).colwise() + pca.means;
-  EXPECT_LT((rebuilt - m).norm(), 1e-9 * m.norm());
+  EXPECT_LT((pca.basis * coefficients - centred).norm(), 1e-9 * centred.norm());
   Eigen::MatrixXd gram = pca.basis.transpose() * pca.basis;
   EXPECT_LT((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).norm(), 1e-9);
   for (Eigen::Index i = 1; i < pca.eigenvalues.size(); ++i) EXPECT_LE(pca.eigenvalues(i), pca.eigenvalues(i - 1));
+  EXPECT_NEAR(pca.energy, centred.squaredNorm(), 1e-9 * pca.energy);
 }
 
 TEST(TrajectoryPca, ExactAtFullRankWhenFramesAreFew) { expect_exact_at_full_rank(procedural::make_sheet_animation({8, 8, 10})); }
@@ -27,20 +38,81 @@ TEST(TrajectoryPca, ExactAtFullRankThroughTheGramRoute) {
 
 TEST(TrajectoryPca, TruncationErrorIsTheSumOfDroppedEigenvalues) {
   Animation a = procedural::make_sheet_animation({10, 10, 20});
-  Eigen::MatrixXd m = trajectory_matrix(a);
-  TrajectoryPca pca = trajectory_pca(m, 5);
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  PcaRequest request;
+  request.max_bases = 5;
+  TrajectoryPca pca = trajectory_pca(x, trajectory_gram(x, 1), request, 1);
   ASSERT_EQ(pca.basis.cols(), 5);
-  Eigen::MatrixXd centred = m.colwise() - pca.means;
+  Eigen::MatrixXd centred = centred_matrix(x);
   Eigen::MatrixXd residual = centred - pca.basis * (pca.basis.transpose() * centred);
-  double dropped = pca.eigenvalues.tail(pca.eigenvalues.size() - 5).sum();
-  EXPECT_NEAR(residual.squaredNorm(), dropped, 1e-8 * pca.eigenvalues.sum());
+  EXPECT_NEAR(residual.squaredNorm(), pca.tail(5), 1e-8 * pca.energy);
 }
 
-TEST(TrajectoryPca, LayoutIsXThenYThenZBlocks) {
+TEST(TrajectoryPca, RequestKeepsJustEnoughVectorsForTheResidualEnergy) {
+  Animation a = procedural::make_sheet_animation({10, 10, 20});
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  PcaRequest request;
+  request.max_bases = 60;
+  request.residual_energy = 1e-4 * full_rank_pca(x).energy;
+  TrajectoryPca pca = trajectory_pca(x, trajectory_gram(x, 1), request, 1);
+  const Eigen::Index n = pca.basis.cols();
+  ASSERT_GT(n, 0);
+  EXPECT_LE(pca.tail(n), request.residual_energy);
+  EXPECT_GT(pca.tail(n - 1), request.residual_energy);
+}
+
+TEST(TrajectoryPca, LayoutIsXThenYThenZBlocksMinusTheRowMeans) {
   Animation a = procedural::make_sheet_animation({3, 3, 4});
-  Eigen::MatrixXd m = trajectory_matrix(a);
-  EXPECT_EQ(m(2 * 4 + 1, 5), double(a.vertex(1, 5)[2]));
-  EXPECT_EQ(m(0 * 4 + 3, 7), double(a.vertex(3, 7)[0]));
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  EXPECT_DOUBLE_EQ(x.block(2 * 4 + 1, 1, 5, 1)(0, 0) + x.means()(2 * 4 + 1), double(a.vertex(1, 5)[2]));
+  EXPECT_DOUBLE_EQ(x.block(0 * 4 + 3, 1, 7, 1)(0, 0) + x.means()(3), double(a.vertex(3, 7)[0]));
+  EXPECT_NEAR(centred_matrix(x).rowwise().sum().norm(), 0.0, 1e-9);
+}
+
+TEST(TrajectoryPca, GramOfARunIsCutFromItsWindow) {
+  Animation a = procedural::make_sheet_animation({20, 20, 30});  // 3F = 90 <= V = 400: row Grams
+  TrajectoryView window(a.positions.data(), a.frames, a.vertices);
+  TrajectoryGram whole = trajectory_gram(window, 1);
+  TrajectoryView run(a.vertex(7, 0), 12, a.vertices);
+  Eigen::MatrixXd own = trajectory_gram(run, 1).lower.triangularView<Eigen::Lower>();
+  Eigen::MatrixXd cut = sub_gram(whole.lower, 30, 7, 12);
+  EXPECT_LT((own - cut).norm(), 1e-9 * own.norm());
+}
+
+TEST(TrajectoryPca, SameBitsForAnyThreadCount) {
+  Animation a = procedural::make_sheet_animation({30, 30, 40});
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  TrajectoryPca one = full_rank_pca(x, 1), two = full_rank_pca(x, 2), three = full_rank_pca(x, 3);
+  EXPECT_TRUE(one.basis == two.basis);
+  EXPECT_TRUE(one.basis == three.basis);
+  EXPECT_TRUE(one.eigenvalues == two.eigenvalues);
+}
+
+// Above kFullSolveSize rows the leading vectors come from Lanczos: their reconstruction error must match the
+// full solve's within 1% at every N_B asked.
+TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
+  Animation a = procedural::make_sheet_animation({32, 32, 310});  // 3F = 930 > kFullSolveSize, V = 1024
+  // Thirty extra rank-2 motions of decaying amplitude, so the spectrum has a tail worth comparing.
+  for (uint32_t f = 0; f < a.frames; ++f)
+    for (uint32_t v = 0; v < a.vertices; ++v)
+      for (int k = 1; k <= 30; ++k) a.vertex(f, v)[k % 3] += float(0.05 * std::pow(0.8, k) * std::cos(0.37 * k * f + 1.3 * k * v));
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  ASSERT_GT(x.rows(), kFullSolveSize);
+  TrajectoryGram gram = trajectory_gram(x, 2);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> full(gram.lower.selfadjointView<Eigen::Lower>());
+  const Eigen::VectorXd all = full.eigenvalues().reverse();
+  const Eigen::MatrixXd centred = centred_matrix(x);
+  for (Eigen::Index n : {3, 8, 16}) {
+    PcaRequest request;
+    request.max_bases = n;
+    TrajectoryPca pca = trajectory_pca(x, gram, request, 2);
+    ASSERT_EQ(pca.basis.cols(), n);
+    const double partial_error = (centred - pca.basis * (pca.basis.transpose() * centred)).squaredNorm();
+    const double full_error = all.tail(all.size() - n).sum();
+    EXPECT_NEAR(partial_error, full_error, 0.01 * full_error + 1e-9 * pca.energy) << "N_B " << n;
+    EXPECT_GT(full_error, 1e-7 * pca.energy) << "the test needs a residual to compare";
+    EXPECT_NEAR(pca.tail(n), full_error, 0.01 * full_error + 1e-9 * pca.energy);
+  }
 }
 
 }  // namespace

@@ -35,6 +35,12 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["target"] = r.target;
   j["target_met"] = r.target_met;
   j["search"] = {{"trial_encodes", r.trial_encodes}, {"bases_tried", r.bases_tried}};
+  j["segments"] = nlohmann::json::array();
+  for (const SegmentReport& s : r.segments)
+    j["segments"].push_back({{"first_frame", s.first_frame}, {"frames", s.frames}, {"bases", s.bases},
+                             {"bytes", s.bytes}, {"kg_error", s.kg_error}, {"max_error", s.max_error},
+                             {"first_frame_max_error", s.first_frame_max_error},
+                             {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump}});
   j["encode_seconds"] = seconds;
   return j;
 }
@@ -78,6 +84,12 @@ int main(int argc, char** argv) {
   app.add_option("--basis-coding", options.basis_coding,
                  "cobra (default), or float32/float64: the basis stored raw, as most PCA codecs do")
       ->transform(CLI::CheckedTransformer(codings, CLI::ignore_case));
+  app.add_option("--segment-frames", options.segment_frames,
+                 "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
+                 "up to 1024 frames by a rate model)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--threads", options.threads, "threads to use (default 0: every core; the stream is the same)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
   app.add_flag("-f,--force", force, "overwrite existing output files");
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");
@@ -92,11 +104,24 @@ int main(int argc, char** argv) {
     Progress progress(quiet);
     progress.stage("reading " + input);
     auto start = std::chrono::steady_clock::now();
-    Animation animation = read_animation(input, mesh);
-    progress.stage("encoding " + std::to_string(animation.frames) + " frames x " + std::to_string(animation.vertices) +
-                   " vertices");
     EncodeReport report;
-    std::vector<uint8_t> stream = encode(animation, options, &report);
+    std::vector<uint8_t> stream;
+    auto encoding = [&](uint32_t frames, uint32_t vertices) {
+      progress.stage("encoding " + std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices");
+    };
+    if (format_from_path(input) == AnimationFormat::kObjSequence) {
+      Animation animation = read_animation(input, mesh);
+      encoding(animation.frames, animation.vertices);
+      stream = encode(animation, options, &report);
+    } else {
+      // Point caches stream: the encoder reads a window of frames at a time, never the whole file.
+      if (mesh.empty())
+        throw Error(ErrorCode::kInvalidArgument, input + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
+      std::unique_ptr<FrameSource> frames = open_point_cache(input);
+      std::vector<Triangle> triangles = read_mesh_triangles(mesh, frames->vertices());
+      encoding(frames->frames(), frames->vertices());
+      stream = encode(*frames, triangles, options, &report);
+    }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + output);
     write_output_bytes(output, stream);
@@ -109,9 +134,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cobra_enc: warning: %s: target %s cannot be reached; wrote the closest (KG %.4g, max error %.4g)\n",
                    input.c_str(), report.target.c_str(), report.kg_error, report.max_error);
     if (!quiet)
-      std::fprintf(stderr, "%s: %u frames x %u vertices -> %zu bytes, %.4f bpfv, KG %.4f, max error %.4g, N_B %u (%.2f s)\n",
+      std::fprintf(stderr, "%s: %u frames x %u vertices -> %zu bytes, %.4f bpfv, KG %.4f, max error %.4g, N_B %u%s (%.2f s)\n",
                    input.c_str(), report.frames, report.vertices, report.total_bytes, report.bpfv, report.kg_error,
-                   report.max_error, report.bases, seconds);
+                   report.max_error, report.bases,
+                   report.segments.size() > 1 ? (" at most, " + std::to_string(report.segments.size()) + " segments").c_str() : "",
+                   seconds);
     return kExitOk;
   });
 }

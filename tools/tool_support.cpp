@@ -3,7 +3,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -34,14 +37,39 @@ void write_output_bytes(const std::string& path, const std::vector<uint8_t>& byt
     throw Error(ErrorCode::kIo, "standard output: write failed");
 }
 
-DeferInterrupts::DeferInterrupts() {
-  sigset_t block;
-  sigemptyset(&block);
-  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&block, s);
-  sigprocmask(SIG_BLOCK, &block, &previous_);
+namespace {
+
+sigset_t interrupt_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, s);
+  return set;
 }
 
-DeferInterrupts::~DeferInterrupts() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
+std::mutex& output_write_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
+// Before any other thread exists: block the signals (threads made later inherit the mask), and let one thread take
+// them. It waits for a write in progress, then dies of the signal as the process would have.
+void route_interrupts_to_one_thread() {
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set] {
+    int number = 0;
+    if (sigwait(&set, &number) != 0) return;
+    std::lock_guard<std::mutex> after_the_write(output_write_lock());
+    std::signal(number, SIG_DFL);
+    pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+    raise(number);
+  }).detach();
+}
+
+}  // namespace
+
+DeferInterrupts::DeferInterrupts() { output_write_lock().lock(); }
+DeferInterrupts::~DeferInterrupts() { output_write_lock().unlock(); }
 
 Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)) {}
 Progress::~Progress() { done(); }
@@ -61,6 +89,7 @@ void Progress::done() {
 }
 
 int run_tool(const char* tool, const std::function<int()>& body) {
+  route_interrupts_to_one_thread();
   try {
     return body();
   } catch (const UsageError& e) {

@@ -23,16 +23,14 @@ void write_output_bytes(const std::string& path, const std::vector<uint8_t>& byt
 
 // Holds back SIGINT, SIGTERM, SIGHUP and SIGQUIT for its lifetime: wrapped around writing outputs (temporary file,
 // then rename), an interrupted run leaves neither a partial output nor a stray temporary. Only SIGKILL can still
-// leave the temporary behind, never a partial output.
+// leave the temporary behind, never a partial output. run_tool blocks those signals in every thread (the encoder's
+// worker threads too) and one thread waits for them; it ends the process, after any write in progress.
 class DeferInterrupts {
  public:
   DeferInterrupts();
   ~DeferInterrupts();
   DeferInterrupts(const DeferInterrupts&) = delete;
   DeferInterrupts& operator=(const DeferInterrupts&) = delete;
-
- private:
-  sigset_t previous_;
 };
 
 // A status line on stderr, only when stderr is a terminal and not quiet; cleared by done().

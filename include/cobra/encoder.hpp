@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cobra/animation.hpp"
+#include "cobra/frame_source.hpp"
 
 namespace cobra {
 
@@ -27,6 +28,24 @@ struct EncodeOptions {
   double coefficient_step = 0;  // quantisation step of the PCA coefficients, scene units
   double basis_step = 0;        // COBRA's Q: the basis and means quantisation constant (Eq. 19)
   BasisCoding basis_coding = BasisCoding::kCobra;
+  // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
+  // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
+  // eigenvalues. Any other value cuts segments of (about) that many frames.
+  uint32_t segment_frames = 0;
+  // Threads to use (0: every core). The stream is identical for any count.
+  int threads = 0;
+};
+
+// One temporal segment as encoded.
+struct SegmentReport {
+  uint32_t first_frame = 0, frames = 0, bases = 0;
+  size_t bytes = 0;              // its basis and coefficient sections
+  double kg_error = 0;           // over its frames, against the whole animation's spread
+  double max_error = 0;
+  double first_frame_max_error = 0, last_frame_max_error = 0;
+  // Against the previous segment: the largest change of error between its last frame and this one's first, per
+  // vertex (what shows as a jump at the seam; 0 for the first segment).
+  double seam_jump = 0;
 };
 
 // What the encoder did and what its own reconstruction (bit-identical to the decoder's) measures.
@@ -48,9 +67,14 @@ struct EncodeReport {
   bool target_met = false;  // false only if no setting could reach it (e.g. a max error below float precision)
   int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA
   int bases_tried = 0;
+  std::vector<SegmentReport> segments;
 };
 
 // Encodes; throws cobra::Error on invalid input. report may be null.
 COBRA_EXPORT std::vector<uint8_t> encode(const Animation& animation, const EncodeOptions& options, EncodeReport* report = nullptr);
+// The same from frames read on demand (memory: one window of frames, not the animation); the same stream as
+// encoding those frames from memory.
+COBRA_EXPORT std::vector<uint8_t> encode(FrameSource& frames, const std::vector<Triangle>& triangles,
+                                         const EncodeOptions& options, EncodeReport* report = nullptr);
 
 }  // namespace cobra

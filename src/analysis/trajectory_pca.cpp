@@ -2,46 +2,181 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Spectra/MatOp/DenseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
 #include <algorithm>
+#include <cmath>
+
+#include "analysis/blocked_products.hpp"
 
 namespace cobra {
+namespace {
 
-Eigen::MatrixXd trajectory_matrix(const Animation& a) {
-  const Eigen::Index F = a.frames;
-  Eigen::MatrixXd m(3 * F, a.vertices);
-  for (uint32_t f = 0; f < a.frames; ++f)
-    for (uint32_t v = 0; v < a.vertices; ++v) {
-      const float* p = a.vertex(f, v);
-      for (int k = 0; k < 3; ++k) m(k * F + f, v) = p[k];
-    }
-  return m;
+constexpr Eigen::Index kRowTile = 192;
+
+// Lanczos starts with this many vectors and doubles them until the request holds.
+constexpr Eigen::Index kFirstPartialCount = 48;
+
+struct Eigenpairs {
+  Eigen::VectorXd values;   // decreasing
+  Eigen::MatrixXd vectors;  // matching columns
+};
+
+Eigenpairs full_solve(const Eigen::MatrixXd& lower) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(lower.selfadjointView<Eigen::Lower>());
+  // Eigen sorts ascending; the basis wants the largest first.
+  return {solver.eigenvalues().reverse().cwiseMax(0.0), solver.eigenvectors().rowwise().reverse()};
 }
 
-TrajectoryPca trajectory_pca(const Eigen::MatrixXd& trajectories, Eigen::Index max_bases) {
+// The k leading pairs; empty if Lanczos did not converge (the caller then solves fully).
+Eigenpairs partial_solve(const Eigen::MatrixXd& lower, Eigen::Index k) {
+  Spectra::DenseSymMatProd<double, Eigen::Lower> op(lower);
+  const Eigen::Index n = lower.rows();
+  Spectra::SymEigsSolver<Spectra::DenseSymMatProd<double, Eigen::Lower>> solver(op, k, std::min(n, 2 * k + 1));
+  solver.init();  // fixed seed: the same vectors on every run
+  solver.compute(Spectra::SortRule::LargestAlge, 1000, 1e-10, Spectra::SortRule::LargestAlge);
+  if (solver.info() != Spectra::CompInfo::Successful) return {};
+  return {solver.eigenvalues().cwiseMax(0.0), solver.eigenvectors()};
+}
+
+// How many vectors the request asks for, given the leading eigenvalues known so far (-1: more are needed to tell).
+Eigen::Index wanted_count(const Eigen::VectorXd& values, double energy, const PcaRequest& r, Eigen::Index rank) {
+  const Eigen::Index most = std::min(r.max_bases, rank);
+  if (r.residual_energy <= 0) return most;
+  double tail = energy;
+  Eigen::Index n = 0;
+  while (n < values.size() && n < most && tail > r.residual_energy) tail -= values(n++);
+  if (tail > r.residual_energy && n < most) return -1;
+  return std::min(most, Eigen::Index(std::ceil(double(std::max<Eigen::Index>(n, 1)) * r.headroom)));
+}
+
+}  // namespace
+
+TrajectoryView::TrajectoryView(const float* frames, uint32_t frame_count, uint32_t vertices)
+    : data_(frames), frames_(frame_count), vertices_(vertices), means_(Eigen::VectorXd::Zero(3 * Eigen::Index(frame_count))) {
+  for (uint32_t f = 0; f < frame_count; ++f)
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      for (uint32_t v = 0; v < vertices; ++v) sum += data_[(size_t(f) * vertices + v) * 3 + k];
+      means_(k * Eigen::Index(frame_count) + f) = vertices ? sum / vertices : 0.0;
+    }
+}
+
+Eigen::MatrixXd TrajectoryView::block(Eigen::Index first_row, Eigen::Index rows, Eigen::Index first_col,
+                                      Eigen::Index cols) const {
+  Eigen::MatrixXd out(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const Eigen::Index row = first_row + r, axis = row / frames_, frame = row % frames_;
+    const float* p = data_ + (size_t(frame) * vertices_ + size_t(first_col)) * 3 + axis;
+    const double mean = means_(row);
+    for (Eigen::Index c = 0; c < cols; ++c) out(r, c) = double(p[3 * c]) - mean;
+  }
+  return out;
+}
+
+Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads) {
+  Eigen::MatrixXd out(a.cols(), x.cols());
+  for_column_tiles(x.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
+    out.middleCols(first, width).noalias() = a.transpose() * x.columns(first, width);
+  });
+  return out;
+}
+
+TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
+  TrajectoryGram g;
+  g.of_rows = x.rows() <= x.cols();
+  if (!g.of_rows) {  // few vertices: X is small enough to hold
+    g.lower = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
+    return g;
+  }
+  // Tiles of the output in parallel, each summed over the vertex tiles in order: deterministic, and X is built
+  // piecewise (rows of a tile only), never whole.
+  const Eigen::Index n = x.rows(), blocks = (n + kRowTile - 1) / kRowTile;
+  g.lower = Eigen::MatrixXd::Zero(n, n);
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
+  for (Eigen::Index i = 0; i < blocks; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) pairs.emplace_back(i, j);
+  parallel_for(int64_t(pairs.size()), threads, [&](int64_t p) {
+    const auto [i, j] = pairs[size_t(p)];
+    const Eigen::Index r = i * kRowTile, c = j * kRowTile;
+    const Eigen::Index rows = std::min(kRowTile, n - r), cols = std::min(kRowTile, n - c);
+    auto tile = g.lower.block(r, c, rows, cols);
+    for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
+      const Eigen::Index width = std::min(kColumnTile, x.cols() - v);
+      const Eigen::MatrixXd left = x.block(r, rows, v, width);
+      if (i == j) {
+        tile.noalias() += left * left.transpose();
+      } else {
+        tile.noalias() += left * x.block(c, cols, v, width).transpose();
+      }
+    }
+  });
+  return g;
+}
+
+Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window, uint32_t window_frames, uint32_t first, uint32_t frames) {
+  Eigen::MatrixXd out(3 * Eigen::Index(frames), 3 * Eigen::Index(frames));
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      out.block(a * frames, b * frames, frames, frames) =
+          window.block(a * window_frames + first, b * window_frames + first, frames, frames);
+  // Keep only a lower triangle's worth of meaning: blocks above the diagonal came from the unspecified half.
+  return out.triangularView<Eigen::Lower>();
+}
+
+Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& lower, Eigen::Index count) {
+  const Eigen::Index n = lower.rows();
+  if (n > kFullSolveSize && count < n / 2) {
+    Eigenpairs pairs = partial_solve(lower, std::max<Eigen::Index>(count, 1));
+    if (pairs.values.size()) return pairs.values;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(lower.selfadjointView<Eigen::Lower>(), Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().reverse().cwiseMax(0.0);
+}
+
+double TrajectoryPca::tail(Eigen::Index n) const {
+  const Eigen::Index kept = std::min(n, eigenvalues.size());
+  return std::max(0.0, energy - eigenvalues.head(kept).sum());
+}
+
+TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram, const PcaRequest& request,
+                             int threads) {
+  const Eigen::Index n = gram.lower.rows();
+  const Eigen::Index rank_bound = std::min(x.rows(), x.cols());
   TrajectoryPca pca;
-  pca.means = trajectories.rowwise().mean();
-  Eigen::MatrixXd centred = trajectories.colwise() - pca.means;
-  const Eigen::Index rows = centred.rows(), cols = centred.cols();
-  const Eigen::Index rank_bound = std::min(rows, cols);
-  const Eigen::Index keep = std::clamp<Eigen::Index>(max_bases, 0, rank_bound);
-  if (rows <= cols) {
-    Eigen::MatrixXd autocorrelation = Eigen::MatrixXd::Zero(rows, rows);
-    autocorrelation.selfadjointView<Eigen::Lower>().rankUpdate(centred);
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(autocorrelation.selfadjointView<Eigen::Lower>());
-    // Eigen sorts ascending; the basis wants the largest first.
-    pca.eigenvalues = solver.eigenvalues().reverse().cwiseMax(0.0);
-    pca.basis = solver.eigenvectors().rowwise().reverse().leftCols(keep);
+  pca.energy = gram.lower.diagonal().sum();
+
+  Eigenpairs pairs;
+  Eigen::Index keep = -1;
+  if (n > kFullSolveSize) {
+    Eigen::Index k = std::min(kFirstPartialCount, n / 2);
+    while (true) {
+      pairs = partial_solve(gram.lower, k);
+      if (pairs.values.size() == 0) break;  // no convergence: fall back to the full solve
+      keep = wanted_count(pairs.values, pca.energy, request, rank_bound);
+      if (keep >= 0 && keep <= k) break;
+      const Eigen::Index next = keep > k ? keep : 2 * k;
+      if (next >= n / 2) {  // as many as a full solve gives: do that instead
+        pairs = {};
+        break;
+      }
+      k = next;
+    }
+  }
+  if (pairs.values.size() == 0) {
+    pairs = full_solve(gram.lower);
+    keep = wanted_count(pairs.values, pca.energy, request, rank_bound);
+  }
+  keep = std::clamp<Eigen::Index>(keep, 0, std::min<Eigen::Index>(pairs.vectors.cols(), rank_bound));
+  pca.eigenvalues = pairs.values;
+
+  if (gram.of_rows) {
+    pca.basis = pairs.vectors.leftCols(keep);
   } else {
-    // Fewer vertices than trajectory samples: M^T M shares the non-zero eigenvalues, u = M w / sqrt(lambda).
-    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(cols, cols);
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram.selfadjointView<Eigen::Lower>());
-    pca.eigenvalues = solver.eigenvalues().reverse().cwiseMax(0.0);
-    Eigen::MatrixXd w = solver.eigenvectors().rowwise().reverse().leftCols(keep);
-    // M w has the right directions but loses orthogonality where eigenvalues are tiny (centring makes at least one
-    // zero): re-orthonormalise in order, which keeps the leading directions and completes the rest to a basis.
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(centred * w);
-    pca.basis = qr.householderQ() * Eigen::MatrixXd::Identity(rows, keep);
+    // u = X w has the right directions but loses orthogonality where eigenvalues are tiny (centring makes at least
+    // one zero): re-orthonormalise in order, which keeps the leading directions and completes the rest to a basis.
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(product(x.columns(0, x.cols()), pairs.vectors.leftCols(keep), threads));
+    pca.basis = qr.householderQ() * Eigen::MatrixXd::Identity(x.rows(), keep);
   }
   // Fix each vector's sign (largest-magnitude entry positive) so results do not depend on the solver's whims.
   for (Eigen::Index i = 0; i < keep; ++i) {

@@ -1,22 +1,70 @@
 // Trajectory PCA (paper section 3): the 3F x V matrix of vertex trajectories, its row means and leading eigenvectors.
 #pragma once
 #include <Eigen/Dense>
+#include <cstdint>
 
 #include "cobra/animation.hpp"
 
 namespace cobra {
 
-// Column v is vertex v's trajectory [x_1..x_F, y_1..y_F, z_1..z_F]. Cost O(F*V), memory 3F*V doubles.
-Eigen::MatrixXd trajectory_matrix(const Animation& animation);
+// The centred 3F x V trajectory matrix X of a run of frames, read on demand from the float frames (frame-major xyz,
+// kept alive by the caller): column v is vertex v's trajectory [x_1..x_F, y_1..y_F, z_1..z_F] minus the row means.
+// Products stream X in column tiles, so a segment never holds 3F x V doubles.
+class TrajectoryView {
+ public:
+  TrajectoryView(const float* frames, uint32_t frame_count, uint32_t vertices);  // computes the row means, O(F*V)
 
-struct TrajectoryPca {
-  Eigen::VectorXd means;        // 3F row means
-  Eigen::MatrixXd basis;        // 3F x N, orthonormal columns, by decreasing eigenvalue
-  Eigen::VectorXd eigenvalues;  // all min(3F, V) eigenvalues of the centred autocorrelation, decreasing
+  Eigen::Index rows() const { return 3 * Eigen::Index(frames_); }
+  Eigen::Index cols() const { return vertices_; }
+  const Eigen::VectorXd& means() const { return means_; }
+  // Rows [first_row, first_row + rows) x columns [first_col, first_col + cols) of X.
+  Eigen::MatrixXd block(Eigen::Index first_row, Eigen::Index rows, Eigen::Index first_col, Eigen::Index cols) const;
+  Eigen::MatrixXd columns(Eigen::Index first_col, Eigen::Index cols) const { return block(0, rows(), first_col, cols); }
+
+ private:
+  const float* data_;
+  uint32_t frames_, vertices_;
+  Eigen::VectorXd means_;  // 3F
 };
 
-// Eigen-decomposition of the centred M*M^T (3F x 3F) or, when V < 3F, of the smaller Gram matrix M^T*M; keeps
-// max_bases vectors. Full self-adjoint solve: O(F^2 V + F^3).
-TrajectoryPca trajectory_pca(const Eigen::MatrixXd& trajectories, Eigen::Index max_bases);
+// a^T X, tiled over X's columns (deterministic for any thread count).
+Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads);
+
+// The smaller Gram matrix of the centred trajectories, lower triangle: X X^T (3F x 3F, the autocorrelation), or
+// X^T X (V x V) when V < 3F. Both share the non-zero eigenvalues. Cost O(min(3F, V)^2 * max(3F, V)).
+struct TrajectoryGram {
+  Eigen::MatrixXd lower;
+  bool of_rows = true;  // X X^T
+};
+TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads);
+
+// The Gram matrix of a run of frames [first, first + frames) inside the window `window_frames` long whose row Gram
+// this is: its rows are {axis * window_frames + f}. Centring is per row, so this is exactly that run's own Gram.
+Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window_lower, uint32_t window_frames, uint32_t first, uint32_t frames);
+
+
+struct TrajectoryPca {
+  Eigen::MatrixXd basis;        // 3F x K, orthonormal columns, by decreasing eigenvalue
+  Eigen::VectorXd eigenvalues;  // the leading eigenvalues, at least K of them
+  double energy = 0;            // ||X||^2, the sum of all eigenvalues
+  // Energy left outside the first n basis vectors (the truncation error of N_B = n).
+  double tail(Eigen::Index n) const;
+};
+
+struct PcaRequest {
+  Eigen::Index max_bases = 0;   // never more vectors than this
+  double residual_energy = 0;   // enough vectors that at most this much energy is left out (0: max_bases of them)
+  double headroom = 1.0;        // then this many times as many (rate control searches above its first guess)
+};
+
+// The leading eigenvectors of the Gram. Small Grams (n <= kFullSolveSize) get a full self-adjoint solve,
+// O(n^3); larger ones a partial Lanczos solve of only the vectors needed (Spectra), O(n^2 k) per restart, with k
+// doubled until the request holds. Through X^T X the vectors are mapped back by u = X w and re-orthonormalised.
+constexpr Eigen::Index kFullSolveSize = 900;
+// The leading eigenvalues of a lower Gram, decreasing: at least `count` of them (every one for a small Gram).
+Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& lower, Eigen::Index count);
+
+TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram, const PcaRequest& request,
+                             int threads);
 
 }  // namespace cobra

@@ -1,4 +1,5 @@
-// The encoder pipeline: input -> connectivity -> PCA and rate control per segment -> container.
+// The encoder pipeline: frames -> connectivity -> per window: segment plan -> PCA and rate control per segment ->
+// container.
 #include "cobra/encoder.hpp"
 
 #include <algorithm>
@@ -8,12 +9,18 @@
 #include "cobra/metrics.hpp"
 #include "codec/rate_control.hpp"
 #include "codec/segment_encoder.hpp"
+#include "codec/segment_planner.hpp"
 #include "codec/stream_header.hpp"
 #include "coders/connectivity/connectivity.hpp"
+#include "common/parallel.hpp"
 #include "container/container.hpp"
+#include "io/animation_validation.hpp"
+#include "metrics/frame_sums.hpp"
 
 namespace cobra {
 namespace {
+
+constexpr uint32_t kScanFrames = 64;  // frames per read in the statistics pass
 
 void check_options(const EncodeOptions& o) {
   auto bad = [](const std::string& what) { throw Error(ErrorCode::kInvalidArgument, what); };
@@ -22,15 +29,7 @@ void check_options(const EncodeOptions& o) {
   if (!(o.target_bpfv >= 0) || !std::isfinite(o.target_bpfv)) bad("target bpfv must be >= 0");
   if (!(o.coefficient_step >= 0) || !std::isfinite(o.coefficient_step)) bad("coefficient step must be >= 0");
   if (!(o.basis_step >= 0) || !std::isfinite(o.basis_step)) bad("basis step must be >= 0");
-}
-
-// A single vertex, or all vertices of every frame at one point, has no spread: KG is undefined, so aim at a tiny
-// absolute error instead (1e-6 of the bounding box per coordinate).
-double squared_error_for_kg(const Animation& a, double target_kg) {
-  double budget = (target_kg / 100.0) * (target_kg / 100.0) * centroid_spread(a);
-  if (budget > 0) return budget;
-  double scale = 1e-6 * std::max(bounding_box_diagonal(a), 1.0);
-  return 3.0 * a.frames * a.vertices * scale * scale;
+  if (o.threads < 0) bad("threads must be >= 0");
 }
 
 std::string number(double v) {
@@ -39,46 +38,161 @@ std::string number(double v) {
   return text;
 }
 
+// Frames of the source in memory: in place when resident, else read into a buffer.
+class FrameWindow {
+ public:
+  FrameWindow(FrameSource& source, uint32_t first, uint32_t count) {
+    const size_t frame_values = size_t(source.vertices()) * 3;
+    if (source.resident()) {
+      data_ = source.resident() + first * frame_values;
+    } else {
+      buffer_.resize(count * frame_values);
+      source.read(first, count, buffer_.data());
+      data_ = buffer_.data();
+    }
+  }
+  const float* data() const { return data_; }
+
+ private:
+  std::vector<float> buffer_;
+  const float* data_ = nullptr;
+};
+
+// One pass over the frames: checks them, and the figures the targets are relative to.
+struct SourceStatistics {
+  double spread = 0;  // centroid_spread
+  double diagonal = 0;
+};
+
+SourceStatistics scan(FrameSource& source) {
+  const uint32_t V = source.vertices();
+  SourceStatistics s;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (uint32_t first = 0; first < source.frames(); first += kScanFrames) {
+    const uint32_t count = std::min(kScanFrames, source.frames() - first);
+    FrameWindow w(source, first, count);
+    validate_positions(w.data(), first, count, V);
+    for (uint32_t f = 0; f < count; ++f) {
+      const float* frame = w.data() + size_t(f) * V * 3;
+      s.spread += frame_centroid_spread(frame, V);
+      for (uint32_t v = 0; v < V; ++v)
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], double(frame[v * 3 + k]));
+          hi[k] = std::max(hi[k], double(frame[v * 3 + k]));
+        }
+    }
+  }
+  s.diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return s;
+}
+
+// A single vertex, or all vertices of every frame at one point, has no spread: KG is undefined, so aim at a tiny
+// absolute error instead (1e-6 of the bounding box per coordinate).
+double squared_error_for_kg(const SourceStatistics& s, uint32_t frames, uint32_t vertices, double target_kg) {
+  double budget = (target_kg / 100.0) * (target_kg / 100.0) * s.spread;
+  if (budget > 0) return budget;
+  double scale = 1e-6 * std::max(s.diagonal, 1.0);
+  return 3.0 * frames * vertices * scale * scale;
+}
+
+// A segment as encoded, with what the report and the seam check need (its first and last frames, both ways).
+struct EncodedSegment {
+  SegmentEncoding encoding;
+  RateControlStats stats;
+  std::vector<float> first_decoded, last_decoded, first_original, last_original;
+};
+
+EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, const TrajectoryGram& gram,
+                              const RateGoal& goal, const RateControlFixed& fixed, const TraversalPlan& plan,
+                              int threads) {
+  TrajectoryView view(frames, where.frame_count, where.vertices);
+  const PcaRequest request = pca_request(goal, fixed, where.frame_count, where.vertices, gram.lower.diagonal().sum());
+  SegmentEncoder segment(where, std::move(view), gram, request, plan, threads);
+  EncodedSegment out;
+  out.encoding = rate_control(segment, goal, fixed, &out.stats);
+  const size_t frame_values = size_t(where.vertices) * 3;
+  const uint32_t last = where.frame_count - 1;
+  const Eigen::Index bases = out.encoding.model.basis.cols();
+  out.first_decoded.resize(frame_values);
+  out.last_decoded.resize(frame_values);
+  reconstruct_frames(out.encoding.model, 0, 1, bases, out.first_decoded.data());
+  reconstruct_frames(out.encoding.model, last, 1, bases, out.last_decoded.data());
+  out.first_original.assign(frames, frames + frame_values);
+  out.last_original.assign(frames + last * frame_values, frames + (last + 1) * frame_values);
+  out.encoding.model.coefficients.resize(0, 0);  // the rest of the model is not needed again
+  return out;
+}
+
+// The largest change of error across a seam, per vertex: |(a^_f - a^_{f-1}) - (a_f - a_{f-1})|.
+double seam_jump(const EncodedSegment& before, const EncodedSegment& after) {
+  double worst = 0;
+  for (size_t i = 0; i < before.last_decoded.size(); i += 3) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double decoded = double(after.first_decoded[i + k]) - double(before.last_decoded[i + k]);
+      const double original = double(after.first_original[i + k]) - double(before.last_original[i + k]);
+      d2 += (decoded - original) * (decoded - original);
+    }
+    worst = std::max(worst, d2);
+  }
+  return std::sqrt(worst);
+}
+
 }  // namespace
 
 std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, EncodeReport* report) {
   validate(a);
+  class InMemory final : public FrameSource {
+   public:
+    explicit InMemory(const Animation& a) : a_(a) {}
+    uint32_t frames() const override { return a_.frames; }
+    uint32_t vertices() const override { return a_.vertices; }
+    float start_frame() const override { return a_.start_frame; }
+    float sample_rate() const override { return a_.sample_rate; }
+    void read(uint32_t first, uint32_t count, float* out) override {
+      std::copy_n(a_.vertex(first, 0), size_t(count) * a_.vertices * 3, out);
+    }
+    const float* resident() const override { return a_.positions.data(); }
+
+   private:
+    const Animation& a_;
+  } source(a);
+  return encode(source, a.triangles, options, report);
+}
+
+std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& triangles, const EncodeOptions& options,
+                            EncodeReport* report) {
   check_options(options);
+  const uint32_t F = source.frames(), V = source.vertices();
+  validate_layout(F, V, triangles);
+  const int threads = resolve_thread_count(options.threads);
+  const SourceStatistics statistics = scan(source);
+
   ByteWriter connectivity_out;
-  Connectivity connectivity = encode_connectivity(a.vertices, a.triangles, connectivity_out);
+  Connectivity connectivity = encode_connectivity(V, triangles, connectivity_out);
   TraversalPlan plan = plan_traversal(connectivity);
 
   StreamHeader header;
-  header.frames = a.frames;
-  header.vertices = a.vertices;
+  header.frames = F;
+  header.vertices = V;
   header.triangles = uint32_t(connectivity.triangles.size());
-  header.start_frame = a.start_frame;
-  header.sample_rate = a.sample_rate;
-  header.segments.push_back({0, a.frames});
-  const std::vector<uint8_t> head = write_stream_header(header);
-  const size_t fixed_bytes = kMagic.size() + 4 + 4 * kSectionHeaderBytes + head.size() + connectivity_out.size();
+  header.start_frame = source.start_frame();
+  header.sample_rate = source.sample_rate();
 
   RateGoal goal;
   std::string target;
   const uint64_t bytes_target = options.target_bytes ? options.target_bytes
-                                : options.target_bpfv > 0
-                                    ? uint64_t(options.target_bpfv * double(a.frames) * a.vertices / 8.0)
-                                    : 0;
+                                : options.target_bpfv > 0 ? uint64_t(options.target_bpfv * double(F) * V / 8.0)
+                                                          : 0;
   if (options.target_max_error > 0) {
-    goal.kind = RateGoal::Kind::kMaxError;
-    goal.value = options.target_max_error;
+    goal = {RateGoal::Kind::kMaxError, options.target_max_error};
     target = "max_error<=" + number(options.target_max_error);
   } else if (bytes_target) {
     goal.kind = RateGoal::Kind::kBytes;
-    goal.value = double(bytes_target) - double(fixed_bytes);
     target = "bytes<=" + std::to_string(bytes_target);
-    if (goal.value <= 0)
-      throw Error(ErrorCode::kInvalidArgument, "a stream of " + std::to_string(bytes_target) +
-                                                   " bytes cannot hold even the connectivity (" +
-                                                   std::to_string(fixed_bytes) + " bytes)");
   } else {
-    goal.kind = RateGoal::Kind::kSquaredError;
-    goal.value = squared_error_for_kg(a, options.target_kg);
+    goal = {RateGoal::Kind::kSquaredError, squared_error_for_kg(statistics, F, V, options.target_kg)};
     target = "kg<=" + number(options.target_kg);
   }
 
@@ -86,52 +200,128 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
   const bool knobs_fixed = options.bases && options.coefficient_step > 0 &&
                            (options.basis_step > 0 || options.basis_coding != BasisCoding::kCobra);
   if (knobs_fixed) target = "none (knobs fixed)";
-
-  SegmentEncoder segment(a, 0, a.frames, plan, 0);
   const BasisMethod basis_method = options.basis_coding == BasisCoding::kFloat32   ? BasisMethod::kFloat32
                                    : options.basis_coding == BasisCoding::kFloat64 ? BasisMethod::kFloat64
                                                                                    : BasisMethod::kCobra;
-  RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method};
-  RateControlStats stats;
-  SegmentEncoding encoded = rate_control(segment, goal, fixed, &stats);
+  const RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method};
 
+  // Windows of frames, each planned into segments and encoded before the next is read.
+  std::vector<EncodedSegment> segments;
+  const std::vector<FrameRun> windows = split_evenly(F, (F + window_frame_limit(V) - 1) / window_frame_limit(V));
+  // Automatic segments need a model of the error goal; fixed knobs and size goals keep one segment per window
+  // unless the caller asks for a length.
+  auto segment_frames_in = [&](const FrameRun& window) {
+    return options.segment_frames                                 ? options.segment_frames
+           : fixed.bases || goal.kind == RateGoal::Kind::kBytes ? window.frames
+                                                                 : 0u;
+  };
+  // A size goal is shared by the segments in proportion to their frames, after the sections every stream has.
+  double payload_bytes = 0;
+  if (goal.kind == RateGoal::Kind::kBytes) {
+    size_t count = 0;
+    for (const FrameRun& w : windows)
+      count += std::max<size_t>(1, size_t(std::lround(double(w.frames) / segment_frames_in(w))));
+    const size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
+                               connectivity_out.size();
+    payload_bytes = double(bytes_target) - double(fixed_bytes);
+    if (payload_bytes <= 0)
+      throw Error(ErrorCode::kInvalidArgument, "a stream of " + std::to_string(bytes_target) +
+                                                   " bytes cannot hold even the connectivity (" +
+                                                   std::to_string(fixed_bytes) + " bytes)");
+  }
+  for (const FrameRun& window : windows) {
+    FrameWindow frames(source, window.first_frame, window.frames);
+    const double window_share = double(window.frames) / F;
+    const double window_budget = goal.kind == RateGoal::Kind::kSquaredError ? goal.value * window_share
+                                 : goal.kind == RateGoal::Kind::kMaxError
+                                     ? aimed_squared_error(goal, window.frames, V, 0)
+                                     : 1e-5 * statistics.spread * window_share;  // plan a size goal near KG 0.3
+    const std::vector<PlannedSegment> plan_w =
+        plan_segments(frames.data(), window.frames, V, window_budget, segment_frames_in(window), threads);
+    std::vector<EncodedSegment> encoded(plan_w.size());
+    // Segments side by side when there are enough of them, else threads inside each; the same bytes either way.
+    const int outer = int(std::min<size_t>(size_t(threads), plan_w.size()));
+    const int inner = std::max(1, threads / std::max(outer, 1));
+    parallel_for(int64_t(plan_w.size()), outer, [&](int64_t s) {
+      const PlannedSegment& p = plan_w[size_t(s)];
+      RateGoal segment_goal = goal;
+      // (shares add up to one; the hair off keeps their rounding from overshooting the whole)
+      if (goal.kind == RateGoal::Kind::kSquaredError) segment_goal.value = window_budget * p.error_share * (1 - 1e-12);
+      if (goal.kind == RateGoal::Kind::kBytes) segment_goal.value = payload_bytes * double(p.run.frames) / F;
+      SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
+                          p.run.frames, V, uint32_t(segments.size() + size_t(s))};
+      encoded[size_t(s)] = encode_segment(where.positions, where, p.gram, segment_goal, fixed, plan, inner);
+    });
+    for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
+  }
+
+  for (const EncodedSegment& s : segments)
+    header.segments.push_back({s.encoding.model.first_frame, s.encoding.model.frames});
+  const std::vector<uint8_t> head = write_stream_header(header);
   ContainerWriter container;
   container.add(kHeaderTag, head);
   container.add(kConnectivityTag, connectivity_out.bytes());
-  container.add(kBasisTag, encoded.basis_payload);
-  container.add(kCoefficientsTag, encoded.coefficient_payload);
+  for (const EncodedSegment& s : segments) {
+    container.add(kBasisTag, s.encoding.basis_payload);
+    container.add(kCoefficientsTag, s.encoding.coefficient_payload);
+  }
   std::vector<uint8_t> stream = container.finish();
 
   if (report) {
     EncodeReport& r = *report;
     r = EncodeReport();
-    r.frames = a.frames;
-    r.vertices = a.vertices;
+    r.frames = F;
+    r.vertices = V;
     r.triangles = header.triangles;
     r.total_bytes = stream.size();
-    r.section_bytes["container"] = kMagic.size() + 4 + 4 * kSectionHeaderBytes;
+    r.section_bytes["container"] = kMagic.size() + 4 + (2 + 2 * segments.size()) * kSectionHeaderBytes;
     r.section_bytes["header"] = head.size();
     r.section_bytes["connectivity"] = connectivity_out.size();
-    r.section_bytes["basis"] = encoded.basis_payload.size();
-    r.section_bytes["coefficients"] = encoded.coefficient_payload.size();
-    r.bpfv = 8.0 * double(stream.size()) / (double(a.frames) * a.vertices);
-    const double spread = centroid_spread(a);
-    r.kg_error = spread > 0 ? 100.0 * std::sqrt(encoded.squared_error / spread)
-                            : (encoded.squared_error == 0 ? 0.0 : INFINITY);
-    r.max_error = encoded.max_error;
-    r.bases = encoded.knobs.bases;
-    r.coefficient_step = encoded.knobs.coefficient_step;
-    r.basis_step = encoded.knobs.basis_step;
-    r.means_step = encoded.coded.means_step;
-    r.power_law_k = encoded.coded.law.k;
-    r.power_law_q = encoded.coded.law.q;
-    r.power_law_a = encoded.coded.law.a;
-    r.predictor_orders = encoded.coded.orders;
-    r.means_predictor_order = encoded.coded.means_order;
+    r.bpfv = 8.0 * double(stream.size()) / (double(F) * V);
+    auto kg = [&](double squared_error) {
+      return statistics.spread > 0 ? 100.0 * std::sqrt(squared_error / statistics.spread)
+                                   : (squared_error == 0 ? 0.0 : INFINITY);
+    };
+    double squared_error = 0;
+    bool met = true;
+    for (size_t i = 0; i < segments.size(); ++i) {
+      const SegmentEncoding& e = segments[i].encoding;
+      r.section_bytes["basis"] += e.basis_payload.size();
+      r.section_bytes["coefficients"] += e.coefficient_payload.size();
+      double segment_error = 0;
+      for (double f : e.frame_squared_errors) segment_error += f;
+      for (double f : e.frame_squared_errors) squared_error += f;  // frame order, as kg_error adds
+      r.max_error = std::max(r.max_error, e.max_error);
+      r.bases = std::max(r.bases, e.knobs.bases);
+      r.trial_encodes += segments[i].stats.trials;
+      r.bases_tried += segments[i].stats.bases_tried;
+      met = met && segments[i].stats.met;
+      SegmentReport sr;
+      sr.first_frame = e.model.first_frame;
+      sr.frames = e.model.frames;
+      sr.bases = e.knobs.bases;
+      sr.bytes = e.bytes();
+      sr.kg_error = kg(segment_error);
+      sr.max_error = e.max_error;
+      sr.first_frame_max_error = e.frame_max_errors.front();
+      sr.last_frame_max_error = e.frame_max_errors.back();
+      sr.seam_jump = i ? seam_jump(segments[i - 1], segments[i]) : 0.0;
+      r.segments.push_back(sr);
+    }
+    r.kg_error = kg(squared_error);
+    // Knobs and COBRA constants of the first segment (the only one, unless the animation was cut).
+    const SegmentEncoding& first = segments.front().encoding;
+    r.coefficient_step = first.knobs.coefficient_step;
+    r.basis_step = first.knobs.basis_step;
+    r.means_step = first.coded.means_step;
+    r.power_law_k = first.coded.law.k;
+    r.power_law_q = first.coded.law.q;
+    r.power_law_a = first.coded.law.a;
+    r.predictor_orders = first.coded.orders;
+    r.means_predictor_order = first.coded.means_order;
     r.target = target;
-    r.target_met = knobs_fixed || stats.met;
-    r.trial_encodes = stats.trials;
-    r.bases_tried = stats.bases_tried;
+    // Per-segment goals add up to the whole one (errors, sizes) or equal it (max error).
+    r.target_met = knobs_fixed || met;
   }
   return stream;
 }

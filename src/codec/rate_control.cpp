@@ -14,6 +14,9 @@ constexpr double kBasesFactor = 1.25;  // N_B search moves in steps of 25%, then
 constexpr int kRefineRounds = 2;  // one round costs ~2% of rate on pdance at KG 0.1
 // A trial within this fraction under the goal is taken as hitting it (closer would cost more trials than bits).
 constexpr double kCloseEnough = 0.985;
+// The N_B search starts where truncation alone uses this share of the aimed error, and rarely ends beyond twice that.
+constexpr double kStartTruncationShare = 0.3;
+constexpr double kBasesHeadroom = 2.0;
 
 class Search {
  public:
@@ -52,17 +55,8 @@ class Search {
   // What is minimised among trials that meet the goal: the rate, or for a size goal the error.
   double objective(const SegmentEncoding& e) const { return error_goal() ? double(e.bytes()) : e.squared_error; }
 
-  // The squared error a first trial at these bases aims for.
   double aimed_squared_error() const {
-    const double samples = 3.0 * segment_.frames() * segment_.vertices();
-    switch (goal_.kind) {
-      case RateGoal::Kind::kSquaredError: return goal_.value;
-      case RateGoal::Kind::kMaxError: return samples * goal_.value * goal_.value / 27.0;  // RMS ~ max / 3 per vertex
-      case RateGoal::Kind::kBytes:
-        // Start near KG 0.3 (a 1e-5 share of the energy); the secant steps then find the size.
-        return 1e-5 * segment_.eigenvalues().sum();
-    }
-    return goal_.value;
+    return cobra::aimed_squared_error(goal_, segment_.frames(), segment_.vertices(), segment_.energy());
   }
 
   Knobs knobs_at(uint32_t n, double scale) const {
@@ -178,7 +172,7 @@ class Search {
     const uint32_t most = segment_.max_bases();
     uint32_t start = 1;
     const double aimed = aimed_squared_error();
-    while (start < most && segment_.truncation_error(start) > 0.3 * aimed) ++start;
+    while (start < most && segment_.truncation_error(start) > kStartTruncationShare * aimed) ++start;
     auto up = [&](uint32_t n) { return std::min(most, std::max(n + 1, uint32_t(std::lround(n * kBasesFactor)))); };
     auto down = [&](uint32_t n) { return std::max(1u, std::min(n - 1, uint32_t(std::lround(n / kBasesFactor)))); };
 
@@ -228,6 +222,31 @@ class Search {
 };
 
 }  // namespace
+
+double aimed_squared_error(const RateGoal& goal, uint32_t frames, uint32_t vertices, double energy) {
+  const double samples = 3.0 * frames * vertices;
+  switch (goal.kind) {
+    case RateGoal::Kind::kSquaredError: return goal.value;
+    case RateGoal::Kind::kMaxError: return samples * goal.value * goal.value / 27.0;  // RMS ~ max / 3 per vertex
+    case RateGoal::Kind::kBytes:
+      // Start near KG 0.3 (a 1e-5 share of the energy); the secant steps then find the size.
+      return 1e-5 * energy;
+  }
+  return goal.value;
+}
+
+PcaRequest pca_request(const RateGoal& goal, const RateControlFixed& fixed, uint32_t frames, uint32_t vertices,
+                       double energy) {
+  PcaRequest r;
+  r.max_bases = Eigen::Index(std::min<uint64_t>(3ull * frames, vertices));
+  if (fixed.bases) {
+    r.max_bases = std::min<Eigen::Index>(r.max_bases, fixed.bases);
+    return r;
+  }
+  r.residual_energy = kStartTruncationShare * aimed_squared_error(goal, frames, vertices, energy);
+  r.headroom = kBasesHeadroom;
+  return r;
+}
 
 SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
                              RateControlStats* stats) {

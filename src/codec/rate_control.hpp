@@ -37,6 +37,13 @@ struct RateControlStats {
   bool met = false;
 };
 
+// The squared error the search aims its first trials at, for a segment of that size and centred energy.
+double aimed_squared_error(const RateGoal& goal, uint32_t frames, uint32_t vertices, double energy);
+
+// How many basis vectors the search may need: the PCA of a segment computes no more (partial solves are cheaper).
+PcaRequest pca_request(const RateGoal& goal, const RateControlFixed& fixed, uint32_t frames, uint32_t vertices,
+                       double energy);
+
 SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
                              RateControlStats* stats);
 

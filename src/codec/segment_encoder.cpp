@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/blocked_products.hpp"
 #include "cobra/error.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "common/byte_stream.hpp"
+#include "common/parallel.hpp"
+#include "metrics/frame_sums.hpp"
 
 namespace cobra {
 namespace {
@@ -15,63 +18,54 @@ namespace {
 // gain, and the integer indices stay far inside the coders' ranges.
 constexpr double kFinestRelativeStep = 1.0 / (1 << 26);
 
-Eigen::MatrixXd segment_trajectories(const Animation& a, uint32_t first, uint32_t frames) {
-  Eigen::MatrixXd m(3 * Eigen::Index(frames), a.vertices);
-  for (uint32_t f = 0; f < frames; ++f)
-    for (uint32_t v = 0; v < a.vertices; ++v) {
-      const float* p = a.vertex(first + f, v);
-      for (int k = 0; k < 3; ++k) m(k * Eigen::Index(frames) + f, v) = p[k];
-    }
-  return m;
-}
-
-// Least-squares coefficients against the decoded basis and means (closed loop): C = (B^T B)^-1 B^T (M - m^).
+// Least-squares coefficients against the decoded basis and means (closed loop): C = (B^T B)^-1 B^T (M - m^ 1^T),
+// with M - m^ 1^T = X + (m - m^) 1^T for the centred X. B^T X is taken as (B^T U) (U^T X) over the K vectors U the
+// PCA kept: K x V instead of 3F x V per trial. What that leaves out, E^T R with E = B^ - B (small: quantisation
+// noise) and R the energy beyond K (small: K is well past what the target needs), is second order; the final exact
+// measurement holds the result to its target anyway.
 struct ClosedLoop {
   Eigen::MatrixXd gram;  // B^T B
   Eigen::MatrixXd rhs;   // B^T (M - m^ 1^T)
   Eigen::MatrixXd coefficients;
 };
 
-ClosedLoop closed_loop_coefficients(const Eigen::MatrixXd& trajectories, const CodedBasis& coded) {
+ClosedLoop closed_loop_coefficients(const TrajectoryView& x, const Eigen::MatrixXd& pca_basis,
+                                    const Eigen::MatrixXd& pca_coefficients, const CodedBasis& coded, int threads) {
   const Eigen::MatrixXd& b = coded.basis;
   ClosedLoop c;
   c.gram = b.transpose() * b;
-  // B^T (M - m 1^T) = B^T M - (B^T m) 1^T, without a 3F x V temporary.
-  c.rhs = b.transpose() * trajectories;
-  c.rhs.colwise() -= b.transpose() * coded.means;
+  c.rhs = product(b.transpose() * pca_basis, pca_coefficients, threads);
+  c.rhs.colwise() += b.transpose() * (x.means() - coded.means);
   Eigen::MatrixXd normal = c.gram;
   // A basis vector quantised to all zeros makes B^T B singular; a tiny ridge keeps the solve defined.
   normal.diagonal().array() += 1e-12 * std::max(normal.trace(), 1e-300);
-  c.coefficients = normal.ldlt().solve(c.rhs);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+  c.coefficients.resize(c.rhs.rows(), c.rhs.cols());
+  for_column_tiles(c.rhs.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
+    c.coefficients.middleCols(first, width) = ldlt.solve(c.rhs.middleCols(first, width));
+  });
   return c;
 }
 
 }  // namespace
 
-SegmentEncoder::SegmentEncoder(const Animation& animation, uint32_t first_frame, uint32_t frames,
-                               const TraversalPlan& plan, uint32_t segment_index)
-    : animation_(animation),
-      first_frame_(first_frame),
-      frames_(frames),
-      plan_(plan),
-      segment_index_(segment_index),
-      trajectories_(segment_trajectories(animation, first_frame, frames)) {
-  pca_ = trajectory_pca(trajectories_, std::min(trajectories_.rows(), trajectories_.cols()));
-  coefficients_ = pca_.basis.transpose() * (trajectories_.colwise() - pca_.means);
-  squared_norm_ = trajectories_.squaredNorm();
-  row_sums_ = trajectories_.rowwise().sum();
-}
-
-double SegmentEncoder::truncation_error(uint32_t bases) const {
-  double tail = 0;
-  for (Eigen::Index i = bases; i < pca_.eigenvalues.size(); ++i) tail += pca_.eigenvalues(i);
-  return tail;
+SegmentEncoder::SegmentEncoder(const SegmentFrames& frames, TrajectoryView trajectories, const TrajectoryGram& gram,
+                               const PcaRequest& request, const TraversalPlan& plan, int threads)
+    : input_(frames), plan_(plan), threads_(threads), trajectories_(std::move(trajectories)) {
+  pca_ = trajectory_pca(trajectories_, gram, request, threads);
+  // The unquantised coefficients U^T X: Eq. 17's sums, their range, and the closed loop's projections.
+  pca_coefficients_ = transposed_product(pca_.basis, trajectories_, threads);
+  double peak = 1e-30;
+  for (Eigen::Index i = 0; i < pca_coefficients_.rows(); ++i) {
+    coefficient_sums_.push_back(pca_coefficients_.row(i).cwiseAbs().sum());
+    coefficient_peaks_.push_back(peak = std::max(peak, pca_coefficients_.row(i).cwiseAbs().maxCoeff()));
+  }
 }
 
 SegmentEncoder::CobraSteps SegmentEncoder::cobra_steps(uint32_t n, double q) const {
-  std::vector<double> sums(n);  // s_i of Eq. 17
+  std::vector<double> sums(coefficient_sums_.begin(), coefficient_sums_.begin() + n);
   double total = 0;
-  for (uint32_t i = 0; i < n; ++i) total += sums[i] = coefficients_.row(i).cwiseAbs().sum();
+  for (double s : sums) total += s;
   return {fit_power_law(exact_basis_steps(sums, q)), means_step(q, total, n, vertices())};
 }
 
@@ -81,14 +75,14 @@ double SegmentEncoder::modelled_coefficient_error(uint32_t bases, double step) c
 
 double SegmentEncoder::modelled_basis_error(uint32_t bases, double q) const {
   const CobraSteps steps = cobra_steps(bases, q);
-  const double rows = 3.0 * frames_;
+  const double rows = 3.0 * frames();
   double error = rows * vertices() * steps.means * steps.means / 12.0;
   for (uint32_t i = 0; i < bases; ++i) error += rows * std::pow(steps.basis.step(i + 1), 2) / 12.0 * pca_.eigenvalues(i);
   return error;
 }
 
 double SegmentEncoder::finest_coefficient_step(uint32_t bases) const {
-  return std::max(coefficients_.topRows(bases).cwiseAbs().maxCoeff(), 1e-30) * kFinestRelativeStep;
+  return (bases ? coefficient_peaks_[bases - 1] : 1e-30) * kFinestRelativeStep;
 }
 
 double SegmentEncoder::finest_basis_step(uint32_t n) const {
@@ -97,7 +91,7 @@ double SegmentEncoder::finest_basis_step(uint32_t n) const {
   for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.basis.step(i));
   // Basis entries are at most 1 in magnitude; the means are positions.
   const double for_basis = kFinestRelativeStep / smallest_unit;
-  const double means_magnitude = std::max(pca_.means.cwiseAbs().maxCoeff(), 1e-30);
+  const double means_magnitude = std::max(trajectories_.means().cwiseAbs().maxCoeff(), 1e-30);
   return std::max(for_basis, means_magnitude * kFinestRelativeStep / unit.means);
 }
 
@@ -106,17 +100,17 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   SegmentEncoding e;
   e.knobs = knobs;
   ByteWriter basis_out;
-  basis_out.put_varint(segment_index_);
+  basis_out.put_varint(input_.index);
   basis_out.put_varint(n);
   if (knobs.basis_method == BasisMethod::kCobra) {
     const CobraSteps steps = cobra_steps(n, knobs.basis_step);
-    e.coded = encode_basis(pca_.basis.leftCols(n), pca_.means, steps.basis, steps.means, basis_out);
+    e.coded = encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.basis, steps.means, basis_out);
   } else {
-    e.coded = encode_basis_raw(pca_.basis.leftCols(n), pca_.means, knobs.basis_method, basis_out);
+    e.coded = encode_basis_raw(pca_.basis.leftCols(n), trajectories_.means(), knobs.basis_method, basis_out);
   }
   e.basis_payload = basis_out.take();
 
-  ClosedLoop loop = closed_loop_coefficients(trajectories_, e.coded);
+  ClosedLoop loop = closed_loop_coefficients(trajectories_, pca_.basis, pca_coefficients_, e.coded, threads_);
   std::vector<int32_t> quantised(size_t(v_count) * n);
   for (uint32_t v = 0; v < v_count; ++v)
     for (uint32_t i = 0; i < n; ++i) {
@@ -126,15 +120,15 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
       quantised[size_t(v) * n + i] = int32_t(q);
     }
   ByteWriter coefficient_out;
-  coefficient_out.put_varint(segment_index_);
+  coefficient_out.put_varint(input_.index);
   coefficient_out.put_varint(n);
   coefficient_out.put_f64(knobs.coefficient_step);
-  encode_coefficients(plan_, quantised, n, coefficient_out);
+  encode_coefficients(plan_, quantised, n, coefficient_out, threads_);
   e.coefficient_payload = coefficient_out.take();
 
   // The decoder's model, built from the same integers in the same way.
-  e.model.first_frame = first_frame_;
-  e.model.frames = frames_;
+  e.model.first_frame = input_.first_frame;
+  e.model.frames = frames();
   e.model.basis = e.coded.basis;
   e.model.means = e.coded.means;
   e.model.coefficients.resize(n, v_count);
@@ -142,34 +136,41 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
     for (uint32_t i = 0; i < n; ++i) e.model.coefficients(i, v) = double(quantised[size_t(v) * n + i]) * knobs.coefficient_step;
 
   if (measure == Measure::kModelled) {
-    // ||X - B C||^2 = ||X||^2 - 2 <C, B^T X> + <C, B^T B C> with X = M - m 1^T: O(N^2 V) instead of a
-    // reconstruction; exact but for the final rounding to float32.
-    const Eigen::VectorXd& m = e.coded.means;
-    const double x_norm = squared_norm_ - 2 * m.dot(row_sums_) + double(v_count) * m.squaredNorm();
-    const Eigen::MatrixXd& c = e.model.coefficients;
+    // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
+    // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
+    const double x_norm = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
+    const Eigen::MatrixXd c = e.model.coefficients;
     const double cross = (c.array() * loop.rhs.array()).sum();
-    const double quadratic = (c.array() * (loop.gram * c).array()).sum();
+    const double quadratic = (c.array() * product(loop.gram, c, threads_).array()).sum();
     e.squared_error = std::max(x_norm - 2 * cross + quadratic, 0.0);
     e.max_error = NAN;
     return e;
   }
 
-  // Measure what the decoder will produce, frame by frame (no full copy of the animation).
-  std::vector<float> frame(size_t(v_count) * 3);
-  for (uint32_t f = 0; f < frames_; ++f) {
-    reconstruct_frames(e.model, f, 1, Eigen::Index(n), frame.data());
-    const float* original = animation_.vertex(first_frame_ + f, 0);
+  // Measure what the decoder will produce, frame by frame (no full copy of the animation); per-frame sums added in
+  // frame order, as kg_error adds them, so the figures agree to the bit.
+  e.frame_squared_errors.assign(frames(), 0.0);
+  e.frame_max_errors.assign(frames(), 0.0);
+  parallel_for(frames(), threads_, [&](int64_t f) {
+    std::vector<float> frame(size_t(v_count) * 3);
+    reconstruct_frames(e.model, uint32_t(f), 1, Eigen::Index(n), frame.data());
+    const float* original = input_.positions + size_t(f) * v_count * 3;
+    double worst = 0;
     for (uint32_t v = 0; v < v_count; ++v) {
       double d2 = 0;
       for (int k = 0; k < 3; ++k) {
         double d = double(original[v * 3 + k]) - double(frame[v * 3 + k]);
         d2 += d * d;
-        e.squared_error += d * d;  // summed in kg_error's order, so the figures agree to the bit
       }
-      e.max_error = std::max(e.max_error, d2);
+      worst = std::max(worst, d2);
     }
+    e.frame_squared_errors[size_t(f)] = frame_squared_error(original, frame.data(), v_count);
+    e.frame_max_errors[size_t(f)] = std::sqrt(worst);
+  });
+  for (uint32_t f = 0; f < frames(); ++f) {
+    e.squared_error += e.frame_squared_errors[f];
+    e.max_error = std::max(e.max_error, e.frame_max_errors[f]);
   }
-  e.max_error = std::sqrt(e.max_error);
   return e;
 }
 

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "analysis/trajectory_pca.hpp"
-#include "cobra/animation.hpp"
 #include "codec/segment_model.hpp"
 #include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
@@ -25,22 +24,33 @@ struct SegmentEncoding {
   std::vector<uint8_t> basis_payload, coefficient_payload;
   SegmentModel model;  // exactly what the decoder will hold
   CodedBasis coded;
-  double squared_error = 0;  // ||A - A^||^2 over the segment
+  double squared_error = 0;  // ||A - A^||^2 over the segment (exact: the per-frame sums added in frame order)
   double max_error = 0;      // largest vertex distance
+  std::vector<double> frame_squared_errors, frame_max_errors;  // exact measure only, per frame of the segment
   size_t bytes() const { return basis_payload.size() + coefficient_payload.size(); }
+};
+
+// A run of frames of the input: frame_count x V x 3 floats, frame-major, kept alive by the caller while encoding.
+struct SegmentFrames {
+  const float* positions = nullptr;
+  uint32_t first_frame = 0;  // in the whole animation
+  uint32_t frame_count = 0;
+  uint32_t vertices = 0;
+  uint32_t index = 0;  // segment number in the stream
 };
 
 class SegmentEncoder {
  public:
-  // frames [first_frame, first_frame + F) of `animation` (whose connectivity gave `plan`).
-  SegmentEncoder(const Animation& animation, uint32_t first_frame, uint32_t frames, const TraversalPlan& plan,
-                 uint32_t segment_index);
+  // `trajectories` (over frames.positions) and `gram` are the segment's; the PCA keeps what `request` asks. plan
+  // comes from the animation's connectivity.
+  SegmentEncoder(const SegmentFrames& frames, TrajectoryView trajectories, const TrajectoryGram& gram,
+                 const PcaRequest& request, const TraversalPlan& plan, int threads);
 
-  uint32_t frames() const { return frames_; }
-  uint32_t vertices() const { return uint32_t(trajectories_.cols()); }
+  uint32_t frames() const { return input_.frame_count; }
+  uint32_t vertices() const { return input_.vertices; }
   uint32_t max_bases() const { return uint32_t(pca_.basis.cols()); }
-  const Eigen::VectorXd& eigenvalues() const { return pca_.eigenvalues; }
-  double truncation_error(uint32_t bases) const;  // sum of the dropped eigenvalues
+  double energy() const { return pca_.energy; }
+  double truncation_error(uint32_t bases) const { return pca_.tail(bases); }
 
   // Modelled squared errors (uniform quantisation noise through an orthonormal basis), to place the first trial.
   double modelled_coefficient_error(uint32_t bases, double step) const;
@@ -64,15 +74,14 @@ class SegmentEncoder {
   };
   CobraSteps cobra_steps(uint32_t n, double q) const;
 
-  const Animation& animation_;
-  uint32_t first_frame_, frames_;
+  SegmentFrames input_;
   const TraversalPlan& plan_;
-  uint32_t segment_index_;
-  Eigen::MatrixXd trajectories_;   // 3F x V
+  int threads_;
+  TrajectoryView trajectories_;       // centred 3F x V, built in tiles, and the row means
   TrajectoryPca pca_;
-  Eigen::MatrixXd coefficients_;   // all PCA coefficients, max_bases x V (Eq. 17's c, uncoded)
-  double squared_norm_ = 0;        // ||M||^2
-  Eigen::VectorXd row_sums_;       // M 1
+  Eigen::MatrixXd pca_coefficients_;      // U^T X, K x V, for the K vectors kept
+  std::vector<double> coefficient_sums_;  // s_i of Eq. 17: sum over vertices of |c_i|, per kept basis vector
+  std::vector<double> coefficient_peaks_; // running max of |c| over the first i + 1 basis vectors
 };
 
 }  // namespace cobra

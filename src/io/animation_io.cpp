@@ -45,13 +45,22 @@ Animation read_animation(const std::string& path, const std::string& mesh_path) 
     parse_pc2(bytes.data(), bytes.size(), path, a);
   else
     parse_mdd(bytes.data(), bytes.size(), path, a);
-  ObjMesh mesh = read_obj(mesh_path);
-  if (mesh.vertex_count() != a.vertices)
-    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices but " +
-                                          path + " has " + std::to_string(a.vertices));
-  a.triangles = std::move(mesh.triangles);
+  try {
+    a.triangles = read_mesh_triangles(mesh_path, a.vertices);
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::kBadInput) throw;
+    throw Error(ErrorCode::kBadInput, std::string(e.what()) + " (the vertex count of " + path + ")");
+  }
   validate(a);
   return a;
+}
+
+std::vector<Triangle> read_mesh_triangles(const std::string& mesh_path, uint32_t vertices) {
+  ObjMesh mesh = read_obj(mesh_path);
+  if (mesh.vertex_count() != vertices)
+    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices, not " +
+                                          std::to_string(vertices));
+  return std::move(mesh.triangles);
 }
 
 void write_animation(const std::string& path, const Animation& a, const std::string& mesh_path) {

@@ -4,6 +4,7 @@
 
 #include "cobra/animation.hpp"
 #include "cobra/error.hpp"
+#include "io/animation_validation.hpp"
 
 namespace cobra {
 
@@ -13,22 +14,34 @@ std::vector<Triangle> canonical_triangles(std::vector<Triangle> triangles) {
   return triangles;
 }
 
+namespace {
+[[noreturn]] void fail(const std::string& problem) { throw Error(ErrorCode::kInvalidArgument, problem); }
+}  // namespace
+
+void validate_layout(uint32_t frames, uint32_t vertices, const std::vector<Triangle>& triangles) {
+  if (frames == 0) fail("the animation has no frames");
+  if (vertices == 0) fail("the animation has no vertices");
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (uint32_t i : triangles[t])
+      if (i >= vertices)
+        fail("triangle " + std::to_string(t) + " uses vertex " + std::to_string(i) + ", beyond the " +
+             std::to_string(vertices) + " vertices");
+}
+
+void validate_positions(const float* positions, uint32_t first_frame, uint32_t frames, uint32_t vertices) {
+  const size_t values = size_t(frames) * vertices * 3;
+  for (size_t i = 0; i < values; ++i)
+    if (!std::isfinite(positions[i]))
+      fail("vertex " + std::to_string((i / 3) % vertices) + " of frame " +
+           std::to_string(first_frame + i / 3 / vertices) + " has a non-finite coordinate");
+}
+
 void validate(const Animation& a) {
-  auto fail = [](const std::string& problem) { throw Error(ErrorCode::kInvalidArgument, problem); };
-  if (a.frames == 0) fail("the animation has no frames");
-  if (a.vertices == 0) fail("the animation has no vertices");
-  if (a.positions.size() != size_t(a.frames) * a.vertices * 3)
+  if (a.frames && a.vertices && a.positions.size() != size_t(a.frames) * a.vertices * 3)
     fail("positions hold " + std::to_string(a.positions.size()) + " values, expected F*V*3 = " +
          std::to_string(size_t(a.frames) * a.vertices * 3));
-  for (size_t t = 0; t < a.triangles.size(); ++t)
-    for (uint32_t i : a.triangles[t])
-      if (i >= a.vertices)
-        fail("triangle " + std::to_string(t) + " uses vertex " + std::to_string(i) + ", beyond the " +
-             std::to_string(a.vertices) + " vertices");
-  for (size_t i = 0; i < a.positions.size(); ++i)
-    if (!std::isfinite(a.positions[i]))
-      fail("vertex " + std::to_string((i / 3) % a.vertices) + " of frame " + std::to_string(i / 3 / a.vertices) +
-           " has a non-finite coordinate");
+  validate_layout(a.frames, a.vertices, a.triangles);
+  validate_positions(a.positions.data(), 0, a.frames, a.vertices);
 }
 
 }  // namespace cobra

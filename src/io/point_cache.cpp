@@ -28,10 +28,10 @@ float be_float(const uint8_t* p) {
 
 }  // namespace
 
-void parse_pc2(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
-  if (size < kPc2HeaderBytes || std::memcmp(data, kPc2Signature, 12) != 0)
+PointCacheHeader read_pc2_header(const uint8_t* data, size_t available, uint64_t file_size, const std::string& path) {
+  if (available < kPc2HeaderBytes || std::memcmp(data, kPc2Signature, 12) != 0)
     bad(path, "not a PC2 file (no POINTCACHE2 signature)");
-  ByteReader in(data + 12, size - 12, path);
+  ByteReader in(data + 12, kPc2HeaderBytes - 12, path);
   uint32_t version = in.get_u32();
   int32_t points = int32_t(in.get_u32());
   float start = in.get_f32(), rate = in.get_f32();
@@ -39,39 +39,60 @@ void parse_pc2(const uint8_t* data, size_t size, const std::string& path, Animat
   if (version != 1) bad(path, "PC2 version " + std::to_string(version) + " (only 1 exists)");
   if (points <= 0 || samples <= 0) bad(path, "PC2 header declares " + std::to_string(points) + " points and " +
                                                  std::to_string(samples) + " samples");
-  uint64_t values = uint64_t(points) * uint64_t(samples) * 3;
-  if (values * 4 != in.remaining())
+  const uint64_t values = uint64_t(points) * uint64_t(samples) * 3;
+  if (values * 4 != file_size - kPc2HeaderBytes)
     bad(path, "PC2 header declares " + std::to_string(samples) + " frames of " + std::to_string(points) +
                   " points (" + std::to_string(values * 4) + " bytes) but the file holds " +
-                  std::to_string(in.remaining()) + " bytes of positions");
-  animation.frames = uint32_t(samples);
-  animation.vertices = uint32_t(points);
-  animation.start_frame = start;
-  animation.sample_rate = rate;
-  animation.positions.resize(size_t(values));
-  std::memcpy(animation.positions.data(), in.cursor(), size_t(values) * 4);  // little-endian host assumed (x86, ARM)
+                  std::to_string(file_size - kPc2HeaderBytes) + " bytes of positions");
+  return {uint32_t(samples), uint32_t(points), start, rate, kPc2HeaderBytes, false};
 }
 
-void parse_mdd(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
-  if (size < 8) bad(path, "too short for an MDD header");
+PointCacheHeader read_mdd_header(const uint8_t* data, size_t available, uint64_t file_size, const std::string& path) {
+  if (available < 8 || file_size < 8) bad(path, "too short for an MDD header");
   int32_t frames = int32_t(load_be32(data)), points = int32_t(load_be32(data + 4));
   if (frames <= 0 || points <= 0)
     bad(path, "MDD header declares " + std::to_string(frames) + " frames and " + std::to_string(points) + " points");
-  uint64_t values = uint64_t(frames) * uint64_t(points) * 3;
-  uint64_t expected = 8 + uint64_t(frames) * 4 + values * 4;
-  if (size != expected)
+  const uint64_t values = uint64_t(frames) * uint64_t(points) * 3;
+  const uint64_t expected = 8 + uint64_t(frames) * 4 + values * 4;
+  if (file_size != expected)
     bad(path, "MDD header declares " + std::to_string(frames) + " frames of " + std::to_string(points) +
-                  " points (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(size));
-  const uint8_t* times = data + 8;
-  const uint8_t* values_start = times + size_t(frames) * 4;
-  animation.frames = uint32_t(frames);
-  animation.vertices = uint32_t(points);
-  animation.start_frame = 0.0f;
-  float t0 = be_float(times), t1 = frames > 1 ? be_float(times + 4) : t0;
-  // MDD stores a time per frame; keep the frame rate it implies.
-  animation.sample_rate = (frames > 1 && t1 > t0) ? 1.0f / (t1 - t0) : 1.0f;
-  animation.positions.resize(size_t(values));
-  for (size_t i = 0; i < values; ++i) animation.positions[i] = be_float(values_start + 4 * i);
+                  " points (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(file_size));
+  // MDD stores a time per frame; keep the frame rate the first two imply.
+  float rate = 1.0f;
+  if (frames > 1 && available >= 16) {
+    const float t0 = be_float(data + 8), t1 = be_float(data + 12);
+    if (t1 > t0) rate = 1.0f / (t1 - t0);
+  }
+  return {uint32_t(frames), uint32_t(points), 0.0f, rate, 8 + uint64_t(frames) * 4, true};
+}
+
+void decode_positions(const PointCacheHeader& h, const uint8_t* bytes, size_t values, float* out) {
+  if (!h.big_endian) {
+    std::memcpy(out, bytes, values * 4);  // little-endian host assumed (x86, ARM)
+    return;
+  }
+  for (size_t i = 0; i < values; ++i) out[i] = be_float(bytes + 4 * i);
+}
+
+namespace {
+
+void parse_point_cache(const PointCacheHeader& h, const uint8_t* data, Animation& animation) {
+  animation.frames = h.frames;
+  animation.vertices = h.vertices;
+  animation.start_frame = h.start_frame;
+  animation.sample_rate = h.sample_rate;
+  animation.positions.resize(size_t(h.frames) * h.vertices * 3);
+  decode_positions(h, data + h.positions_offset, animation.positions.size(), animation.positions.data());
+}
+
+}  // namespace
+
+void parse_pc2(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
+  parse_point_cache(read_pc2_header(data, size, size, path), data, animation);
+}
+
+void parse_mdd(const uint8_t* data, size_t size, const std::string& path, Animation& animation) {
+  parse_point_cache(read_mdd_header(data, size, size, path), data, animation);
 }
 
 std::vector<uint8_t> pc2_bytes(const Animation& a) {

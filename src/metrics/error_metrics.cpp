@@ -3,6 +3,7 @@
 
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
+#include "metrics/frame_sums.hpp"
 
 namespace cobra {
 namespace {
@@ -16,26 +17,38 @@ void require_same_shape(const Animation& a, const Animation& b) {
 
 }  // namespace
 
+double frame_centroid_spread(const float* frame, uint32_t vertices) {
+  double centroid[3] = {0, 0, 0};
+  for (uint32_t v = 0; v < vertices; ++v)
+    for (int k = 0; k < 3; ++k) centroid[k] += frame[v * 3 + k];
+  for (double& c : centroid) c /= vertices;
+  double spread = 0;
+  for (uint32_t v = 0; v < vertices; ++v)
+    for (int k = 0; k < 3; ++k) spread += (frame[v * 3 + k] - centroid[k]) * (frame[v * 3 + k] - centroid[k]);
+  return spread;
+}
+
+double frame_squared_error(const float* original, const float* decoded, uint32_t vertices) {
+  double sum = 0;
+  for (size_t i = 0; i < size_t(vertices) * 3; ++i) {
+    const double d = double(original[i]) - double(decoded[i]);
+    sum += d * d;
+  }
+  return sum;
+}
+
 double centroid_spread(const Animation& a) {
   double spread = 0;
-  for (uint32_t f = 0; f < a.frames; ++f) {
-    double centroid[3] = {0, 0, 0};
-    for (uint32_t v = 0; v < a.vertices; ++v)
-      for (int k = 0; k < 3; ++k) centroid[k] += a.vertex(f, v)[k];
-    for (double& c : centroid) c /= a.vertices;
-    for (uint32_t v = 0; v < a.vertices; ++v)
-      for (int k = 0; k < 3; ++k) spread += (a.vertex(f, v)[k] - centroid[k]) * (a.vertex(f, v)[k] - centroid[k]);
-  }
+  if (a.vertices == 0) return 0;
+  for (uint32_t f = 0; f < a.frames; ++f) spread += frame_centroid_spread(a.vertex(f, 0), a.vertices);
   return spread;
 }
 
 double kg_error(const Animation& a, const Animation& b) {
   require_same_shape(a, b);
   double diff = 0;
-  for (size_t i = 0; i < a.positions.size(); ++i) {
-    double d = double(a.positions[i]) - double(b.positions[i]);
-    diff += d * d;
-  }
+  if (a.vertices == 0) return 0;
+  for (uint32_t f = 0; f < a.frames; ++f) diff += frame_squared_error(a.vertex(f, 0), b.vertex(f, 0), a.vertices);
   const double spread = centroid_spread(a);
   if (spread == 0) return diff == 0 ? 0.0 : INFINITY;
   return 100.0 * std::sqrt(diff / spread);

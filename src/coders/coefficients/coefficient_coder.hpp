@@ -15,8 +15,9 @@ namespace cobra {
 constexpr int64_t kMaxCoefficientIndex = int64_t(1) << 30;
 
 // quantised: V x N_B, vertex-major (quantised[v * bases + i]).
+// The N_B streams are coded on up to `threads` threads; the bytes do not depend on the count.
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
-                         ByteWriter& out);
+                         ByteWriter& out, int threads = 1);
 std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
                                          uint32_t vertices);
 

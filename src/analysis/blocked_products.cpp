@@ -1,0 +1,48 @@
+#include "analysis/blocked_products.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "common/parallel.hpp"
+
+namespace cobra {
+namespace {
+
+constexpr Eigen::Index kRowTile = 192;
+
+Eigen::Index tiles(Eigen::Index size, Eigen::Index tile) { return (size + tile - 1) / tile; }
+
+}  // namespace
+
+Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads) {
+  Eigen::MatrixXd out(a.cols(), b.cols());
+  for_column_tiles(b.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
+    out.middleCols(first, width).noalias() = a.transpose() * b.middleCols(first, width);
+  });
+  return out;
+}
+
+Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads) {
+  Eigen::MatrixXd out(a.rows(), b.cols());
+  for_column_tiles(b.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
+    out.middleCols(first, width).noalias() = a * b.middleCols(first, width);
+  });
+  return out;
+}
+
+Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads) {
+  const Eigen::Index n = x.rows(), blocks = tiles(n, kRowTile);
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;  // (row block, column block), column <= row
+  for (Eigen::Index i = 0; i < blocks; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) pairs.emplace_back(i, j);
+  parallel_for(int64_t(pairs.size()), threads, [&](int64_t p) {
+    const auto [i, j] = pairs[size_t(p)];
+    const Eigen::Index r = i * kRowTile, c = j * kRowTile;
+    const Eigen::Index rows = std::min(kRowTile, n - r), cols = std::min(kRowTile, n - c);
+    out.block(r, c, rows, cols).noalias() = x.middleRows(r, rows) * x.middleRows(c, cols).transpose();
+  });
+  return out;
+}
+
+}  // namespace cobra

@@ -1,0 +1,33 @@
+// Dense products split into fixed tiles that threads share. Each tile is one single-threaded Eigen product over the
+// full inner dimension, so every entry is summed in the same order whatever the thread count (Eigen's own threading
+// changes its blocking with the thread count, and with it the last bits). Cost as the plain product; no extra memory.
+#pragma once
+#include <Eigen/Dense>
+
+#include <algorithm>
+
+#include "common/parallel.hpp"
+
+namespace cobra {
+
+constexpr Eigen::Index kColumnTile = 512;
+
+// fn(first, width) for fixed tiles of kColumnTile columns out of `columns`, on up to `threads` threads.
+template <class Fn>
+void for_column_tiles(Eigen::Index columns, int threads, Fn&& fn) {
+  parallel_for((columns + kColumnTile - 1) / kColumnTile, threads, [&](int64_t t) {
+    const Eigen::Index first = Eigen::Index(t) * kColumnTile;
+    fn(first, std::min(kColumnTile, columns - first));
+  });
+}
+
+// a^T * b, tiled over b's columns.
+Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);
+
+// a * b, tiled over b's columns.
+Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);
+
+// The lower triangle of x * x^T (upper left unspecified), tiled over blocks of rows.
+Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads);
+
+}  // namespace cobra

@@ -1,0 +1,15 @@
+// The checks behind validate(), in pieces for inputs read window by window. Each throws kInvalidArgument naming the
+// first problem.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "cobra/animation.hpp"
+
+namespace cobra {
+
+void validate_layout(uint32_t frames, uint32_t vertices, const std::vector<Triangle>& triangles);
+// frames [first_frame, first_frame + frames) of an animation, frame-major xyz.
+void validate_positions(const float* positions, uint32_t first_frame, uint32_t frames, uint32_t vertices);
+
+}  // namespace cobra

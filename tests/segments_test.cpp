@@ -1,0 +1,116 @@
+// Temporal segments, threads and streamed input: each must leave the decoder's output exactly the encoder's.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+}  // namespace
+// Two different motions back to back: the second half moves each vertex as the first half moved its mirror image
+// across the sheet, so the two halves share no spatial modes and one PCA over both pays for the bases of each.
+Animation changing_motion(uint32_t frames_each) {
+  Animation a = procedural::make_sheet_animation({40, 30, frames_each});
+  const uint32_t V = a.vertices;
+  std::vector<float> second(a.positions.size());
+  for (uint32_t f = 0; f < a.frames; ++f)
+    for (uint32_t v = 0; v < V; ++v)
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t mirror = V - 1 - v;
+        second[(size_t(f) * V + v) * 3 + k] = a.vertex(0, v)[k] + (a.vertex(f, mirror)[k] - a.vertex(0, mirror)[k]);
+      }
+  a.positions.insert(a.positions.end(), second.begin(), second.end());
+  a.frames *= 2;
+  return a;
+}
+
+namespace {
+TEST(Segments, FixedLengthSegmentsDecodeExactlyWithRandomAccess) {
+  Animation a = procedural::make_sheet_animation({16, 12, 120});
+  EncodeOptions o;
+  o.segment_frames = 40;
+  EncodeReport r;
+  std::vector<uint8_t> stream = encode(a, o, &r);
+  ASSERT_EQ(r.segments.size(), 3u);
+  Decoder d(stream);
+  ASSERT_EQ(d.segment_count(), 3u);
+  Animation all = d.decode_all();
+  EXPECT_EQ(kg_error(a, all), r.kg_error);
+  EXPECT_EQ(max_vertex_error(a, all), r.max_error);
+  EXPECT_LE(r.kg_error, o.target_kg);
+  std::vector<float> frame(size_t(a.vertices) * 3);
+  for (uint32_t f : {0u, 39u, 40u, 41u, 79u, 80u, 119u}) {
+    d.decode_frame(f, frame.data());
+    EXPECT_TRUE(std::equal(frame.begin(), frame.end(), all.vertex(f, 0))) << "frame " << f;
+  }
+  for (size_t i = 0; i < r.segments.size(); ++i) {
+    const SegmentReport& s = r.segments[i];
+    EXPECT_EQ(s.first_frame, 40 * i);
+    EXPECT_EQ(d.segment(uint32_t(i)).first_frame, s.first_frame);
+    EXPECT_LE(s.first_frame_max_error, s.max_error);
+    EXPECT_LE(s.last_frame_max_error, s.max_error);
+    if (i) {
+      EXPECT_LE(s.seam_jump, s.first_frame_max_error + r.segments[i - 1].last_frame_max_error + 1e-7);
+    }
+  }
+}
+
+TEST(Segments, StreamIsTheSameForAnyThreadCount) {
+  for (uint32_t segment_frames : {0u, 30u}) {
+    Animation a = procedural::make_sheet_animation({20, 16, 90});
+    EncodeOptions o;
+    o.segment_frames = segment_frames;
+    o.threads = 1;
+    const std::vector<uint8_t> one = encode(a, o);
+    o.threads = 2;
+    EXPECT_EQ(encode(a, o), one) << "segment frames " << segment_frames;
+    o.threads = 3;
+    EXPECT_EQ(encode(a, o), one) << "segment frames " << segment_frames;
+  }
+}
+
+TEST(Segments, StreamedPointCacheGivesTheSameStreamAsMemory) {
+  Animation a = procedural::make_sheet_animation({12, 10, 70});
+  const std::string path = (std::filesystem::temp_directory_path() / "cobra_segments_test.pc2").string();
+  write_animation(path, a);
+  EncodeOptions o;
+  o.segment_frames = 35;
+  std::unique_ptr<FrameSource> source = open_point_cache(path);
+  EXPECT_EQ(source->frames(), a.frames);
+  EXPECT_EQ(encode(*source, a.triangles, o), encode(a, o));
+  std::filesystem::remove(path);
+}
+
+// The rate model's choice against real encodes of the alternatives: within 2% of the best of one PCA, halves and
+// quarters.
+TEST(Segments, AutomaticChoiceIsNearTheBestOfTheAlternatives) {
+  Animation a = changing_motion(100);
+  EncodeOptions o;
+  o.target_kg = 0.1;
+  EncodeReport automatic;
+  encode(a, o, &automatic);
+  EXPECT_LE(automatic.kg_error, 0.1);
+  size_t best = SIZE_MAX;
+  for (uint32_t frames : {a.frames, a.frames / 2, a.frames / 4}) {
+    o.segment_frames = frames;
+    EncodeReport r;
+    encode(a, o, &r);
+    EXPECT_EQ(r.segments.size(), a.frames / frames);
+    best = std::min(best, r.total_bytes);
+  }
+  EXPECT_LE(double(automatic.total_bytes), 1.02 * double(best));
+}
+
+TEST(Segments, AutomaticChoiceKeepsOnePcaOverAUniformClip) {
+  Animation a = procedural::make_sheet_animation({24, 20, 200});
+  EncodeReport r;
+  encode(a, EncodeOptions(), &r);
+  EXPECT_EQ(r.segments.size(), 1u);
+}
+
+}  // namespace
+}  // namespace cobra
