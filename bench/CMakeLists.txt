@@ -21,3 +21,9 @@ add_executable(cobra_rate_control_sweep rate_control_sweep.cpp)
 target_link_libraries(cobra_rate_control_sweep PRIVATE cobra_internal)
 target_compile_definitions(cobra_rate_control_sweep PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cobra_target_warnings(cobra_rate_control_sweep)
+
+# Speed and memory against F and V, the 1000 x 35k clip, and the decode's GEMM bound.
+add_executable(cobra_scaling_bench scaling_bench.cpp)
+target_link_libraries(cobra_scaling_bench PRIVATE cobra cobra_procedural benchmark::benchmark Eigen3::Eigen)
+target_compile_definitions(cobra_scaling_bench PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cobra_target_warnings(cobra_scaling_bench)

@@ -103,12 +103,13 @@ struct EncodedSegment {
   std::vector<float> first_decoded, last_decoded, first_original, last_original;
 };
 
-EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, const TrajectoryGram& gram,
+EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, TrajectoryGram gram,
                               const RateGoal& goal, const RateControlFixed& fixed, const TraversalPlan& plan,
                               int threads) {
   TrajectoryView view(frames, where.frame_count, where.vertices);
   const PcaRequest request = pca_request(goal, fixed, where.frame_count, where.vertices, gram.lower.diagonal().sum());
   SegmentEncoder segment(where, std::move(view), gram, request, plan, threads);
+  gram = TrajectoryGram();  // (3F)^2 doubles the search does not need
   EncodedSegment out;
   out.encoding = rate_control(segment, goal, fixed, &out.stats);
   const size_t frame_values = size_t(where.vertices) * 3;
@@ -236,21 +237,21 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
                                  : goal.kind == RateGoal::Kind::kMaxError
                                      ? aimed_squared_error(goal, window.frames, V, 0)
                                      : 1e-5 * statistics.spread * window_share;  // plan a size goal near KG 0.3
-    const std::vector<PlannedSegment> plan_w =
+    std::vector<PlannedSegment> plan_w =
         plan_segments(frames.data(), window.frames, V, window_budget, segment_frames_in(window), threads);
     std::vector<EncodedSegment> encoded(plan_w.size());
     // Segments side by side when there are enough of them, else threads inside each; the same bytes either way.
     const int outer = int(std::min<size_t>(size_t(threads), plan_w.size()));
     const int inner = std::max(1, threads / std::max(outer, 1));
     parallel_for(int64_t(plan_w.size()), outer, [&](int64_t s) {
-      const PlannedSegment& p = plan_w[size_t(s)];
+      PlannedSegment& p = plan_w[size_t(s)];
       RateGoal segment_goal = goal;
       // (shares add up to one; the hair off keeps their rounding from overshooting the whole)
       if (goal.kind == RateGoal::Kind::kSquaredError) segment_goal.value = window_budget * p.error_share * (1 - 1e-12);
       if (goal.kind == RateGoal::Kind::kBytes) segment_goal.value = payload_bytes * double(p.run.frames) / F;
       SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
                           p.run.frames, V, uint32_t(segments.size() + size_t(s))};
-      encoded[size_t(s)] = encode_segment(where.positions, where, p.gram, segment_goal, fixed, plan, inner);
+      encoded[size_t(s)] = encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner);
     });
     for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
   }

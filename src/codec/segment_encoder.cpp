@@ -126,6 +126,28 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   encode_coefficients(plan_, quantised, n, coefficient_out, threads_);
   e.coefficient_payload = coefficient_out.take();
 
+  if (measure == Measure::kModelled) {
+    // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
+    // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32. Summed over fixed column
+    // tiles (no N x V temporaries; the same bits for any thread count).
+    const double x_norm = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
+    std::vector<double> tile_sums(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
+    for_column_tiles(v_count, threads_, [&](Eigen::Index first, Eigen::Index width) {
+      Eigen::MatrixXd c(n, width);
+      for (Eigen::Index v = 0; v < width; ++v)
+        for (uint32_t i = 0; i < n; ++i)
+          c(i, v) = double(quantised[size_t(first + v) * n + i]) * knobs.coefficient_step;
+      const Eigen::MatrixXd gc = loop.gram * c;
+      tile_sums[size_t(first / kColumnTile)] =
+          -2 * (c.array() * loop.rhs.middleCols(first, width).array()).sum() + (c.array() * gc.array()).sum();
+    });
+    double sum = x_norm;
+    for (double t : tile_sums) sum += t;
+    e.squared_error = std::max(sum, 0.0);
+    e.max_error = NAN;
+    return e;
+  }
+
   // The decoder's model, built from the same integers in the same way.
   e.model.first_frame = input_.first_frame;
   e.model.frames = frames();
@@ -134,18 +156,7 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   e.model.coefficients.resize(n, v_count);
   for (uint32_t v = 0; v < v_count; ++v)
     for (uint32_t i = 0; i < n; ++i) e.model.coefficients(i, v) = double(quantised[size_t(v) * n + i]) * knobs.coefficient_step;
-
-  if (measure == Measure::kModelled) {
-    // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
-    // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
-    const double x_norm = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
-    const Eigen::MatrixXd c = e.model.coefficients;
-    const double cross = (c.array() * loop.rhs.array()).sum();
-    const double quadratic = (c.array() * product(loop.gram, c, threads_).array()).sum();
-    e.squared_error = std::max(x_norm - 2 * cross + quadratic, 0.0);
-    e.max_error = NAN;
-    return e;
-  }
+  loop = ClosedLoop();  // not needed for measuring
 
   // Measure what the decoder will produce, frame by frame (no full copy of the animation); per-frame sums added in
   // frame order, as kg_error adds them, so the figures agree to the bit.

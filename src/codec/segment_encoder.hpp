@@ -22,7 +22,7 @@ struct Knobs {
 struct SegmentEncoding {
   Knobs knobs;
   std::vector<uint8_t> basis_payload, coefficient_payload;
-  SegmentModel model;  // exactly what the decoder will hold
+  SegmentModel model;  // exactly what the decoder will hold (exact measure only)
   CodedBasis coded;
   double squared_error = 0;  // ||A - A^||^2 over the segment (exact: the per-frame sums added in frame order)
   double max_error = 0;      // largest vertex distance

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -54,21 +55,31 @@ class PointCacheSource final : public FrameSource {
     if (uint64_t(first) + count > header_.frames)
       throw Error(ErrorCode::kInvalidArgument, path_ + ": frames " + std::to_string(first) + "+" +
                                                    std::to_string(count) + " beyond " + std::to_string(header_.frames));
+    // In chunks through a small buffer: a window of frames is held once (as floats), not twice.
     const size_t values = size_t(count) * header_.vertices * 3;
-    bytes_.resize(values * 4);
-    uint64_t offset = header_.positions_offset + uint64_t(first) * header_.vertices * 12;
-    size_t done = 0;
-    while (done < bytes_.size()) {
-      const ssize_t got = ::pread(fd_, bytes_.data() + done, bytes_.size() - done, off_t(offset + done));
+    const uint64_t offset = header_.positions_offset + uint64_t(first) * header_.vertices * 12;
+    for (size_t done = 0; done < values;) {
+      const size_t chunk = std::min(kChunkValues, values - done);
+      bytes_.resize(chunk * 4);
+      read_exactly(bytes_.data(), bytes_.size(), offset + uint64_t(done) * 4);
+      decode_positions(header_, bytes_.data(), chunk, out + done);
+      done += chunk;
+    }
+  }
+
+ private:
+  static constexpr size_t kChunkValues = size_t(1) << 22;  // 16 MB
+
+  void read_exactly(uint8_t* to, size_t size, uint64_t offset) {
+    for (size_t done = 0; done < size;) {
+      const ssize_t got = ::pread(fd_, to + done, size - done, off_t(offset + done));
       if (got < 0 && errno == EINTR) continue;
       if (got < 0) io_error(path_, "cannot read");
       if (got == 0) throw Error(ErrorCode::kIo, path_ + ": file shrank while being read");
       done += size_t(got);
     }
-    decode_positions(header_, bytes_.data(), values, out);
   }
 
- private:
   std::string path_;
   int fd_ = -1;
   PointCacheHeader header_;

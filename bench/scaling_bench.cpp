@@ -1,0 +1,202 @@
+// Speed and memory as F and V grow. Clips are built from the shared data (a clip looped back and forth to F frames,
+// tiled side by side with time offsets to multiply V) and from the procedural wave sheet. Each encode runs in a
+// child process so its peak memory (ru_maxrss) can be read against the raw input size.
+//   build/bench/cobra_scaling_bench [--benchmark_filter=...]
+//   COBRA_SCALING_LARGE=1 adds 2000/4000 frames and 100k vertices.
+// After the run it prints the growth exponents of encode time in F and in V (log-log least squares).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "bench_data.hpp"
+#include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
+
+using namespace cobra;
+
+namespace {
+
+// `copies` copies of a shared clip side by side, each starting 37 frames later, played back and forth to `frames`.
+Animation tiled_clip(const std::string& name, uint32_t frames, uint32_t copies) {
+  const std::string base = (bench::data_directory() / name / name).string();
+  const Animation clip = read_animation(base + ".pc2", base + ".obj");
+  std::vector<uint32_t> order;
+  for (uint32_t f = 0; f < clip.frames; ++f) order.push_back(f);
+  for (uint32_t f = clip.frames - 2; f > 0; --f) order.push_back(f);
+  float lo = INFINITY, hi = -INFINITY;
+  for (size_t i = 0; i < clip.positions.size(); i += 3) lo = std::min(lo, clip.positions[i]), hi = std::max(hi, clip.positions[i]);
+  Animation a;
+  a.frames = frames;
+  a.vertices = clip.vertices * copies;
+  a.positions.resize(size_t(a.frames) * a.vertices * 3);
+  for (uint32_t f = 0; f < frames; ++f)
+    for (uint32_t c = 0; c < copies; ++c) {
+      const uint32_t source = order[(f + 37 * c) % order.size()];
+      for (uint32_t v = 0; v < clip.vertices; ++v)
+        for (int k = 0; k < 3; ++k)
+          a.vertex(f, c * clip.vertices + v)[k] = clip.vertex(source, v)[k] + (k == 0 ? 1.1f * (hi - lo) * c : 0.0f);
+    }
+  for (uint32_t c = 0; c < copies; ++c)
+    for (const Triangle& t : clip.triangles)
+      a.triangles.push_back({t[0] + c * clip.vertices, t[1] + c * clip.vertices, t[2] + c * clip.vertices});
+  return a;
+}
+
+struct ChildResult {
+  double seconds = 0, peak_mb = 0, raw_mb = 0, bpfv = 0, kg = 0;
+  uint32_t segments = 0, bases = 0;
+};
+
+// Builds the clip and encodes it in a child process; the stream goes to `stream_path` if given.
+template <class Make>
+ChildResult encode_in_child(Make make, const EncodeOptions& options, const std::string& stream_path = "") {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    Animation a = make();
+    ChildResult r;
+    r.raw_mb = double(a.positions.size()) * 4 / 1e6;
+    EncodeReport report;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<uint8_t> stream = encode(a, options, &report);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.bpfv = report.bpfv, r.kg = report.kg_error;
+    r.segments = uint32_t(report.segments.size()), r.bases = report.bases;
+    if (!stream_path.empty()) write_file_atomically(stream_path, stream);
+    if (write(fds[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  ChildResult r;
+  const bool got = read(fds[0], &r, sizeof r) == ssize_t(sizeof r);
+  close(fds[0]);
+  int status = 0;
+  struct rusage usage;
+  wait4(pid, &status, 0, &usage);
+  if (!got) return {};
+  r.peak_mb = double(usage.ru_maxrss) / 1e3;  // kilobytes on Linux
+  return r;
+}
+
+std::map<std::string, std::vector<std::pair<double, double>>> growth;  // series -> (size, seconds)
+
+void report(benchmark::State& state, const ChildResult& r) {
+  state.SetIterationTime(r.seconds);
+  state.counters["encode_s"] = r.seconds;
+  state.counters["peak_MB"] = r.peak_mb;
+  state.counters["raw_MB"] = r.raw_mb;
+  state.counters["memory_over_raw"] = r.peak_mb / std::max(r.raw_mb, 1e-9);
+  state.counters["bpfv"] = r.bpfv;
+  state.counters["kg"] = r.kg;
+  state.counters["segments"] = r.segments;
+  state.counters["bases"] = r.bases;
+}
+
+EncodeOptions at_kg(double kg) {
+  EncodeOptions o;
+  o.target_kg = kg;
+  return o;
+}
+
+void BM_EncodeFrames(benchmark::State& state) {
+  const uint32_t frames = uint32_t(state.range(0));
+  for (auto _ : state) {
+    ChildResult r = encode_in_child([&] { return tiled_clip("pdance", frames, 1); }, at_kg(0.1));
+    report(state, r);
+    growth["F (pdance, V 7061)"].push_back({double(frames), r.seconds});
+  }
+}
+
+void BM_EncodeVertices(benchmark::State& state) {
+  const uint32_t copies = uint32_t(state.range(0));
+  for (auto _ : state) {
+    ChildResult r = encode_in_child([&] { return tiled_clip("pdance", 200, copies); }, at_kg(0.1));
+    report(state, r);
+    growth["V (pdance tiled, F 200)"].push_back({7061.0 * copies, r.seconds});
+  }
+}
+
+void BM_EncodeWaveSheet(benchmark::State& state) {
+  const uint32_t side = uint32_t(state.range(0));
+  for (auto _ : state) {
+    ChildResult r = encode_in_child([&] { return procedural::make_sheet_animation({side, side, 300}); }, at_kg(0.1));
+    report(state, r);
+    growth["V (wave sheet, F 300)"].push_back({double(side) * side, r.seconds});
+  }
+}
+
+// The figure: 1000 frames x 35k vertices at KG 0.1; then decoding it, and one PCA over the whole clip.
+void BM_Clip1000x35k(benchmark::State& state) {
+  const std::string path = "/tmp/cobra_scaling_1000x35k.cobra";
+  auto make = [] { return tiled_clip("pdance", 1000, 5); };
+  for (auto _ : state) {
+    ChildResult r = encode_in_child(make, at_kg(0.1), path);
+    report(state, r);
+    EncodeOptions one_pca = at_kg(0.1);
+    one_pca.segment_frames = 1000;
+    ChildResult whole = encode_in_child(make, one_pca);
+    state.counters["one_pca_bpfv"] = whole.bpfv;
+    Decoder d(read_file_bytes(path));
+    std::vector<float> all(size_t(d.frames()) * d.vertices() * 3);
+    auto start = std::chrono::steady_clock::now();
+    d.decode_frames(0, d.frames(), all.data());
+    const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.counters["decode_s"] = full;
+    state.counters["decode_Mvertex_per_s"] = double(d.frames()) * d.vertices() / full / 1e6;
+    std::mt19937 rng(1);
+    start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 20; ++i) d.decode_frame(uint32_t(rng() % d.frames()), all.data());
+    state.counters["one_frame_ms"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 20 * 1e3;
+    // The decode's GEMM bound: Eigen's float GEMM rate on the same shapes, as vertex-positions per second.
+    const Eigen::Index n = d.bases(), V = d.vertices();
+    Eigen::MatrixXf basis = Eigen::MatrixXf::Random(3 * 100, n), coefficients = Eigen::MatrixXf::Random(n, V);
+    start = std::chrono::steady_clock::now();
+    Eigen::MatrixXf out = basis * coefficients;
+    const double gemm = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    benchmark::DoNotOptimize(out.data());
+    const double bound = 100.0 * V / gemm;
+    state.counters["gemm_bound_Mvertex_per_s"] = bound / 1e6;
+    state.counters["decode_over_gemm_bound"] = double(d.frames()) * V / full / bound;
+  }
+  std::remove(path.c_str());
+}
+
+std::vector<int64_t> frame_counts() {
+  std::vector<int64_t> f{100, 250, 500, 1000};
+  if (std::getenv("COBRA_SCALING_LARGE")) f.insert(f.end(), {2000, 4000});
+  return f;
+}
+
+}  // namespace
+
+BENCHMARK(BM_EncodeFrames)->ArgsProduct({frame_counts()})->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_EncodeVertices)->Arg(1)->Arg(2)->Arg(5)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_EncodeWaveSheet)->Arg(32)->Arg(100)->Arg(200)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Clip1000x35k)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  for (const auto& [series, points] : growth) {
+    if (points.size() < 2) continue;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& [size, seconds] : points) {
+      const double x = std::log(size), y = std::log(std::max(seconds, 1e-9));
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double n = double(points.size());
+    std::printf("encode time grows as %s^%.2f\n", series.c_str(), (n * sxy - sx * sy) / (n * sxx - sx * sx));
+  }
+  benchmark::Shutdown();
+  return 0;
+}
