@@ -8,7 +8,6 @@
 namespace cobra {
 namespace {
 
-constexpr Eigen::Index kRowTile = 192;
 
 Eigen::Index tiles(Eigen::Index size, Eigen::Index tile) { return (size + tile - 1) / tile; }
 
@@ -30,16 +29,22 @@ Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int 
   return out;
 }
 
-Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads) {
-  const Eigen::Index n = x.rows(), blocks = tiles(n, kRowTile);
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+void for_lower_tiles(Eigen::Index n, int threads,
+                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn) {
+  const Eigen::Index blocks = tiles(n, kRowTile);
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;  // (row block, column block), column <= row
   for (Eigen::Index i = 0; i < blocks; ++i)
     for (Eigen::Index j = 0; j <= i; ++j) pairs.emplace_back(i, j);
   parallel_for(int64_t(pairs.size()), threads, [&](int64_t p) {
     const auto [i, j] = pairs[size_t(p)];
     const Eigen::Index r = i * kRowTile, c = j * kRowTile;
-    const Eigen::Index rows = std::min(kRowTile, n - r), cols = std::min(kRowTile, n - c);
+    fn(r, std::min(kRowTile, n - r), c, std::min(kRowTile, n - c));
+  });
+}
+
+Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads) {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.rows(), x.rows());
+  for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
     out.block(r, c, rows, cols).noalias() = x.middleRows(r, rows) * x.middleRows(c, cols).transpose();
   });
   return out;

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <functional>
 
 #include "common/parallel.hpp"
 
@@ -20,6 +21,13 @@ void for_column_tiles(Eigen::Index columns, int threads, Fn&& fn) {
     fn(first, std::min(kColumnTile, columns - first));
   });
 }
+
+constexpr Eigen::Index kRowTile = 192;
+
+// fn(first_row, rows, first_col, cols) for every tile on or below the diagonal of an n x n matrix cut in
+// kRowTile squares, on up to `threads` threads.
+void for_lower_tiles(Eigen::Index n, int threads,
+                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn);
 
 // a^T * b, tiled over b's columns.
 Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);

@@ -12,8 +12,6 @@
 namespace cobra {
 namespace {
 
-constexpr Eigen::Index kRowTile = 192;
-
 // Lanczos starts with this many vectors and doubles them until the request holds.
 constexpr Eigen::Index kFirstPartialCount = 48;
 
@@ -91,20 +89,13 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
   }
   // Tiles of the output in parallel, each summed over the vertex tiles in order: deterministic, and X is built
   // piecewise (rows of a tile only), never whole.
-  const Eigen::Index n = x.rows(), blocks = (n + kRowTile - 1) / kRowTile;
-  g.lower = Eigen::MatrixXd::Zero(n, n);
-  std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
-  for (Eigen::Index i = 0; i < blocks; ++i)
-    for (Eigen::Index j = 0; j <= i; ++j) pairs.emplace_back(i, j);
-  parallel_for(int64_t(pairs.size()), threads, [&](int64_t p) {
-    const auto [i, j] = pairs[size_t(p)];
-    const Eigen::Index r = i * kRowTile, c = j * kRowTile;
-    const Eigen::Index rows = std::min(kRowTile, n - r), cols = std::min(kRowTile, n - c);
+  g.lower = Eigen::MatrixXd::Zero(x.rows(), x.rows());
+  for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
     auto tile = g.lower.block(r, c, rows, cols);
     for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
       const Eigen::Index width = std::min(kColumnTile, x.cols() - v);
       const Eigen::MatrixXd left = x.block(r, rows, v, width);
-      if (i == j) {
+      if (r == c) {
         tile.noalias() += left * left.transpose();
       } else {
         tile.noalias() += left * x.block(c, cols, v, width).transpose();
