@@ -147,23 +147,37 @@ void BM_Clip1000x35k(benchmark::State& state) {
     ChildResult whole = encode_in_child(make, one_pca);
     state.counters["one_pca_bpfv"] = whole.bpfv;
     Decoder d(read_file_bytes(path));
+    d.set_threads(0);
     std::vector<float> all(size_t(d.frames()) * d.vertices() * 3);
     auto start = std::chrono::steady_clock::now();
-    d.decode_frames(0, d.frames(), all.data());
-    const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double full = INFINITY;
+    for (int run = 0; run < 3; ++run) {  // the best of three (this machine's memory bandwidth varies)
+      start = std::chrono::steady_clock::now();
+      d.decode_frames(0, d.frames(), all.data());
+      full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
     state.counters["decode_s"] = full;
     state.counters["decode_Mvertex_per_s"] = double(d.frames()) * d.vertices() / full / 1e6;
-    std::mt19937 rng(1);
-    start = std::chrono::steady_clock::now();
-    for (int i = 0; i < 20; ++i) d.decode_frame(uint32_t(rng() % d.frames()), all.data());
-    state.counters["one_frame_ms"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 20 * 1e3;
-    // The decode's GEMM bound: Eigen's float GEMM rate on the same shapes, as vertex-positions per second.
+    for (int threads : {1, 0}) {
+      d.set_threads(threads);
+      std::mt19937 rng(1);
+      start = std::chrono::steady_clock::now();
+      for (int i = 0; i < 50; ++i) d.decode_frame(uint32_t(rng() % d.frames()), all.data());
+      state.counters[threads == 1 ? "one_frame_ms_1_thread" : "one_frame_ms"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 50 * 1e3;
+    }
+    // The decode's GEMM bound: Eigen's float GEMM rate (threaded by OpenMP here) on the decode's shapes, as
+    // vertex-positions per second.
     const Eigen::Index n = d.bases(), V = d.vertices();
     Eigen::MatrixXf basis = Eigen::MatrixXf::Random(3 * 100, n), coefficients = Eigen::MatrixXf::Random(n, V);
-    start = std::chrono::steady_clock::now();
-    Eigen::MatrixXf out = basis * coefficients;
-    const double gemm = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    benchmark::DoNotOptimize(out.data());
+    Eigen::MatrixXf out(3 * 100, V);
+    double gemm = INFINITY;
+    for (int run = 0; run < 4; ++run) {  // the best of four, the first also touching `out`
+      start = std::chrono::steady_clock::now();
+      out.noalias() = basis * coefficients;
+      gemm = std::min(gemm, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      benchmark::DoNotOptimize(out.data());
+    }
     const double bound = 100.0 * V / gemm;
     state.counters["gemm_bound_Mvertex_per_s"] = bound / 1e6;
     state.counters["decode_over_gemm_bound"] = double(d.frames()) * V / full / bound;

@@ -58,9 +58,13 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   EXPECT_EQ(seg.frames, info.frames);
   EXPECT_EQ(seg.bases, info.bases);
   // t = B c + m by hand for vertex 3, frame 5, x: the same model the decoder evaluates.
-  double x = seg.means[5];
+  float x = seg.means[5];
   for (uint32_t i = 0; i < seg.bases; ++i) x += seg.basis[i * 3 * seg.frames + 5] * seg.coefficients[i * info.vertices + 3];
-  EXPECT_FLOAT_EQ(float(x), all[(size_t(5) * info.vertices + 3) * 3]);
+  EXPECT_EQ(x, all[(size_t(5) * info.vertices + 3) * 3]) << "the same floats as the decoder";
+  ASSERT_EQ(cobra_decoder_set_threads(d, 2), COBRA_OK);
+  std::vector<float> threaded(all.size());
+  ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 0, threaded.data(), threaded.size()), COBRA_OK);
+  EXPECT_EQ(threaded, all);
   cobra_decoder_close(d);
 }
 

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", input, "cobra stream, '-' for standard input")->required();
   app.add_option("-o,--output", output, "decoded animation (.pc2, .mdd, or an OBJ pattern)")->required();
   app.add_option("--mesh", mesh, "also write the triangles and frame 0 as this OBJ (point caches)");
+  int threads = 0;
+  app.add_option("--threads", threads, "threads to use (default 0: every core; the output is the same)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("-f,--force", force, "overwrite existing output files");
   app.add_flag("-q,--quiet", quiet, "print nothing but errors");
   try {
@@ -47,7 +50,9 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> stream = read_input_bytes(input);
     Animation animation;
     try {
-      animation = Decoder(stream).decode_all();
+      Decoder decoder(stream);
+      decoder.set_threads(threads);
+      animation = decoder.decode_all();
     } catch (const Error& e) {
       throw Error(e.code(), (input == "-" ? std::string("standard input") : input) + ": " + e.what());
     }

@@ -105,6 +105,9 @@ COBRA_API cobra_status cobra_decoder_triangles(const cobra_decoder* decoder, uin
  * cheaper, coarser preview. capacity counts floats. */
 COBRA_API cobra_status cobra_decoder_frame(const cobra_decoder* decoder, uint32_t frame, uint32_t max_bases, float* out,
                                            size_t capacity);
+/* Threads for the frame calls (default 1, 0 = every core; the output does not depend on it). Not concurrently with
+ * other calls on this decoder. */
+COBRA_API cobra_status cobra_decoder_set_threads(cobra_decoder* decoder, int threads);
 /* Frames [first, first + count) into out (count * vertices * 3 floats). */
 COBRA_API cobra_status cobra_decoder_frames(const cobra_decoder* decoder, uint32_t first, uint32_t count,
                                             uint32_t max_bases, float* out, size_t capacity);
@@ -112,9 +115,11 @@ COBRA_API cobra_status cobra_decoder_frames(const cobra_decoder* decoder, uint32
 /* The decoded PCA model of one temporal segment, for t = B c + m on the GPU. Pointers stay valid until close. */
 typedef struct cobra_segment {
   uint32_t first_frame, frames, bases;
-  const double* basis;        /* 3 * frames x bases, column-major (rows x_1..x_F, y_1..y_F, z_1..z_F) */
-  const double* means;        /* 3 * frames */
-  const double* coefficients; /* bases x vertices, row-major */
+  /* Floats, exactly what the decoder evaluates: position = means + sum_i basis * coefficients, in order of i. */
+  const float* basis;        /* 3 * frames x bases, column-major (rows x_1..x_F, y_1..y_F, z_1..z_F), scaled by the
+                                coefficient step */
+  const float* means;        /* 3 * frames */
+  const float* coefficients; /* bases x vertices, row-major, integer-valued */
 } cobra_segment;
 
 COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);

@@ -48,10 +48,17 @@ class COBRA_EXPORT Decoder {
   // vertex shader). Pointers stay valid while the Decoder lives.
   struct Segment {
     uint32_t first_frame = 0, frames = 0, bases = 0;
-    const double* basis = nullptr;         // 3 * frames x bases, column-major: rows x_1..x_F, y_1..y_F, z_1..z_F
-    const double* means = nullptr;         // 3 * frames
-    const double* coefficients = nullptr;  // bases x V, row-major: coefficients[i * V + v]
+    // In float, exactly what the decoder evaluates: position = means + sum over i of basis * coefficient, summed
+    // in order of i.
+    const float* basis = nullptr;         // 3 * frames x bases, column-major: rows x_1..x_F, y_1..y_F, z_1..z_F;
+                                          // the decoded basis already multiplied by the coefficient step
+    const float* means = nullptr;         // 3 * frames
+    const float* coefficients = nullptr;  // bases x V, row-major: coefficients[i * V + v], integer-valued
   };
+  // Threads for decode_frame(s) and decode_all (default 1; 0 = every core); the floats do not depend on it. Not to be
+  // called while other threads decode.
+  void set_threads(int threads);
+
   uint32_t segment_count() const;
   Segment segment(uint32_t index) const;
 

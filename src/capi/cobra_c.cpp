@@ -206,6 +206,14 @@ cobra_status cobra_decoder_frame(const cobra_decoder* decoder, uint32_t frame, u
   return cobra_decoder_frames(decoder, frame, 1, max_bases, out, capacity);
 }
 
+cobra_status cobra_decoder_set_threads(cobra_decoder* decoder, int threads) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder, "decoder is required")) return s;
+    decoder->decoder.set_threads(threads);
+    return COBRA_OK;
+  });
+}
+
 cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment) {
   return guarded([&] {
     if (cobra_status s = need(decoder && segment, "decoder and segment are required")) return s;

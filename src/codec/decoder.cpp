@@ -9,6 +9,7 @@
 #include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
+#include "common/parallel.hpp"
 #include "container/container.hpp"
 
 namespace cobra {
@@ -18,6 +19,7 @@ struct Decoder::State {
   std::vector<Triangle> triangles;
   std::vector<SegmentModel> segments;
   uint32_t bases = 0;
+  int threads = 1;
 };
 
 namespace {
@@ -61,6 +63,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
 
   st.segments.resize(h.segments.size());
   std::vector<uint8_t> have_basis(h.segments.size(), 0), have_coefficients(h.segments.size(), 0);
+  std::vector<CodedBasis> decoded(h.segments.size());  // until the segment's coefficients arrive
   for (const Section& s : sections) {
     if (s.tag != kBasisTag) continue;
     ByteReader in = section_reader(s);
@@ -69,13 +72,11 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
     have_basis[index] = 1;
     uint32_t bases = uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * h.segments[index].frames),
                                            "basis count"));
-    CodedBasis coded = decode_basis(in, h.segments[index].frames, bases);
+    decoded[index] = decode_basis(in, h.segments[index].frames, bases);
     in.expect_end();
     SegmentModel& m = st.segments[index];
     m.first_frame = h.segments[index].first_frame;
     m.frames = h.segments[index].frames;
-    m.basis = std::move(coded.basis);
-    m.means = std::move(coded.means);
   }
   for (const Section& s : sections) {
     if (s.tag != kCoefficientsTag) continue;
@@ -84,15 +85,16 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
     if (!have_basis[index] || have_coefficients[index]) in.fail("coefficients without a basis, or twice");
     have_coefficients[index] = 1;
     SegmentModel& m = st.segments[index];
-    uint64_t bases = in.get_count(uint64_t(m.basis.cols()), "basis count");
-    if (bases != uint64_t(m.basis.cols())) in.fail("coefficient and basis counts differ");
+    const uint64_t basis_count = uint64_t(decoded[index].basis.cols());
+    uint64_t bases = in.get_count(basis_count, "basis count");
+    if (bases != basis_count) in.fail("coefficient and basis counts differ");
     double step = in.get_f64();
     if (!(step > 0) || !std::isfinite(step)) in.fail("coefficient step is not positive and finite");
     std::vector<int32_t> q = decode_coefficients(in, plan, uint32_t(bases), h.vertices);
     in.expect_end();
-    m.coefficients.resize(Eigen::Index(bases), h.vertices);
-    for (uint32_t v = 0; v < h.vertices; ++v)
-      for (uint32_t i = 0; i < bases; ++i) m.coefficients(i, v) = double(q[size_t(v) * bases + i]) * step;
+    m = make_segment_model(m.first_frame, m.frames, decoded[index].basis, decoded[index].means, q.data(),
+                           h.vertices, step);
+    decoded[index] = CodedBasis();
   }
   for (size_t i = 0; i < h.segments.size(); ++i) {
     if (!have_basis[i] || !have_coefficients[i])
@@ -126,9 +128,12 @@ void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t
     const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
     if (begin >= end) continue;
     const Eigen::Index bases = std::min<Eigen::Index>(max_bases, s.basis.cols());
-    reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values);
+    reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values,
+                       state_->threads);
   }
 }
+
+void Decoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
 
 uint32_t Decoder::segment_count() const { return uint32_t(state_->segments.size()); }
 

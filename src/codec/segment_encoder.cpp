@@ -149,13 +149,8 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   }
 
   // The decoder's model, built from the same integers in the same way.
-  e.model.first_frame = input_.first_frame;
-  e.model.frames = frames();
-  e.model.basis = e.coded.basis;
-  e.model.means = e.coded.means;
-  e.model.coefficients.resize(n, v_count);
-  for (uint32_t v = 0; v < v_count; ++v)
-    for (uint32_t i = 0; i < n; ++i) e.model.coefficients(i, v) = double(quantised[size_t(v) * n + i]) * knobs.coefficient_step;
+  e.model = make_segment_model(input_.first_frame, frames(), e.coded.basis, e.coded.means, quantised.data(), v_count,
+                               knobs.coefficient_step);
   loop = ClosedLoop();  // not needed for measuring
 
   // Measure what the decoder will produce, frame by frame (no full copy of the animation); per-frame sums added in

@@ -1,46 +1,115 @@
 #include "codec/segment_model.hpp"
 
 #include <algorithm>
+#include <cstring>
+
+#include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
 
 constexpr Eigen::Index kVertexBlock = 256;
+constexpr int kLanes = 8;           // one AVX register of floats (two SSE ones)
+constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing each load of the coefficients
 
-// Clones for AVX2 and the baseline: wider registers, same IEEE operations in the same order (no FMA contraction
-// under ISO C++), so every build and every machine produces the same floats.
+// out[r][v] = means[r] + sum_i b[r][i] c[i][v], for R rows and kLanes vertices at a time: the R accumulators stay in
+// registers while i runs, so each coefficient load feeds R multiply-adds. Per output value the operations and
+// their order are those of the plain loop (no FMA contraction under ISO C++), so any clone, any R, any blocking
+// gives the same floats.
+using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
+
+template <int R>
 __attribute__((target_clones("avx2", "default")))
-void accumulate_block(double* acc, const double* coefficients, Eigen::Index stride, const double* b, Eigen::Index bases,
-                      Eigen::Index width) {
-  for (Eigen::Index i = 0; i < bases; ++i) {
-    const double bi = b[i];
-    const double* c = coefficients + i * stride;
-    for (Eigen::Index v = 0; v < width; ++v) acc[v] += bi * c[v];
+void accumulate_rows(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
+                     const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+  Eigen::Index v0 = 0;
+  for (; v0 + kLanes <= width; v0 += kLanes) {
+    Lanes acc[R];
+    for (int r = 0; r < R; ++r) acc[r] = Lanes{} + means[r];
+    for (Eigen::Index i = 0; i < bases; ++i) {
+      Lanes c;
+      std::memcpy(&c, coefficients + i * stride + v0, sizeof c);
+      for (int r = 0; r < R; ++r) acc[r] += b[r * b_stride + i] * c;
+    }
+    for (int r = 0; r < R; ++r)
+      for (int j = 0; j < kLanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
   }
+  for (; v0 < width; ++v0)
+    for (int r = 0; r < R; ++r) {
+      float acc = means[r];
+      for (Eigen::Index i = 0; i < bases; ++i) acc += b[r * b_stride + i] * coefficients[i * stride + v0];
+      out[r][v0 * 3] = acc;
+    }
+}
+
+// The same sums for one frame (3 rows): accumulators for the whole block in L1 and the coefficients streamed row by
+// row, which the hardware prefetcher follows (a lone frame reads N_B x V floats once; bandwidth is all that counts).
+__attribute__((target_clones("avx2", "default")))
+void accumulate_frame(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
+                      const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+  float acc[3][kVertexBlock];
+  for (int r = 0; r < 3; ++r) std::fill(acc[r], acc[r] + width, means[r]);
+  for (Eigen::Index i = 0; i < bases; ++i) {
+    const float* c = coefficients + i * stride;
+    for (int r = 0; r < 3; ++r) {
+      const float bri = b[r * b_stride + i];
+      for (Eigen::Index v = 0; v < width; ++v) acc[r][v] += bri * c[v];
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+    for (Eigen::Index v = 0; v < width; ++v) out[r][v * 3] = acc[r][v];
 }
 
 }  // namespace
 
-void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, Eigen::Index bases, float* out) {
+SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eigen::MatrixXd& basis,
+                                const Eigen::VectorXd& means, const int32_t* indices, uint32_t vertices, double step) {
+  SegmentModel m;
+  m.first_frame = first_frame;
+  m.frames = frames;
+  m.basis = (basis * step).cast<float>();
+  m.means = means.cast<float>();
+  const Eigen::Index n = basis.cols();
+  m.coefficients.resize(n, vertices);
+  for (uint32_t v = 0; v < vertices; ++v)
+    for (Eigen::Index i = 0; i < n; ++i) m.coefficients(i, v) = float(indices[size_t(v) * size_t(n) + size_t(i)]);
+  return m;
+}
+
+void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, Eigen::Index bases, float* out,
+                        int threads) {
   const Eigen::Index vertices = s.coefficients.cols(), frames = s.frames;
   const Eigen::Index stride = s.coefficients.cols();
-  // Row f of the basis, split by axis, contiguous per frame: b[k][i].
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(3, bases);
-  double acc[kVertexBlock];
-  for (Eigen::Index start = 0; start < vertices; start += kVertexBlock) {
-    const Eigen::Index width = std::min(kVertexBlock, vertices - start);
-    const double* block = s.coefficients.data() + start;
-    for (uint32_t f = first; f < first + count; ++f) {
-      float* frame_out = out + (size_t(f - first) * size_t(vertices) + size_t(start)) * 3;
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Index row = k * frames + f;
-        for (Eigen::Index i = 0; i < bases; ++i) rows(k, i) = s.basis(row, i);
-        std::fill(acc, acc + width, s.means(row));
-        accumulate_block(acc, block, stride, rows.row(k).data(), bases, width);
-        for (Eigen::Index v = 0; v < width; ++v) frame_out[v * 3 + k] = float(acc[v]);
-      }
+  // Output rows in order (frame, axis): their basis rows contiguous (rows[r][i]) and their means.
+  const Eigen::Index row_count = 3 * Eigen::Index(count);
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(row_count, bases);
+  Eigen::VectorXf means(row_count);
+  for (uint32_t f = 0; f < count; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Index source = k * frames + first + f;
+      for (Eigen::Index i = 0; i < bases; ++i) rows(3 * f + k, i) = s.basis(source, i);
+      means(3 * f + k) = s.means(source);
     }
-  }
+  const Eigen::Index blocks = (vertices + kVertexBlock - 1) / kVertexBlock;
+  parallel_for(blocks, threads, [&](int64_t b) {
+    const Eigen::Index start = b * kVertexBlock, width = std::min(kVertexBlock, vertices - start);
+    const float* block = s.coefficients.data() + start;
+    float* targets[kRowsPerPass];
+    for (Eigen::Index r0 = 0; r0 < row_count;) {
+      const int group = row_count - r0 >= kRowsPerPass ? kRowsPerPass : 3;
+      for (int r = 0; r < group; ++r) {
+        const Eigen::Index row = r0 + r, frame = row / 3, axis = row % 3;
+        targets[r] = out + (size_t(frame) * size_t(vertices) + size_t(start)) * 3 + axis;
+      }
+      const float* b_rows = rows.data() + r0 * bases;
+      if (group == kRowsPerPass) {
+        accumulate_rows<kRowsPerPass>(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
+      } else {
+        accumulate_frame(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
+      }
+      r0 += group;
+    }
+  });
 }
 
 }  // namespace cobra
