@@ -39,7 +39,10 @@ int main() {
         const uint32_t n = std::max(1u, std::min(segment.max_bases(), uint32_t(std::lround(chosen.knobs.bases * nf))));
         for (double cf = 0.5; cf <= 2.01; cf *= std::pow(2.0, 0.25))
           for (double bf = 0.25; bf <= 4.01; bf *= std::sqrt(2.0)) {
-            Knobs k{n, chosen.knobs.coefficient_step * cf, chosen.knobs.basis_step * bf};
+            Knobs k = chosen.knobs;
+            k.bases = n;
+            k.coefficient_step *= cf;
+            k.basis_step *= bf;
             SegmentEncoding e = segment.encode(k, SegmentEncoder::Measure::kModelled);
             ++points;
             if (e.squared_error <= goal.value && e.bytes() < best) best = e.bytes(), best_knobs = k;

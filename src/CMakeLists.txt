@@ -15,6 +15,7 @@ add_library(cobra_objects OBJECT
   coders/entropy/symbol_coder.cpp
   coders/basis/basis_quantisation.cpp
   coders/basis/signal_quantisation.cpp
+  coders/basis/lpc_predictor.cpp
   coders/basis/basis_encoder.cpp
   coders/basis/basis_decoder.cpp
   coders/connectivity/draco_mesh.cpp

@@ -60,11 +60,18 @@ TEST(BasisQuantisation, PowerLawGuardKeepsStepsPositive) {
   EXPECT_TRUE(power_law_is_valid(law, 5));
 }
 
+constexpr int kFrames = 25, kBases = 4;
+
+Eigen::MatrixXd smooth_basis() {
+  Eigen::MatrixXd basis(3 * kFrames, kBases);
+  for (int i = 0; i < kBases; ++i)
+    for (int r = 0; r < 3 * kFrames; ++r) basis(r, i) = std::sin(0.2 * (i + 1) * r + i) / std::sqrt(1.5 * kFrames);
+  return basis;
+}
+
 TEST(BasisCoder, DecoderGetsWhatTheEncoderReconstructed) {
-  const int frames = 25, bases = 4;
-  Eigen::MatrixXd basis(3 * frames, bases);
-  for (int i = 0; i < bases; ++i)
-    for (int r = 0; r < 3 * frames; ++r) basis(r, i) = std::sin(0.2 * (i + 1) * r + i) / std::sqrt(1.5 * frames);
+  const int frames = kFrames, bases = kBases;
+  Eigen::MatrixXd basis = smooth_basis();
   Eigen::VectorXd means = Eigen::VectorXd::LinSpaced(3 * frames, -1, 2);
   PowerLaw law{1e-3, 1.5, 2e-4};
   ByteWriter out;
@@ -81,6 +88,94 @@ TEST(BasisCoder, DecoderGetsWhatTheEncoderReconstructed) {
     EXPECT_GE(order, 1);
     EXPECT_LE(order, 4);
   }
+}
+
+// Every step layout with every predictor kind: the decoder rebuilds the encoder's basis to the bit.
+TEST(BasisCoder, ParametricCodersRoundTrip) {
+  const Eigen::MatrixXd basis = smooth_basis();
+  const Eigen::VectorXd means = Eigen::VectorXd::LinSpaced(3 * kFrames, -1, 2);
+  std::vector<BasisSteps> layouts(3);
+  layouts[0].law = PowerLaw{1e-3, 1.5, 2e-4};
+  layouts[1].layout = StepLayout::kUniform;
+  layouts[1].steps = {2e-3};
+  layouts[2].layout = StepLayout::kExplicit;
+  layouts[2].steps = {1e-3, 3e-3, 2e-3, 5e-3};
+  const std::vector<PredictorChoice> predictors = {{SignalPredictor::kBestPhysical, 0},
+                                                   {SignalPredictor::kPhysical, 3},
+                                                   {SignalPredictor::kLpc, 1},
+                                                   {SignalPredictor::kLpc, 4},
+                                                   {SignalPredictor::kNone, 0}};
+  for (BasisSteps steps : layouts)
+    for (const PredictorChoice& p : predictors) {
+      steps.means = 1e-4;
+      ByteWriter out;
+      CodedBasis coded = encode_basis_parametric(basis, means, steps, p, out);
+      for (int i = 0; i < kBases; ++i)
+        EXPECT_LE((coded.basis.col(i) - basis.col(i)).cwiseAbs().maxCoeff(), steps.step(uint32_t(i + 1)) / 2 + 1e-15);
+      std::vector<uint8_t> bytes = out.take();
+      ByteReader in(bytes.data(), bytes.size(), "basis");
+      CodedBasis decoded = decode_basis(in, kFrames, kBases);
+      EXPECT_TRUE(in.at_end());
+      EXPECT_EQ(decoded.basis, coded.basis) << "layout " << int(steps.layout) << " predictor " << int(p.kind);
+      EXPECT_EQ(decoded.means, coded.means);
+      EXPECT_EQ(decoded.orders, coded.orders);
+      if (p.kind == SignalPredictor::kPhysical || p.kind == SignalPredictor::kLpc) {
+        for (int order : coded.orders) EXPECT_EQ(order, p.order);
+      }
+    }
+}
+
+// On a smooth signal prediction pays: the residual entropy falls well below that of the raw indices.
+TEST(BasisCoder, PredictionLowersResidualEntropyOfSmoothVectors) {
+  const int frames = 2000;  // enough samples that the zero-order entropy of the raw indices is not capped
+  Eigen::MatrixXd basis(3 * frames, 2);
+  for (int i = 0; i < 2; ++i)
+    for (int r = 0; r < 3 * frames; ++r) basis(r, i) = std::sin(0.01 * (i + 1) * r) / std::sqrt(1.5 * frames);
+  const Eigen::VectorXd means = Eigen::VectorXd::Zero(3 * frames);
+  BasisSteps steps;
+  steps.layout = StepLayout::kUniform;
+  steps.steps = {1e-4};
+  steps.means = 1e-4;
+  auto bits = [&](PredictorChoice p) {
+    ByteWriter out;
+    return encode_basis_parametric(basis, means, steps, p, out).basis_entropy_bits;
+  };
+  const double none = bits({SignalPredictor::kNone, 0});
+  EXPECT_LT(bits({SignalPredictor::kBestPhysical, 0}), 0.7 * none);
+  EXPECT_LT(bits({SignalPredictor::kLpc, 2}), 0.7 * none);
+}
+
+TEST(BasisCoder, CorruptParametricHeadersAreRefused) {
+  const Eigen::MatrixXd basis = smooth_basis();
+  const Eigen::VectorXd means = Eigen::VectorXd::Zero(3 * kFrames);
+  BasisSteps steps;
+  steps.layout = StepLayout::kUniform;
+  steps.steps = {1e-3};
+  steps.means = 1e-3;
+  ByteWriter out;
+  encode_basis_parametric(basis, means, steps, {SignalPredictor::kLpc, 2}, out);
+  const std::vector<uint8_t> good = out.take();
+  auto refused = [&](std::vector<uint8_t> bytes) {
+    ByteReader in(bytes.data(), bytes.size(), "basis");
+    try {
+      decode_basis(in, kFrames, kBases);
+    } catch (const Error& e) {
+      return e.code() == ErrorCode::kCorrupt;
+    }
+    return false;
+  };
+  std::vector<uint8_t> layout = good;
+  layout.at(1) = 9;  // no such step layout
+  EXPECT_TRUE(refused(layout));
+  std::vector<uint8_t> step = good;
+  for (size_t b = 2; b < 10; ++b) step.at(b) = 0xff;  // the uniform step: a NaN
+  EXPECT_TRUE(refused(step));
+  std::vector<uint8_t> predictor = good;
+  predictor.at(18) = 7;  // after u8 method, u8 layout, f64 step, f64 means step: no such predictor kind
+  EXPECT_TRUE(refused(predictor));
+  std::vector<uint8_t> weight = good;
+  for (size_t b = 20; b < 28; ++b) weight.at(b) = 0xff;  // the means' first LPC weight: a NaN
+  EXPECT_TRUE(refused(weight));
 }
 
 }  // namespace

@@ -90,6 +90,21 @@ TEST(Codec, RawFloatBasisRoundTripsAndCostsMore) {
   EXPECT_EQ(kg_error(double_basis.original, decode(double_basis.stream)), double_basis.report.kg_error);
 }
 
+// The paper's comparison basis coders go through rate control and the decoder like COBRA itself.
+TEST(Codec, EveryBasisQuantisationAndPredictionRoundTrips) {
+  for (BasisQuantisation q : {BasisQuantisation::kCobra, BasisQuantisation::kCobraExact, BasisQuantisation::kUniform,
+                              BasisQuantisation::kInverseEigenvalue})
+    for (BasisPrediction p : {BasisPrediction::kCobra, BasisPrediction::kPhysical2, BasisPrediction::kLpc3,
+                              BasisPrediction::kNone}) {
+      EncodeOptions o;
+      o.basis_quantisation = q;
+      o.basis_prediction = p;
+      Encoded e = encode_sheet({14, 10, 30}, o);
+      EXPECT_LE(e.report.kg_error, o.target_kg);
+      EXPECT_EQ(kg_error(e.original, decode(e.stream)), e.report.kg_error) << int(q) << " " << int(p);
+    }
+}
+
 TEST(Codec, SingleFrameDecodeEqualsTheFullDecode) {
   Encoded e = encode_sheet({});
   Decoder decoder(e.stream);

@@ -32,6 +32,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["basis_coding"] = o.basis_coding == BasisCoding::kCobra ? "cobra" : o.basis_coding == BasisCoding::kFloat32 ? "float32" : "float64";
   j["predictor_orders"] = r.predictor_orders;
   j["means_predictor_order"] = r.means_predictor_order;
+  j["means_bytes"] = r.means_bytes;
   j["target"] = r.target;
   j["target_met"] = r.target_met;
   j["search"] = {{"trial_encodes", r.trial_encodes}, {"bases_tried", r.bases_tried}};
@@ -84,6 +85,22 @@ int main(int argc, char** argv) {
   app.add_option("--basis-coding", options.basis_coding,
                  "cobra (default), or float32/float64: the basis stored raw, as most PCA codecs do")
       ->transform(CLI::CheckedTransformer(codings, CLI::ignore_case));
+  std::map<std::string, BasisQuantisation> quantisations{
+      {"cobra", BasisQuantisation::kCobra}, {"cobra-exact", BasisQuantisation::kCobraExact},
+      {"uniform", BasisQuantisation::kUniform}, {"inverse-eigenvalue", BasisQuantisation::kInverseEigenvalue}};
+  app.add_option("--basis-quantisation", options.basis_quantisation,
+                 "cobra (default: Eq. 19 through the power law), cobra-exact, uniform (Amjoun) or inverse-eigenvalue "
+                 "(Heu)")
+      ->transform(CLI::CheckedTransformer(quantisations, CLI::ignore_case));
+  std::map<std::string, BasisPrediction> predictions{
+      {"cobra", BasisPrediction::kCobra}, {"cob1", BasisPrediction::kPhysical1}, {"cob2", BasisPrediction::kPhysical2},
+      {"cob3", BasisPrediction::kPhysical3}, {"cob4", BasisPrediction::kPhysical4}, {"lpc1", BasisPrediction::kLpc1},
+      {"lpc2", BasisPrediction::kLpc2}, {"lpc3", BasisPrediction::kLpc3}, {"lpc4", BasisPrediction::kLpc4},
+      {"none", BasisPrediction::kNone}};
+  app.add_option("--basis-prediction", options.basis_prediction,
+                 "cobra (default: per vector the best physical predictor), cob1..cob4 (one physical predictor), "
+                 "lpc1..lpc4, or none")
+      ->transform(CLI::CheckedTransformer(predictions, CLI::ignore_case));
   app.add_option("--segment-frames", options.segment_frames,
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")

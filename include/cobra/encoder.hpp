@@ -15,6 +15,21 @@ namespace cobra {
 // kept as a comparison point.
 enum class BasisCoding { kCobra, kFloat32, kFloat64 };
 
+// For BasisCoding::kCobra, how the basis vectors are quantised and predicted. The defaults are the paper's method;
+// the others are its comparison coders (docs/paper-reproduction.md), for studies and tuning.
+enum class BasisQuantisation {
+  kCobra,              // Eq. 19's steps through the fitted power law (the default)
+  kCobraExact,         // Eq. 19's steps, each sent
+  kUniform,            // one step for every basis vector (Amjoun 2007)
+  kInverseEigenvalue,  // steps in proportion to 1 / eigenvalue (Heu et al. 2006)
+};
+enum class BasisPrediction {
+  kCobra,  // per basis vector the physical predictor (order 1-4) with the lowest trial entropy (the default)
+  kPhysical1, kPhysical2, kPhysical3, kPhysical4,  // one physical predictor for all ("Cob1".."Cob4")
+  kLpc1, kLpc2, kLpc3, kLpc4,                      // linear prediction, least-squares weights sent
+  kNone,                                           // the quantised values as they are
+};
+
 // One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
 // for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
@@ -28,6 +43,8 @@ struct EncodeOptions {
   double coefficient_step = 0;  // quantisation step of the PCA coefficients, scene units
   double basis_step = 0;        // COBRA's Q: the basis and means quantisation constant (Eq. 19)
   BasisCoding basis_coding = BasisCoding::kCobra;
+  BasisQuantisation basis_quantisation = BasisQuantisation::kCobra;
+  BasisPrediction basis_prediction = BasisPrediction::kCobra;
   // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.
@@ -63,6 +80,7 @@ struct EncodeReport {
   double power_law_k = 0, power_law_q = 0, power_law_a = 0;  // Q_i = k * i^q + a
   std::vector<int> predictor_orders;                          // per basis vector, 1..4
   int means_predictor_order = 0;
+  size_t means_bytes = 0;  // of section_bytes["basis"], the means' residual stream (all segments)
   std::string target;       // e.g. "kg<=0.15", "max_error<=0.01", "bytes<=100000"
   bool target_met = false;  // false only if no setting could reach it (e.g. a max error below float precision)
   int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA

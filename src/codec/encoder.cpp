@@ -32,6 +32,25 @@ void check_options(const EncodeOptions& o) {
   if (o.threads < 0) bad("threads must be >= 0");
 }
 
+BasisScheme basis_scheme(const EncodeOptions& o) {
+  BasisScheme s;
+  switch (o.basis_quantisation) {
+    case BasisQuantisation::kCobra: s.quantiser = BasisQuantiser::kCobraPowerLaw; break;
+    case BasisQuantisation::kCobraExact: s.quantiser = BasisQuantiser::kCobraExact; break;
+    case BasisQuantisation::kUniform: s.quantiser = BasisQuantiser::kUniform; break;
+    case BasisQuantisation::kInverseEigenvalue: s.quantiser = BasisQuantiser::kInverseEigenvalue; break;
+  }
+  const int p = int(o.basis_prediction);
+  if (o.basis_prediction == BasisPrediction::kNone) {
+    s.predictor = {SignalPredictor::kNone, 0};
+  } else if (p >= int(BasisPrediction::kLpc1)) {
+    s.predictor = {SignalPredictor::kLpc, p - int(BasisPrediction::kLpc1) + 1};
+  } else if (p >= int(BasisPrediction::kPhysical1)) {
+    s.predictor = {SignalPredictor::kPhysical, p - int(BasisPrediction::kPhysical1) + 1};
+  }
+  return s;
+}
+
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);
@@ -204,7 +223,8 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
   const BasisMethod basis_method = options.basis_coding == BasisCoding::kFloat32   ? BasisMethod::kFloat32
                                    : options.basis_coding == BasisCoding::kFloat64 ? BasisMethod::kFloat64
                                                                                    : BasisMethod::kCobra;
-  const RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method};
+  const RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method,
+                               basis_scheme(options)};
 
   // Windows of frames, each planned into segments and encoded before the next is read.
   std::vector<EncodedSegment> segments;
@@ -289,6 +309,7 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
       const SegmentEncoding& e = segments[i].encoding;
       r.section_bytes["basis"] += e.basis_payload.size();
       r.section_bytes["coefficients"] += e.coefficient_payload.size();
+      r.means_bytes += e.coded.means_residual_bytes;
       double segment_error = 0;
       for (double f : e.frame_squared_errors) segment_error += f;
       for (double f : e.frame_squared_errors) squared_error += f;  // frame order, as kg_error adds

@@ -69,6 +69,7 @@ class Search {
     Knobs k;
     k.bases = n;
     k.basis_method = fixed_.basis_method;
+    k.scheme = fixed_.scheme;
     k.coefficient_step = fixed_.coefficient_step;
     if (k.coefficient_step == 0) {
       double unit = segment_.modelled_coefficient_error(n, 1.0);
@@ -78,8 +79,9 @@ class Search {
     if (raw_basis) {
       k.basis_step = 0;
     } else if (k.basis_step == 0) {
-      double unit = segment_.modelled_basis_error(n, 1.0);
-      k.basis_step = std::max(scale * std::sqrt((1 - coefficient_share) * rest / unit), segment_.finest_basis_step(n));
+      double unit = segment_.modelled_basis_error(n, 1.0, fixed_.scheme);
+      k.basis_step = std::max(scale * std::sqrt((1 - coefficient_share) * rest / unit),
+                              segment_.finest_basis_step(n, fixed_.scheme));
     }
     return k;
   }

@@ -29,6 +29,7 @@ struct RateControlFixed {  // knobs the caller fixed (0 = free)
   double coefficient_step = 0;
   double basis_step = 0;
   BasisMethod basis_method = BasisMethod::kCobra;
+  BasisScheme scheme;  // how a quantised basis is coded (not searched)
 };
 
 struct RateControlStats {

@@ -62,22 +62,50 @@ SegmentEncoder::SegmentEncoder(const SegmentFrames& frames, TrajectoryView traje
   }
 }
 
-SegmentEncoder::CobraSteps SegmentEncoder::cobra_steps(uint32_t n, double q) const {
-  std::vector<double> sums(coefficient_sums_.begin(), coefficient_sums_.begin() + n);
+BasisSteps SegmentEncoder::basis_steps(uint32_t n, double q, const BasisScheme& scheme) const {
+  std::vector<double> sums(coefficient_sums_.begin(), coefficient_sums_.begin() + n);  // s_i of Eq. 17
   double total = 0;
   for (double s : sums) total += s;
-  return {fit_power_law(exact_basis_steps(sums, q)), means_step(q, total, n, vertices())};
+  BasisSteps steps;
+  steps.means = means_step(q, total, n, vertices());
+  switch (scheme.quantiser) {
+    case BasisQuantiser::kCobraPowerLaw:
+      steps.law = fit_power_law(exact_basis_steps(sums, q));
+      break;
+    case BasisQuantiser::kCobraExact:
+      steps.layout = StepLayout::kExplicit;
+      steps.steps = exact_basis_steps(sums, q);
+      break;
+    case BasisQuantiser::kUniform:
+      steps.layout = StepLayout::kUniform;
+      steps.steps = {q};
+      break;
+    case BasisQuantiser::kInverseEigenvalue: {
+      steps.layout = StepLayout::kExplicit;
+      const double mean = n ? pca_.eigenvalues.head(n).mean() : 1.0;
+      for (uint32_t i = 0; i < n; ++i) steps.steps.push_back(q * mean / std::max(pca_.eigenvalues(i), 1e-300 * mean));
+      break;
+    }
+  }
+  if (!scheme.step_factors.empty()) {
+    std::vector<double> each;
+    for (uint32_t i = 0; i < n; ++i)
+      each.push_back(steps.step(i + 1) * (i < scheme.step_factors.size() ? scheme.step_factors[i] : 1.0));
+    steps.layout = StepLayout::kExplicit;
+    steps.steps = std::move(each);
+  }
+  return steps;
 }
 
 double SegmentEncoder::modelled_coefficient_error(uint32_t bases, double step) const {
   return double(vertices()) * bases * step * step / 12.0;
 }
 
-double SegmentEncoder::modelled_basis_error(uint32_t bases, double q) const {
-  const CobraSteps steps = cobra_steps(bases, q);
+double SegmentEncoder::modelled_basis_error(uint32_t bases, double q, const BasisScheme& scheme) const {
+  const BasisSteps steps = basis_steps(bases, q, scheme);
   const double rows = 3.0 * frames();
   double error = rows * vertices() * steps.means * steps.means / 12.0;
-  for (uint32_t i = 0; i < bases; ++i) error += rows * std::pow(steps.basis.step(i + 1), 2) / 12.0 * pca_.eigenvalues(i);
+  for (uint32_t i = 0; i < bases; ++i) error += rows * std::pow(steps.step(i + 1), 2) / 12.0 * pca_.eigenvalues(i);
   return error;
 }
 
@@ -85,10 +113,10 @@ double SegmentEncoder::finest_coefficient_step(uint32_t bases) const {
   return (bases ? coefficient_peaks_[bases - 1] : 1e-30) * kFinestRelativeStep;
 }
 
-double SegmentEncoder::finest_basis_step(uint32_t n) const {
-  const CobraSteps unit = cobra_steps(n, 1.0);
+double SegmentEncoder::finest_basis_step(uint32_t n, const BasisScheme& scheme) const {
+  const BasisSteps unit = basis_steps(n, 1.0, scheme);
   double smallest_unit = INFINITY;
-  for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.basis.step(i));
+  for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.step(i));
   // Basis entries are at most 1 in magnitude; the means are positions.
   const double for_basis = kFinestRelativeStep / smallest_unit;
   const double means_magnitude = std::max(trajectories_.means().cwiseAbs().maxCoeff(), 1e-30);
@@ -103,8 +131,11 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   basis_out.put_varint(input_.index);
   basis_out.put_varint(n);
   if (knobs.basis_method == BasisMethod::kCobra) {
-    const CobraSteps steps = cobra_steps(n, knobs.basis_step);
-    e.coded = encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.basis, steps.means, basis_out);
+    const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
+    e.coded = knobs.scheme.is_cobra()
+                  ? encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.law, steps.means, basis_out)
+                  : encode_basis_parametric(pca_.basis.leftCols(n), trajectories_.means(), steps,
+                                            knobs.scheme.predictor, basis_out);
   } else {
     e.coded = encode_basis_raw(pca_.basis.leftCols(n), trajectories_.means(), knobs.basis_method, basis_out);
   }

@@ -12,11 +12,29 @@
 
 namespace cobra {
 
+// How a quantised basis is coded: COBRA (the default) or one of the paper's comparison coders.
+enum class BasisQuantiser {
+  kCobraPowerLaw,      // Eq. 19's steps through the fitted power law (sent as k, q, a)
+  kCobraExact,         // Eq. 19's steps, each sent
+  kUniform,            // one step for every basis vector (Amjoun 2007)
+  kInverseEigenvalue,  // steps in proportion to 1 / lambda_i (Heu et al. 2006)
+};
+struct BasisScheme {
+  BasisQuantiser quantiser = BasisQuantiser::kCobraPowerLaw;
+  PredictorChoice predictor;                // default: per vector the best physical predictor
+  std::vector<double> step_factors;         // per basis vector, multiplies its step (studies; empty: none)
+  bool is_cobra() const {
+    return quantiser == BasisQuantiser::kCobraPowerLaw && predictor.kind == SignalPredictor::kBestPhysical &&
+           step_factors.empty();
+  }
+};
+
 struct Knobs {
   uint32_t bases = 0;
   double coefficient_step = 0;
-  double basis_step = 0;  // unused by the raw basis methods
-  BasisMethod basis_method = BasisMethod::kCobra;
+  double basis_step = 0;  // Q; unused by the raw basis methods
+  BasisMethod basis_method = BasisMethod::kCobra;  // kCobra: quantised as `scheme` says; or raw floats
+  BasisScheme scheme;
 };
 
 struct SegmentEncoding {
@@ -54,10 +72,13 @@ class SegmentEncoder {
 
   // Modelled squared errors (uniform quantisation noise through an orthonormal basis), to place the first trial.
   double modelled_coefficient_error(uint32_t bases, double step) const;
-  double modelled_basis_error(uint32_t bases, double basis_step) const;
+  double modelled_basis_error(uint32_t bases, double basis_step, const BasisScheme& scheme = BasisScheme()) const;
   // Finest steps worth choosing (2^-26 of the values' magnitude).
   double finest_coefficient_step(uint32_t bases) const;
-  double finest_basis_step(uint32_t bases) const;
+  double finest_basis_step(uint32_t bases, const BasisScheme& scheme = BasisScheme()) const;
+  // The steps of the first n basis vectors and of the means at constant q under a scheme.
+  BasisSteps basis_steps(uint32_t n, double q, const BasisScheme& scheme) const;
+  const Eigen::VectorXd& eigenvalues() const { return pca_.eigenvalues; }
 
   enum class Measure {
     kExact,     // reconstruct as the decoder will (float32), squared and max error to the bit
@@ -67,13 +88,6 @@ class SegmentEncoder {
   SegmentEncoding encode(const Knobs& knobs, Measure measure = Measure::kExact) const;
 
  private:
-  // COBRA's constants for the first n basis vectors at basis step q: the fitted power law (Eq. 17-22) and Q_m.
-  struct CobraSteps {
-    PowerLaw basis;
-    double means;
-  };
-  CobraSteps cobra_steps(uint32_t n, double q) const;
-
   SegmentFrames input_;
   const TraversalPlan& plan_;
   int threads_;

@@ -1,10 +1,14 @@
 // Coding of the PCA basis (3F x N_B) and the means (3F).
 //
 // Stream: u8 method, then
-//   COBRA (the default): per vector the physical predictor of order 1-4 with the lowest trial entropy, quantisation
-//     steps from the power law (basis) and Q_m (means): f64 k, q, a, f64 Q_m, u8 means order, u8 order per basis
-//     vector, residuals of all basis vectors (N_B * 3F), residuals of the means (3F);
-//   raw float32 / float64 (what most PCA codecs ship, a comparison point): the basis column by column, then the means.
+//   COBRA (0, the default): per vector the physical predictor of order 1-4 with the lowest trial entropy,
+//     quantisation steps from the power law (basis) and Q_m (means): f64 k, q, a, f64 Q_m, u8 means order, u8 order
+//     per basis vector, residuals of all basis vectors (N_B * 3F), residuals of the means (3F);
+//   raw float32 / float64 (1, 2; what most PCA codecs ship, a comparison point): the basis column by column, then
+//     the means;
+//   parametric (3; the paper's comparison coders): u8 step layout, then f64 k, q, a (power law) | f64 step
+//     (uniform) | N_B f64 (explicit); f64 Q_m; u8 predictor kind; for the means then each basis vector u8 order
+//     (0 without prediction) and, for LPC, that many f64 weights; the two residual streams as in COBRA.
 #pragma once
 #include <Eigen/Dense>
 #include <vector>
@@ -14,7 +18,13 @@
 
 namespace cobra {
 
-enum class BasisMethod : uint8_t { kCobra = 0, kFloat32 = 1, kFloat64 = 2 };
+enum class BasisMethod : uint8_t { kCobra = 0, kFloat32 = 1, kFloat64 = 2, kParametric = 3 };
+
+enum class SignalPredictor : uint8_t { kBestPhysical = 0, kPhysical = 1, kLpc = 2, kNone = 3 };
+struct PredictorChoice {
+  SignalPredictor kind = SignalPredictor::kBestPhysical;
+  int order = 0;  // kPhysical, kLpc: 1..4
+};
 
 // What encoder and decoder both end up with: the decoded basis and means and how they were coded.
 struct CodedBasis {
@@ -25,12 +35,17 @@ struct CodedBasis {
   std::vector<int> orders;  // per basis vector
   int means_order = 1;
   BasisMethod method = BasisMethod::kCobra;
+  // Encoder side, for studies: zero-order entropy of the basis residuals, and the bytes of each residual stream.
+  double basis_entropy_bits = 0;
+  size_t basis_residual_bytes = 0, means_residual_bytes = 0;
 };
 
 CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
                         double means_step, ByteWriter& out);
 CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
                             ByteWriter& out);
+CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                   const BasisSteps& steps, const PredictorChoice& predictor, ByteWriter& out);
 CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases);
 
 }  // namespace cobra

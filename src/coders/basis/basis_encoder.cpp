@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "coders/basis/basis_coder.hpp"
+#include "coders/basis/lpc_predictor.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 #include "coders/entropy/symbol_coder.hpp"
 
@@ -12,17 +13,42 @@ struct CodedSignal {
   int order = 1;
   std::vector<int64_t> indices;
   std::vector<int32_t> residuals;
+  std::vector<double> lpc_weights;
 };
 
-// Quantises to the nearest multiple of step and keeps the predictor whose residuals have the lowest entropy.
-CodedSignal code_signal(const double* values, size_t count, size_t block, double step) {
-  CodedSignal best;
-  best.indices.resize(count);
+std::vector<int64_t> quantise(const double* values, size_t count, double step) {
+  std::vector<int64_t> indices(count);
   for (size_t j = 0; j < count; ++j) {
     double x = std::nearbyint(values[j] / step);
     if (!(std::fabs(x) <= double(kMaxSignalIndex)))
       throw Error(ErrorCode::kInvalidArgument, "basis quantisation step too fine for the range of the basis");
-    best.indices[j] = int64_t(x);
+    indices[j] = int64_t(x);
+  }
+  return indices;
+}
+
+// Quantises to the nearest multiple of step and predicts as asked; the best physical predictor is the one whose
+// residuals have the lowest entropy.
+CodedSignal code_signal(const double* values, size_t count, size_t block, double step,
+                        const PredictorChoice& predictor = PredictorChoice()) {
+  CodedSignal best;
+  best.indices = quantise(values, count, step);
+  switch (predictor.kind) {
+    case SignalPredictor::kNone:
+      best.order = 0;
+      best.residuals = signal_residuals_unpredicted(best.indices);
+      return best;
+    case SignalPredictor::kPhysical:
+      best.order = predictor.order;
+      best.residuals = signal_residuals(predictor.order, best.indices, block);
+      return best;
+    case SignalPredictor::kLpc:
+      best.order = predictor.order;
+      best.lpc_weights = fit_lpc_weights(values, count, block, predictor.order);
+      best.residuals = lpc_residuals(best.lpc_weights, best.indices, block);
+      return best;
+    case SignalPredictor::kBestPhysical:
+      break;
   }
   double best_bits = std::numeric_limits<double>::infinity();
   for (int order = kMinPredictorOrder; order <= kMaxPredictorOrder; ++order) {
@@ -35,6 +61,18 @@ CodedSignal code_signal(const double* values, size_t count, size_t block, double
     }
   }
   return best;
+}
+
+// The residual streams (basis, then means) and the entropy/size figures of a coded basis.
+void put_residuals(const std::vector<int32_t>& basis_residuals, const std::vector<int32_t>& means_residuals,
+                   CodedBasis& coded, ByteWriter& out) {
+  coded.basis_entropy_bits = zero_order_entropy_bits(basis_residuals);
+  size_t before = out.size();
+  encode_residuals(basis_residuals, out);
+  coded.basis_residual_bytes = out.size() - before;
+  before = out.size();
+  encode_residuals(means_residuals, out);
+  coded.means_residual_bytes = out.size() - before;
 }
 
 }  // namespace
@@ -69,8 +107,54 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   out.put_f64(means_step);
   out.put_u8(uint8_t(m.order));
   for (int order : coded.orders) out.put_u8(uint8_t(order));
-  encode_residuals(basis_residuals, out);
-  encode_residuals(m.residuals, out);
+  put_residuals(basis_residuals, m.residuals, coded, out);
+  return coded;
+}
+
+CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                   const BasisSteps& steps, const PredictorChoice& predictor, ByteWriter& out) {
+  const Eigen::Index rows = basis.rows(), n = basis.cols();
+  const size_t frames = size_t(rows / 3);
+  CodedBasis coded;
+  coded.method = BasisMethod::kParametric;
+  coded.law = steps.law;
+  coded.means_step = steps.means;
+  coded.basis.resize(rows, n);
+  coded.means.resize(rows);
+  out.put_u8(uint8_t(BasisMethod::kParametric));
+  out.put_u8(uint8_t(steps.layout));
+  switch (steps.layout) {
+    case StepLayout::kPowerLaw:
+      out.put_f64(steps.law.k);
+      out.put_f64(steps.law.q);
+      out.put_f64(steps.law.a);
+      break;
+    case StepLayout::kUniform: out.put_f64(steps.steps.at(0)); break;
+    case StepLayout::kExplicit:
+      for (Eigen::Index i = 0; i < n; ++i) out.put_f64(steps.steps.at(size_t(i)));
+      break;
+  }
+  out.put_f64(steps.means);
+  out.put_u8(uint8_t(predictor.kind));
+  auto put_predictor = [&](const CodedSignal& s) {
+    out.put_u8(uint8_t(s.order));
+    for (double w : s.lpc_weights) out.put_f64(w);
+  };
+  CodedSignal m = code_signal(means.data(), size_t(rows), frames, steps.means, predictor);
+  coded.means_order = m.order;
+  put_predictor(m);
+  for (Eigen::Index r = 0; r < rows; ++r) coded.means(r) = double(m.indices[size_t(r)]) * steps.means;
+  std::vector<int32_t> basis_residuals;
+  basis_residuals.reserve(size_t(rows * n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double step = steps.step(uint32_t(i + 1));
+    CodedSignal s = code_signal(basis.col(i).data(), size_t(rows), frames, step, predictor);
+    coded.orders.push_back(s.order);
+    put_predictor(s);
+    basis_residuals.insert(basis_residuals.end(), s.residuals.begin(), s.residuals.end());
+    for (Eigen::Index r = 0; r < rows; ++r) coded.basis(r, i) = double(s.indices[size_t(r)]) * step;
+  }
+  put_residuals(basis_residuals, m.residuals, coded, out);
   return coded;
 }
 

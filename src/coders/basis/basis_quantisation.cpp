@@ -61,4 +61,13 @@ double means_step(double q, double abs_sum_total, uint32_t bases, uint32_t verti
   return step > 0 && std::isfinite(step) ? step : q;
 }
 
+double BasisSteps::step(uint32_t index_from_one) const {
+  switch (layout) {
+    case StepLayout::kPowerLaw: return law.step(index_from_one);
+    case StepLayout::kUniform: return steps.at(0);
+    case StepLayout::kExplicit: return steps.at(index_from_one - 1);
+  }
+  return 0;
+}
+
 }  // namespace cobra

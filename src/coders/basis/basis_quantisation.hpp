@@ -17,6 +17,16 @@ struct PowerLaw {
 PowerLaw fit_power_law(const std::vector<double>& exact_steps);
 bool power_law_is_valid(const PowerLaw& law, uint32_t count);
 
+// A basis's N_B steps as they travel (the parametric basis method): the power law, one uniform step, or each one.
+enum class StepLayout : uint8_t { kPowerLaw = 0, kUniform = 1, kExplicit = 2 };
+struct BasisSteps {
+  StepLayout layout = StepLayout::kPowerLaw;
+  PowerLaw law;               // kPowerLaw
+  std::vector<double> steps;  // kUniform: one; kExplicit: N_B
+  double means = 0;           // Q_m
+  double step(uint32_t index_from_one) const;
+};
+
 // Q_m = Q * S / ((N_B + 1) * V): the means enter every vertex with weight 1.
 double means_step(double q, double abs_sum_total, uint32_t bases, uint32_t vertices);
 

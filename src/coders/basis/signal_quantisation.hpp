@@ -28,8 +28,14 @@ std::vector<int32_t> signal_residuals(const std::vector<int64_t>& indices, size_
 }
 
 std::vector<int32_t> signal_residuals(int order, const std::vector<int64_t>& indices, size_t block);
+// Without prediction (the residual is the index), and with LPC weights (lpc_predictor.hpp).
+std::vector<int32_t> signal_residuals_unpredicted(const std::vector<int64_t>& indices);
+std::vector<int32_t> lpc_residuals(const std::vector<double>& weights, const std::vector<int64_t>& indices, size_t block);
 
 // Inverse of signal_residuals; throws kCorrupt when an index leaves the range an encoder can produce.
 std::vector<int64_t> signal_indices(int order, const int32_t* residuals, size_t count, size_t block, ByteReader& context);
+std::vector<int64_t> signal_indices_unpredicted(const int32_t* residuals, size_t count);
+std::vector<int64_t> lpc_indices(const std::vector<double>& weights, const int32_t* residuals, size_t count,
+                                 size_t block, ByteReader& context);
 
 }  // namespace cobra
