@@ -27,3 +27,9 @@ add_executable(cobra_scaling_bench scaling_bench.cpp)
 target_link_libraries(cobra_scaling_bench PRIVATE cobra cobra_procedural benchmark::benchmark Eigen3::Eigen)
 target_compile_definitions(cobra_scaling_bench PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cobra_target_warnings(cobra_scaling_bench)
+
+# The paper's experiments (Table 1, the tripling experiment, the stream shares) as CSV; scripts/study_report.py.
+add_executable(cobra_study study.cpp)
+target_link_libraries(cobra_study PRIVATE cobra_internal)
+target_compile_definitions(cobra_study PRIVATE COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cobra_target_warnings(cobra_study)

@@ -104,6 +104,7 @@ TEST(BasisCoder, ParametricCodersRoundTrip) {
                                                    {SignalPredictor::kPhysical, 3},
                                                    {SignalPredictor::kLpc, 1},
                                                    {SignalPredictor::kLpc, 4},
+                                                   {SignalPredictor::kLpc, 2, true},
                                                    {SignalPredictor::kNone, 0}};
   for (BasisSteps steps : layouts)
     for (const PredictorChoice& p : predictors) {

@@ -24,6 +24,9 @@ enum class SignalPredictor : uint8_t { kBestPhysical = 0, kPhysical = 1, kLpc = 
 struct PredictorChoice {
   SignalPredictor kind = SignalPredictor::kBestPhysical;
   int order = 0;  // kPhysical, kLpc: 1..4
+  // kLpc: one set of weights fitted over all basis vectors together (as Karni and Gotsman fit one set per
+  // sequence) instead of a set per vector. The stream still carries them per vector.
+  bool shared_weights = false;
 };
 
 // What encoder and decoder both end up with: the decoded basis and means and how they were coded.

@@ -30,7 +30,8 @@ std::vector<int64_t> quantise(const double* values, size_t count, double step) {
 // Quantises to the nearest multiple of step and predicts as asked; the best physical predictor is the one whose
 // residuals have the lowest entropy.
 CodedSignal code_signal(const double* values, size_t count, size_t block, double step,
-                        const PredictorChoice& predictor = PredictorChoice()) {
+                        const PredictorChoice& predictor = PredictorChoice(),
+                        const std::vector<double>* given_weights = nullptr) {
   CodedSignal best;
   best.indices = quantise(values, count, step);
   switch (predictor.kind) {
@@ -44,7 +45,7 @@ CodedSignal code_signal(const double* values, size_t count, size_t block, double
       return best;
     case SignalPredictor::kLpc:
       best.order = predictor.order;
-      best.lpc_weights = fit_lpc_weights(values, count, block, predictor.order);
+      best.lpc_weights = given_weights ? *given_weights : fit_lpc_weights(values, count, block, predictor.order);
       best.residuals = lpc_residuals(best.lpc_weights, best.indices, block);
       return best;
     case SignalPredictor::kBestPhysical:
@@ -146,9 +147,12 @@ CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::Ve
   for (Eigen::Index r = 0; r < rows; ++r) coded.means(r) = double(m.indices[size_t(r)]) * steps.means;
   std::vector<int32_t> basis_residuals;
   basis_residuals.reserve(size_t(rows * n));
+  std::vector<double> shared;  // over all vectors: column-major, so blocks of F samples one after another
+  const bool share = predictor.kind == SignalPredictor::kLpc && predictor.shared_weights && n > 0;
+  if (share) shared = fit_lpc_weights(basis.data(), size_t(rows * n), frames, predictor.order);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double step = steps.step(uint32_t(i + 1));
-    CodedSignal s = code_signal(basis.col(i).data(), size_t(rows), frames, step, predictor);
+    CodedSignal s = code_signal(basis.col(i).data(), size_t(rows), frames, step, predictor, share ? &shared : nullptr);
     coded.orders.push_back(s.order);
     put_predictor(s);
     basis_residuals.insert(basis_residuals.end(), s.residuals.begin(), s.residuals.end());
@@ -176,6 +180,8 @@ CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd&
   for (Eigen::Index i = 0; i < coded.basis.cols(); ++i)
     for (Eigen::Index r = 0; r < coded.basis.rows(); ++r) put(coded.basis(r, i));
   for (Eigen::Index r = 0; r < coded.means.size(); ++r) put(coded.means(r));
+  coded.means_residual_bytes = size_t(coded.means.size()) * (precision == BasisMethod::kFloat32 ? 4 : 8);
+  coded.basis_residual_bytes = size_t(coded.basis.size()) * (precision == BasisMethod::kFloat32 ? 4 : 8);
   return coded;
 }
 
