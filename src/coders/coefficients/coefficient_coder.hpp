@@ -1,8 +1,10 @@
 // PCA coefficients: quantised with one step to integers, predicted over the traversal plan in the integer domain,
-// one residual stream per basis index (their statistics differ by orders of magnitude), so a decoder can also stop
-// after the first K streams.
+// each residual coded in the stream of its context (residual_context.hpp: how large the residuals around it were).
+// On chickenCrossing at KG 0.3 six context streams pooled over all basis indices take 9% less than one stream per
+// basis index: the per-index tables cost more than the index tells, the neighbourhood tells more.
 //
-// Stream: f64 step, then N_B residual streams of V symbols each.
+// Stream (after the caller's f64 step): kResidualContexts residual streams, N_B * V symbols in all, read basis index
+// by basis index in traversal order.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -15,7 +17,7 @@ namespace cobra {
 constexpr int64_t kMaxCoefficientIndex = int64_t(1) << 30;
 
 // quantised: V x N_B, vertex-major (quantised[v * bases + i]).
-// The N_B streams are coded on up to `threads` threads; the bytes do not depend on the count.
+// Residuals are computed on up to `threads` threads; the bytes do not depend on the count.
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                          ByteWriter& out, int threads = 1);
 std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
