@@ -18,24 +18,24 @@ constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing e
 // gives the same floats.
 using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
 
-template <int R>
+// (R is fixed at kRowsPerPass: clang cannot multiversion templates.)
 __attribute__((target_clones("avx2", "default")))
 void accumulate_rows(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
                      const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
   Eigen::Index v0 = 0;
   for (; v0 + kLanes <= width; v0 += kLanes) {
-    Lanes acc[R];
-    for (int r = 0; r < R; ++r) acc[r] = Lanes{} + means[r];
+    Lanes acc[kRowsPerPass];
+    for (int r = 0; r < kRowsPerPass; ++r) acc[r] = Lanes{} + means[r];
     for (Eigen::Index i = 0; i < bases; ++i) {
       Lanes c;
       std::memcpy(&c, coefficients + i * stride + v0, sizeof c);
-      for (int r = 0; r < R; ++r) acc[r] += b[r * b_stride + i] * c;
+      for (int r = 0; r < kRowsPerPass; ++r) acc[r] += b[r * b_stride + i] * c;
     }
-    for (int r = 0; r < R; ++r)
+    for (int r = 0; r < kRowsPerPass; ++r)
       for (int j = 0; j < kLanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
   }
   for (; v0 < width; ++v0)
-    for (int r = 0; r < R; ++r) {
+    for (int r = 0; r < kRowsPerPass; ++r) {
       float acc = means[r];
       for (Eigen::Index i = 0; i < bases; ++i) acc += b[r * b_stride + i] * coefficients[i * stride + v0];
       out[r][v0 * 3] = acc;
@@ -103,7 +103,7 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
       }
       const float* b_rows = rows.data() + r0 * bases;
       if (group == kRowsPerPass) {
-        accumulate_rows<kRowsPerPass>(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
+        accumulate_rows(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
       } else {
         accumulate_frame(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
       }
