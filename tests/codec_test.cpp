@@ -143,6 +143,22 @@ TEST(Codec, SingleVertexWithLargeMotionEncodes) {
   EXPECT_LT(max_vertex_error(dot, back), 1e-4);
 }
 
+TEST(Codec, SingleVertexOfSixteenthsEncodes) {
+  // The fuzzer's regression input "large-symbols-slow-rans": one vertex (so every coefficient is zero and the closed
+  // loop fits only the means' quantisation error), positions in sixteenths. The coefficient step was floored at
+  // 2^-26 of the (zero) coefficients only, and the means' error overflowed the index range.
+  const int8_t bytes[] = {1, 0, 0x30, 0x60, 0, 0, 0, 0, 0, 0x10, 0, -2, 0, 0x10, 0, 0x10, 0x10, 0};
+  Animation dot;
+  dot.frames = 10;
+  dot.vertices = 1;
+  for (size_t i = 0; i < size_t(dot.frames) * 3; ++i) dot.positions.push_back(float(bytes[i % sizeof bytes]) / 16.0f);
+  EncodeOptions o;
+  o.target_kg = 0.5;
+  EncodeReport r;
+  Animation back = decode(encode(dot, o, &r));
+  EXPECT_LT(max_vertex_error(dot, back), 1e-4);
+}
+
 TEST(Codec, StaticAnimationEncodes) {
   Animation a = procedural::make_sheet_animation({6, 6, 10});
   for (uint32_t f = 1; f < a.frames; ++f)

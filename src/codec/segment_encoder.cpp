@@ -110,7 +110,10 @@ double SegmentEncoder::modelled_basis_error(uint32_t bases, double q, const Basi
 }
 
 double SegmentEncoder::finest_coefficient_step(uint32_t bases) const {
-  return (bases ? coefficient_peaks_[bases - 1] : 1e-30) * kFinestRelativeStep;
+  // Against the positions too: the closed loop also fits the means' quantisation error, which a motionless animation
+  // (all coefficients zero) leaves as the only thing to code, and nothing finer than float32 positions can matter.
+  const double positions = trajectories_.means().cwiseAbs().maxCoeff();
+  return std::max({bases ? coefficient_peaks_[bases - 1] : 0.0, positions, 1e-30}) * kFinestRelativeStep;
 }
 
 double SegmentEncoder::finest_basis_step(uint32_t n, const BasisScheme& scheme) const {
