@@ -33,6 +33,13 @@ CodedBasis decode_raw(ByteReader& in, size_t rows, uint32_t bases, BasisMethod p
   return coded;
 }
 
+// A residual stream that must hold exactly `count` symbols.
+std::vector<int32_t> read_residuals(ByteReader& in, uint64_t count) {
+  std::vector<int32_t> residuals = decode_residuals(in, count);
+  if (residuals.size() != count) in.fail("basis residual counts do not match the header");
+  return residuals;
+}
+
 double read_step(ByteReader& in, const char* what) {
   const double step = in.get_f64();
   if (!(step > 0) || !std::isfinite(step)) in.fail(std::string(what) + " is not positive and finite");
@@ -101,10 +108,8 @@ CodedBasis decode_parametric(ByteReader& in, uint32_t frames, uint32_t bases) {
     codings.push_back(read_signal_coding(in, kind));
     coded.orders.push_back(codings.back().order);
   }
-  std::vector<int32_t> basis_residuals = decode_residuals(in, uint64_t(rows) * bases);
-  std::vector<int32_t> means_residuals = decode_residuals(in, rows);
-  if (basis_residuals.size() != rows * bases || means_residuals.size() != rows)
-    in.fail("basis residual counts do not match the header");
+  const std::vector<int32_t> basis_residuals = read_residuals(in, uint64_t(rows) * bases);
+  const std::vector<int32_t> means_residuals = read_residuals(in, rows);
   coded.basis.resize(Eigen::Index(rows), bases);
   for (uint32_t i = 0; i < bases; ++i) {
     std::vector<int64_t> idx = signal_from_residuals(codings[i], kind, basis_residuals.data() + i * rows, rows, frames, in);
@@ -135,10 +140,8 @@ CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
   if (!(coded.means_step > 0) || !std::isfinite(coded.means_step)) in.fail("means quantisation step is invalid");
   coded.means_order = read_order(in);
   for (uint32_t i = 0; i < bases; ++i) coded.orders.push_back(read_order(in));
-  std::vector<int32_t> basis_residuals = decode_residuals(in, uint64_t(rows) * bases);
-  std::vector<int32_t> means_residuals = decode_residuals(in, rows);
-  if (basis_residuals.size() != rows * bases || means_residuals.size() != rows)
-    in.fail("basis residual counts do not match the header");
+  const std::vector<int32_t> basis_residuals = read_residuals(in, uint64_t(rows) * bases);
+  const std::vector<int32_t> means_residuals = read_residuals(in, rows);
 
   coded.basis.resize(Eigen::Index(rows), bases);
   for (uint32_t i = 0; i < bases; ++i) {

@@ -21,6 +21,20 @@ int32_t checked_residual(int64_t r) {
   return int32_t(r);
 }
 
+// Inverts a prediction block by block: index = prediction from the indices before it + residual, range-checked.
+template <class Predict>
+std::vector<int64_t> indices_from_residuals(const int32_t* residuals, size_t count, size_t block, ByteReader& context,
+                                            Predict predict) {
+  std::vector<int64_t> indices(count);
+  for (size_t start = 0; start < count; start += block)
+    for (size_t j = 0; j < block; ++j) {
+      int64_t v = predict(indices.data() + start, int64_t(j)) + residuals[start + j];
+      if (v > kMaxSignalIndex || v < -kMaxSignalIndex) context.fail("basis sample out of range");
+      indices[start + j] = v;
+    }
+  return indices;
+}
+
 }  // namespace
 
 std::vector<int32_t> signal_residuals_unpredicted(const std::vector<int64_t>& indices) {
@@ -45,27 +59,17 @@ std::vector<int64_t> signal_indices_unpredicted(const int32_t* residuals, size_t
 
 std::vector<int64_t> lpc_indices(const std::vector<double>& weights, const int32_t* residuals, size_t count,
                                  size_t block, ByteReader& context) {
-  std::vector<int64_t> indices(count);
-  for (size_t start = 0; start < count; start += block)
-    for (size_t j = 0; j < block; ++j) {
-      // Weights are bounded and indices stay within kMaxSignalIndex, so the prediction is far inside int64.
-      int64_t v = lpc_prediction(weights, indices.data() + start, int64_t(j)) + residuals[start + j];
-      if (v > kMaxSignalIndex || v < -kMaxSignalIndex) context.fail("basis sample out of range");
-      indices[start + j] = v;
-    }
-  return indices;
+  // Weights are bounded and indices stay within kMaxSignalIndex, so the prediction is far inside int64.
+  return indices_from_residuals(residuals, count, block, context, [&](const int64_t* samples, int64_t j) {
+    return lpc_prediction(weights, samples, j);
+  });
 }
 
 std::vector<int64_t> signal_indices(int order, const int32_t* residuals, size_t count, size_t block,
                                     ByteReader& context) {
-  std::vector<int64_t> indices(count);
-  for (size_t start = 0; start < count; start += block)
-    for (size_t j = 0; j < block; ++j) {
-      int64_t v = physical_prediction(order, indices.data() + start, int64_t(j)) + residuals[start + j];
-      if (v > kMaxSignalIndex || v < -kMaxSignalIndex) context.fail("basis sample out of range");
-      indices[start + j] = v;
-    }
-  return indices;
+  return indices_from_residuals(residuals, count, block, context, [&](const int64_t* samples, int64_t j) {
+    return physical_prediction(order, samples, j);
+  });
 }
 
 }  // namespace cobra
