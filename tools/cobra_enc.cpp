@@ -132,10 +132,8 @@ int main(int argc, char** argv) {
       stream = encode(animation, options, &report);
     } else {
       // Point caches stream: the encoder reads a window of frames at a time, never the whole file.
-      if (mesh.empty())
-        throw Error(ErrorCode::kInvalidArgument, input + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
       std::unique_ptr<FrameSource> frames = open_point_cache(input);
-      std::vector<Triangle> triangles = read_mesh_triangles(mesh, frames->vertices());
+      std::vector<Triangle> triangles = point_cache_triangles(input, mesh, frames->vertices());
       encoding(frames->frames(), frames->vertices());
       stream = encode(*frames, triangles, options, &report);
     }

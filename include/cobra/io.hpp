@@ -23,8 +23,10 @@ COBRA_EXPORT Animation read_animation(const std::string& path, const std::string
 // A PC2 or MDD file read frame range by frame range (for inputs larger than memory); the header and file size are
 // checked here. Throws cobra::Error naming the file.
 COBRA_EXPORT std::unique_ptr<FrameSource> open_point_cache(const std::string& path);
-// The triangles of an OBJ mesh that must have `vertices` vertices (the frame-0 mesh of a point cache).
-COBRA_EXPORT std::vector<Triangle> read_mesh_triangles(const std::string& obj_path, uint32_t vertices);
+// The triangles of a point cache's mesh (an OBJ of frame 0, which must have the cache's `vertices` vertices).
+// Throws naming the file: no mesh given, or unreadable, or the wrong vertex count.
+COBRA_EXPORT std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const std::string& mesh_path,
+                                                         uint32_t vertices);
 
 // Writes an animation; for point caches the triangles go to mesh_path as an OBJ of frame 0 (skipped when empty).
 // Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.

@@ -8,18 +8,9 @@
 namespace cobra {
 namespace {
 
-
 Eigen::Index tiles(Eigen::Index size, Eigen::Index tile) { return (size + tile - 1) / tile; }
 
 }  // namespace
-
-Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads) {
-  Eigen::MatrixXd out(a.cols(), b.cols());
-  for_column_tiles(b.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
-    out.middleCols(first, width).noalias() = a.transpose() * b.middleCols(first, width);
-  });
-  return out;
-}
 
 Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads) {
   Eigen::MatrixXd out(a.rows(), b.cols());

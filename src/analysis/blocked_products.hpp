@@ -29,9 +29,6 @@ constexpr Eigen::Index kRowTile = 192;
 void for_lower_tiles(Eigen::Index n, int threads,
                      const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn);
 
-// a^T * b, tiled over b's columns.
-Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);
-
 // a * b, tiled over b's columns.
 Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);
 

@@ -12,9 +12,6 @@
 namespace cobra {
 namespace {
 
-// Lanczos starts with this many vectors and doubles them until the request holds.
-constexpr Eigen::Index kFirstPartialCount = 48;
-
 struct Eigenpairs {
   Eigen::VectorXd values;   // decreasing
   Eigen::MatrixXd vectors;  // matching columns

@@ -61,6 +61,7 @@ struct PcaRequest {
 // O(n^3); larger ones a partial Lanczos solve of only the vectors needed (Spectra), O(n^2 k) per restart, with k
 // doubled until the request holds. Through X^T X the vectors are mapped back by u = X w and re-orthonormalised.
 constexpr Eigen::Index kFullSolveSize = 900;
+constexpr Eigen::Index kFirstPartialCount = 48;  // Lanczos starts with this many vectors, doubling as needed
 // The leading eigenvalues of a lower Gram, decreasing: at least `count` of them (every one for a small Gram).
 Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& lower, Eigen::Index count);
 

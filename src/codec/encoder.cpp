@@ -86,23 +86,15 @@ struct SourceStatistics {
 SourceStatistics scan(FrameSource& source) {
   const uint32_t V = source.vertices();
   SourceStatistics s;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  BoundingBox box;
   for (uint32_t first = 0; first < source.frames(); first += kScanFrames) {
     const uint32_t count = std::min(kScanFrames, source.frames() - first);
     FrameWindow w(source, first, count);
     validate_positions(w.data(), first, count, V);
-    for (uint32_t f = 0; f < count; ++f) {
-      const float* frame = w.data() + size_t(f) * V * 3;
-      s.spread += frame_centroid_spread(frame, V);
-      for (uint32_t v = 0; v < V; ++v)
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], double(frame[v * 3 + k]));
-          hi[k] = std::max(hi[k], double(frame[v * 3 + k]));
-        }
-    }
+    for (uint32_t f = 0; f < count; ++f) s.spread += frame_centroid_spread(w.data() + size_t(f) * V * 3, V);
+    box.extend(w.data(), size_t(count) * V);
   }
-  s.diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  s.diagonal = box.diagonal();
   return s;
 }
 
@@ -162,7 +154,7 @@ double seam_jump(const EncodedSegment& before, const EncodedSegment& after) {
 }  // namespace
 
 std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, EncodeReport* report) {
-  validate(a);
+  validate_position_count(a);  // the rest of validate() runs on the frames as they are read
   class InMemory final : public FrameSource {
    public:
     explicit InMemory(const Animation& a) : a_(a) {}

@@ -60,6 +60,7 @@ SegmentEncoder::SegmentEncoder(const SegmentFrames& frames, TrajectoryView traje
     coefficient_sums_.push_back(pca_coefficients_.row(i).cwiseAbs().sum());
     coefficient_peaks_.push_back(peak = std::max(peak, pca_coefficients_.row(i).cwiseAbs().maxCoeff()));
   }
+  position_magnitude_ = std::max(trajectories_.means().cwiseAbs().maxCoeff(), 1e-30);
 }
 
 BasisSteps SegmentEncoder::basis_steps(uint32_t n, double q, const BasisScheme& scheme) const {
@@ -112,8 +113,7 @@ double SegmentEncoder::modelled_basis_error(uint32_t bases, double q, const Basi
 double SegmentEncoder::finest_coefficient_step(uint32_t bases) const {
   // Against the positions too: the closed loop also fits the means' quantisation error, which a motionless animation
   // (all coefficients zero) leaves as the only thing to code, and nothing finer than float32 positions can matter.
-  const double positions = trajectories_.means().cwiseAbs().maxCoeff();
-  return std::max({bases ? coefficient_peaks_[bases - 1] : 0.0, positions, 1e-30}) * kFinestRelativeStep;
+  return std::max(bases ? coefficient_peaks_[bases - 1] : 0.0, position_magnitude_) * kFinestRelativeStep;
 }
 
 double SegmentEncoder::finest_basis_step(uint32_t n, const BasisScheme& scheme) const {
@@ -122,8 +122,7 @@ double SegmentEncoder::finest_basis_step(uint32_t n, const BasisScheme& scheme) 
   for (uint32_t i = 1; i <= n; ++i) smallest_unit = std::min(smallest_unit, unit.step(i));
   // Basis entries are at most 1 in magnitude; the means are positions.
   const double for_basis = kFinestRelativeStep / smallest_unit;
-  const double means_magnitude = std::max(trajectories_.means().cwiseAbs().maxCoeff(), 1e-30);
-  return std::max(for_basis, means_magnitude * kFinestRelativeStep / unit.means);
+  return std::max(for_basis, position_magnitude_ * kFinestRelativeStep / unit.means);
 }
 
 SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) const {
@@ -195,17 +194,8 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
     std::vector<float> frame(size_t(v_count) * 3);
     reconstruct_frames(e.model, uint32_t(f), 1, Eigen::Index(n), frame.data());
     const float* original = input_.positions + size_t(f) * v_count * 3;
-    double worst = 0;
-    for (uint32_t v = 0; v < v_count; ++v) {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        double d = double(original[v * 3 + k]) - double(frame[v * 3 + k]);
-        d2 += d * d;
-      }
-      worst = std::max(worst, d2);
-    }
     e.frame_squared_errors[size_t(f)] = frame_squared_error(original, frame.data(), v_count);
-    e.frame_max_errors[size_t(f)] = std::sqrt(worst);
+    e.frame_max_errors[size_t(f)] = frame_max_vertex_error(original, frame.data(), v_count);
   });
   for (uint32_t f = 0; f < frames(); ++f) {
     e.squared_error += e.frame_squared_errors[f];

@@ -78,7 +78,6 @@ class SegmentEncoder {
   double finest_basis_step(uint32_t bases, const BasisScheme& scheme = BasisScheme()) const;
   // The steps of the first n basis vectors and of the means at constant q under a scheme.
   BasisSteps basis_steps(uint32_t n, double q, const BasisScheme& scheme) const;
-  const Eigen::VectorXd& eigenvalues() const { return pca_.eigenvalues; }
 
   enum class Measure {
     kExact,     // reconstruct as the decoder will (float32), squared and max error to the bit
@@ -96,6 +95,7 @@ class SegmentEncoder {
   Eigen::MatrixXd pca_coefficients_;      // U^T X, K x V, for the K vectors kept
   std::vector<double> coefficient_sums_;  // s_i of Eq. 17: sum over vertices of |c_i|, per kept basis vector
   std::vector<double> coefficient_peaks_; // running max of |c| over the first i + 1 basis vectors
+  double position_magnitude_ = 0;         // largest |row mean|: what nothing finer than float32 can resolve
 };
 
 }  // namespace cobra

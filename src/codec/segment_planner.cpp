@@ -14,12 +14,16 @@ struct Candidate {
   std::vector<Eigen::VectorXd> eigenvalues;  // cache, grown on demand
 };
 
+// A run covering the whole window takes the window's Gram itself (moved out: make that candidate last).
 Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32_t frames, uint32_t vertices,
-                         const std::optional<TrajectoryGram>& window_gram, int threads) {
+                         std::optional<TrajectoryGram>& window_gram, int threads) {
   Candidate c;
   c.runs = std::move(runs);
   for (const FrameRun& r : c.runs) {
-    if (window_gram && window_gram->of_rows) {
+    if (window_gram && r.frames == frames) {
+      c.grams.push_back(std::move(*window_gram));
+      window_gram.reset();
+    } else if (window_gram && window_gram->of_rows) {
       c.grams.push_back({sub_gram(window_gram->lower, frames, r.first_frame, r.frames), true});
     } else {
       TrajectoryView view(window + size_t(r.first_frame) * vertices * 3, r.frames, vertices);
@@ -35,7 +39,7 @@ SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
     Eigen::VectorXd& cached = c.eigenvalues[run];
     if (cached.size() == 0 || count > cached.size())
-      cached = leading_gram_eigenvalues(c.grams[run].lower, std::max<Eigen::Index>(count, 48));
+      cached = leading_gram_eigenvalues(c.grams[run].lower, std::max(count, kFirstPartialCount));
     return cached;
   };
   return model_segmentation(c.runs, c.models, fetch, vertices, budget);
@@ -71,12 +75,15 @@ std::vector<PlannedSegment> plan_segments(const float* window, uint32_t frames, 
     SegmentationModel model = model_of(c, vertices, budget);
     return planned(c, &model, budget);
   }
+  std::vector<uint32_t> splits;  // 1, 2, 4, ... while the runs stay long enough
+  for (uint32_t parts = 1; parts == 1 || frames / parts >= kMinSegmentFrames; parts *= 2) splits.push_back(parts);
   std::optional<Candidate> best;
   std::optional<SegmentationModel> best_model;
-  for (uint32_t parts = 1; parts == 1 || frames / parts >= kMinSegmentFrames; parts *= 2) {
-    Candidate c = make_candidate(split_evenly(frames, parts), window, frames, vertices, window_gram, threads);
+  // Finest split first, one PCA last (it takes the window's Gram); a tie goes to fewer segments.
+  for (auto parts = splits.rbegin(); parts != splits.rend(); ++parts) {
+    Candidate c = make_candidate(split_evenly(frames, *parts), window, frames, vertices, window_gram, threads);
     SegmentationModel model = model_of(c, vertices, budget);
-    if (!best_model || model.bits < best_model->bits) {
+    if (!best_model || model.bits <= best_model->bits) {
       best = std::move(c);
       best_model = std::move(model);
     }

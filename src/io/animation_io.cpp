@@ -19,6 +19,12 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+void require_mesh(const std::string& cache_path, const std::string& mesh_path) {
+  if (mesh_path.empty())
+    throw Error(ErrorCode::kInvalidArgument,
+                cache_path + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
+}
+
 }  // namespace
 
 AnimationFormat format_from_path(const std::string& path) {
@@ -37,29 +43,25 @@ Animation read_animation(const std::string& path, const std::string& mesh_path) 
     validate(a);
     return a;
   }
-  if (mesh_path.empty())
-    throw Error(ErrorCode::kInvalidArgument, path + ": a point cache holds no triangles: give the mesh (--mesh FILE.obj)");
+  require_mesh(path, mesh_path);  // before reading what may be a large file
   Animation a;
   std::vector<uint8_t> bytes = read_file_bytes(path);
   if (format == AnimationFormat::kPc2)
     parse_pc2(bytes.data(), bytes.size(), path, a);
   else
     parse_mdd(bytes.data(), bytes.size(), path, a);
-  try {
-    a.triangles = read_mesh_triangles(mesh_path, a.vertices);
-  } catch (const Error& e) {
-    if (e.code() != ErrorCode::kBadInput) throw;
-    throw Error(ErrorCode::kBadInput, std::string(e.what()) + " (the vertex count of " + path + ")");
-  }
+  a.triangles = point_cache_triangles(path, mesh_path, a.vertices);
   validate(a);
   return a;
 }
 
-std::vector<Triangle> read_mesh_triangles(const std::string& mesh_path, uint32_t vertices) {
+std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const std::string& mesh_path,
+                                            uint32_t vertices) {
+  require_mesh(cache_path, mesh_path);
   ObjMesh mesh = read_obj(mesh_path);
   if (mesh.vertex_count() != vertices)
-    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices, not " +
-                                          std::to_string(vertices));
+    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices but " +
+                                          cache_path + " has " + std::to_string(vertices));
   return std::move(mesh.triangles);
 }
 

@@ -36,10 +36,14 @@ void validate_positions(const float* positions, uint32_t first_frame, uint32_t f
            std::to_string(first_frame + i / 3 / vertices) + " has a non-finite coordinate");
 }
 
-void validate(const Animation& a) {
+void validate_position_count(const Animation& a) {
   if (a.frames && a.vertices && a.positions.size() != size_t(a.frames) * a.vertices * 3)
     fail("positions hold " + std::to_string(a.positions.size()) + " values, expected F*V*3 = " +
          std::to_string(size_t(a.frames) * a.vertices * 3));
+}
+
+void validate(const Animation& a) {
+  validate_position_count(a);
   validate_layout(a.frames, a.vertices, a.triangles);
   validate_positions(a.positions.data(), 0, a.frames, a.vertices);
 }

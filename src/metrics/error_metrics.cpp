@@ -37,6 +37,33 @@ double frame_squared_error(const float* original, const float* decoded, uint32_t
   return sum;
 }
 
+double frame_max_vertex_error(const float* original, const float* decoded, uint32_t vertices) {
+  double worst = 0;
+  for (size_t i = 0; i < size_t(vertices) * 3; i += 3) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = double(original[i + k]) - double(decoded[i + k]);
+      d2 += d * d;
+    }
+    worst = std::max(worst, d2);
+  }
+  return std::sqrt(worst);
+}
+
+void BoundingBox::extend(const float* xyz, size_t points) {
+  for (size_t i = 0; i < points * 3; i += 3)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(xyz[i + k]));
+      hi[k] = std::max(hi[k], double(xyz[i + k]));
+    }
+}
+
+double BoundingBox::diagonal() const {
+  if (!(lo[0] <= hi[0])) return 0;
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
 double centroid_spread(const Animation& a) {
   double spread = 0;
   if (a.vertices == 0) return 0;
@@ -56,28 +83,13 @@ double kg_error(const Animation& a, const Animation& b) {
 
 double max_vertex_error(const Animation& a, const Animation& b) {
   require_same_shape(a, b);
-  double worst = 0;
-  for (size_t i = 0; i < a.positions.size(); i += 3) {
-    double d2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      double d = double(a.positions[i + k]) - double(b.positions[i + k]);
-      d2 += d * d;
-    }
-    worst = std::max(worst, d2);
-  }
-  return std::sqrt(worst);
+  return frame_max_vertex_error(a.positions.data(), b.positions.data(), uint32_t(a.positions.size() / 3));
 }
 
 double bounding_box_diagonal(const Animation& a) {
-  if (a.positions.empty()) return 0;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < a.positions.size(); i += 3)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], double(a.positions[i + k]));
-      hi[k] = std::max(hi[k], double(a.positions[i + k]));
-    }
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  BoundingBox box;
+  box.extend(a.positions.data(), a.positions.size() / 3);
+  return box.diagonal();
 }
 
 }  // namespace cobra
