@@ -1,7 +1,9 @@
 #include "coders/coefficients/traversal_plan.hpp"
 
 // GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property containers instantiated here.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning and would warn about the pragma
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <OpenMesh/Core/Mesh/PolyConnectivity.hh>
 #include <OpenMesh/Core/Mesh/TriConnectivity.hh>
