@@ -26,10 +26,11 @@ int main(int argc, char** argv) {
       const std::string name = "seed" + std::to_string(n++);
       EncodeOptions options;
       options.target_kg = n % 2 ? 0.5 : 0.05;
+      options.segment_frames = frames == 9 && n % 2 ? 3 : 0;  // some streams of several segments
       write_file_atomically((root / "decode_stream" / name).string(), encode(a, options));
-      write_file_atomically((root / "read_pc2" / name).string(), pc2_bytes(a));
-      write_file_atomically((root / "read_mdd" / name).string(), mdd_bytes(a));
-      write_file_atomically((root / "read_obj" / name).string(), obj_bytes(a, 0));
+      write_file_atomically((root / "read_pc2" / name).string(), point_cache_bytes(AnimationFormat::kPc2, a));
+      write_file_atomically((root / "read_mdd" / name).string(), point_cache_bytes(AnimationFormat::kMdd, a));
+      write_file_atomically((root / "read_obj" / name).string(), obj_bytes(a.vertex(0, 0), a.vertices, a.triangles));
       // The round-trip target's own layout: F-1, V-1, T, indices, int8 positions.
       if (a.vertices <= 64 && a.frames <= 16) {
         std::vector<uint8_t> seed = {uint8_t(a.frames - 1), uint8_t(a.vertices - 1),

@@ -5,10 +5,13 @@ add_library(cobra_objects OBJECT
   io/animation_io.cpp
   io/animation_validation.cpp
   io/file_bytes.cpp
+  io/temporary_file.cpp
+  io/animation_writer.cpp
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp
   io/point_cache_source.cpp
+  io/stream_source.cpp
   analysis/blocked_products.cpp
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp
@@ -32,7 +35,9 @@ add_library(cobra_objects OBJECT
   codec/segment_planner.cpp
   codec/rate_control.cpp
   codec/encoder.cpp
+  codec/stream_sections.cpp
   codec/decoder.cpp
+  codec/streaming_decoder.cpp
   metrics/error_metrics.cpp
   metrics/sted.cpp
   capi/cobra_c.cpp

@@ -16,6 +16,7 @@ add_executable(cobra_tests
   rate_control_test.cpp
   metrics_test.cpp
   segments_test.cpp
+  streaming_decoder_test.cpp
 )
 target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include "cobra/cobra.hpp"
 #include "codec/stream_header.hpp"
@@ -57,7 +58,7 @@ StreamHeader valid_header() {
   Parts p = Parts::of(valid_stream());
   std::vector<uint8_t>& head = p.payload(kHeaderTag);
   ByteReader in(head.data(), head.size(), "HEAD");
-  return read_stream_header(in, DecodeLimits());
+  return read_stream_header(in, DecodeLimits(), DecodedExtent::kAllFrames);
 }
 
 std::vector<uint8_t> with_header(const std::function<void(StreamHeader&)>& change) {
@@ -135,6 +136,8 @@ struct StreamCase {
   const char* name;
   std::function<std::vector<uint8_t>()> make;
   ErrorCode expected;
+  // The StreamingDecoder's answer where it differs (it does not cap the whole output, only one segment's model).
+  std::optional<ErrorCode> streaming_expected = std::nullopt;
 };
 
 const std::vector<StreamCase>& stream_cases() {
@@ -174,7 +177,7 @@ const std::vector<StreamCase>& stream_cases() {
        ErrorCode::kLimit},
       {"OutputAboveLimit",
        [] { return with_header([](StreamHeader& h) { h.frames = 1u << 20, h.vertices = 1u << 20; }); },
-       ErrorCode::kLimit},
+       ErrorCode::kLimit, ErrorCode::kCorrupt},
       {"TrianglesAboveLimit", [] { return with_header([](StreamHeader& h) { h.triangles = (1u << 27) + 1; }); },
        ErrorCode::kLimit},
       {"ZeroFrames", [] { return with_header([](StreamHeader& h) { h.frames = 0; h.segments.clear(); }); },
@@ -240,6 +243,21 @@ TEST_P(BadStream, IsRefusedWithItsCategory) {
     EXPECT_EQ(c.expected, ErrorCode::kOk) << c.name << " was decoded";
   } catch (const Error& e) {
     EXPECT_EQ(error_code_name(e.code()), std::string(error_code_name(c.expected))) << e.what();
+  }
+}
+
+// The same streams through the segment-at-a-time decoder, every frame asked for: the same category of refusal.
+TEST_P(BadStream, IsRefusedByTheStreamingDecoderToo) {
+  const StreamCase& c = GetParam();
+  const ErrorCode expected = c.streaming_expected.value_or(c.expected);
+  std::vector<uint8_t> stream = c.make();
+  try {
+    StreamingDecoder d(stream_in_memory(stream.data(), stream.size()));
+    std::vector<float> frame(size_t(d.vertices()) * 3);
+    for (uint32_t f = 0; f < d.frames(); ++f) d.decode_frame(f, frame.data());
+    EXPECT_EQ(expected, ErrorCode::kOk) << c.name << " was decoded";
+  } catch (const Error& e) {
+    EXPECT_EQ(error_code_name(e.code()), std::string(error_code_name(expected))) << e.what();
   }
 }
 

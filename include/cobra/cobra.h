@@ -5,7 +5,8 @@
  * cobra_free.
  *
  * Thread safety: independent handles may be used from any threads. On one cobra_decoder, every call except
- * cobra_decoder_close may run concurrently (e.g. threads decoding different frames). */
+ * cobra_decoder_close and cobra_decoder_set_threads may run concurrently (e.g. threads decoding different frames); a
+ * cobra_stream_decoder is used by one thread at a time. */
 #ifndef COBRA_H_
 #define COBRA_H_
 
@@ -123,6 +124,33 @@ typedef struct cobra_segment {
 } cobra_segment;
 
 COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);
+
+/* ---- streaming playback: one temporal segment held at a time ---- */
+
+/* Reads the stream at offsets instead of holding it: the head, the connectivity and the section index on open, then a
+ * segment's sections when a frame of it is first asked for; that segment replaces the one held before. Memory: the
+ * triangles and one segment's model. Not thread-safe: one handle per thread. */
+typedef struct cobra_stream_decoder cobra_stream_decoder;
+
+/* A caller's byte source (a network range request, an archive member): `size` bytes at `offset` into out; return 0 on
+ * success, non-zero on failure. */
+typedef int (*cobra_read_callback)(void* user, uint64_t offset, size_t size, uint8_t* out);
+
+COBRA_API cobra_status cobra_stream_decoder_open_file(const char* path, cobra_stream_decoder** decoder);
+/* `stream_size` is the stream's length in bytes; `user` is passed to every read. */
+COBRA_API cobra_status cobra_stream_decoder_open_reader(cobra_read_callback read, void* user, uint64_t stream_size,
+                                                        cobra_stream_decoder** decoder);
+COBRA_API void cobra_stream_decoder_close(cobra_stream_decoder* decoder);
+COBRA_API cobra_status cobra_stream_decoder_info(const cobra_stream_decoder* decoder, cobra_stream_info* info);
+COBRA_API cobra_status cobra_stream_decoder_triangles(const cobra_stream_decoder* decoder, uint32_t* out,
+                                                      size_t capacity);
+/* As cobra_decoder_frames; loads the segments the range touches in turn. */
+COBRA_API cobra_status cobra_stream_decoder_frames(cobra_stream_decoder* decoder, uint32_t first, uint32_t count,
+                                                   uint32_t max_bases, float* out, size_t capacity);
+/* Loads segment `index`; its pointers stay valid until another segment is loaded or the handle is closed. */
+COBRA_API cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_t index,
+                                                    cobra_segment* segment);
+COBRA_API cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads);
 
 #ifdef __cplusplus
 }

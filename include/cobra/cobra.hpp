@@ -6,4 +6,5 @@
 #include "cobra/error.hpp"
 #include "cobra/io.hpp"
 #include "cobra/metrics.hpp"
+#include "cobra/streaming_decoder.hpp"
 #include "cobra/version.hpp"

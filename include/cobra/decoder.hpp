@@ -15,7 +15,8 @@ struct DecodeLimits {
   uint64_t max_vertices = 1u << 26;
   uint64_t max_triangles = 1u << 27;
   uint64_t max_bases = 4096;
-  uint64_t max_output_values = uint64_t(1) << 32;  // F * V * 3 floats of decoded positions
+  // F * V * 3 floats of decoded positions (a StreamingDecoder: the floats of one segment's model)
+  uint64_t max_output_values = uint64_t(1) << 32;
 };
 
 // All const member functions may run concurrently on one Decoder (e.g. several threads decoding different frames).

@@ -32,6 +32,28 @@ COBRA_EXPORT std::vector<Triangle> point_cache_triangles(const std::string& cach
 // Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.
 COBRA_EXPORT void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");
 
+// The same a few frames at a time, for a decoder that produces frames in order without holding them all: memory is
+// the caller's buffer. A point cache goes to a temporary file renamed over `path` by commit(); destroyed without
+// commit() (an error, an interrupt), the writer removes it. OBJ sequences write each frame's file as it comes.
+class COBRA_EXPORT AnimationWriter {
+ public:
+  // What the file declares; exactly `frames` frames must be written before commit(). Throws kIo naming the path.
+  AnimationWriter(const std::string& path, uint32_t frames, uint32_t vertices, std::vector<Triangle> triangles,
+                  float start_frame = 0, float sample_rate = 1, const std::string& mesh_path = "");
+  ~AnimationWriter();
+  AnimationWriter(const AnimationWriter&) = delete;
+  AnimationWriter& operator=(const AnimationWriter&) = delete;
+
+  // The next `count` frames: count x V x 3 floats, frame-major xyz.
+  void write(const float* positions, uint32_t count);
+  // Every frame written: the point cache and the mesh OBJ move into place.
+  void commit();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
 // The file of frame `frame` in an OBJ sequence pattern such as "out/f_%04d.obj" (%d, %Nd and %0Nd are understood).
 COBRA_EXPORT std::string sequence_file_name(const std::string& pattern, uint32_t frame);
 

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <string>
 
@@ -10,6 +11,10 @@
 
 struct cobra_decoder {
   cobra::Decoder decoder;
+};
+
+struct cobra_stream_decoder {
+  cobra::StreamingDecoder decoder;
 };
 
 namespace {
@@ -55,6 +60,78 @@ cobra_status guarded(Body&& body) {
 cobra_status need(bool ok, const char* what) {
   return ok ? COBRA_OK : fail(COBRA_ERROR_INVALID_ARGUMENT, what);
 }
+
+
+// The calls both decoder handles answer alike; Handle is cobra_decoder or cobra_stream_decoder (const or not).
+template <typename Handle>
+cobra_status fill_info(Handle* decoder, cobra_stream_info* info) {
+  if (cobra_status s = need(decoder && info, "decoder and info are required")) return s;
+  const auto& d = decoder->decoder;
+  info->frames = d.frames();
+  info->vertices = d.vertices();
+  info->triangles = uint32_t(d.triangles().size());
+  info->bases = d.bases();
+  info->segments = d.segment_count();
+  info->start_frame = d.start_frame();
+  info->sample_rate = d.sample_rate();
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status copy_triangles(Handle* decoder, uint32_t* out, size_t capacity) {
+  if (cobra_status s = need(decoder && out, "decoder and out are required")) return s;
+  const std::vector<cobra::Triangle>& t = decoder->decoder.triangles();
+  if (capacity < t.size() * 3)
+    return fail(COBRA_ERROR_INVALID_ARGUMENT, "triangle buffer holds " + std::to_string(capacity) +
+                                                  " indices, the stream has " + std::to_string(t.size() * 3));
+  if (!t.empty()) std::memcpy(out, t.data(), t.size() * 3 * sizeof(uint32_t));
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status decode_frames(Handle* decoder, uint32_t first, uint32_t count, uint32_t max_bases, float* out,
+                           size_t capacity) {
+  if (cobra_status s = need(decoder && out, "decoder and out are required")) return s;
+  auto& d = decoder->decoder;
+  const size_t needed = size_t(count) * d.vertices() * 3;
+  if (capacity < needed)
+    return fail(COBRA_ERROR_INVALID_ARGUMENT, "frame buffer holds " + std::to_string(capacity) + " floats, " +
+                                                  std::to_string(needed) + " needed");
+  d.decode_frames(first, count, out, max_bases == 0 ? UINT32_MAX : max_bases);
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status copy_segment(Handle* decoder, uint32_t index, cobra_segment* segment) {
+  if (cobra_status s = need(decoder && segment, "decoder and segment are required")) return s;
+  const cobra::Decoder::Segment s = decoder->decoder.segment(index);
+  segment->first_frame = s.first_frame;
+  segment->frames = s.frames;
+  segment->bases = s.bases;
+  segment->basis = s.basis;
+  segment->means = s.means;
+  segment->coefficients = s.coefficients;
+  return COBRA_OK;
+}
+
+// A cobra_read_callback as a StreamSource.
+class CallbackSource final : public cobra::StreamSource {
+ public:
+  CallbackSource(cobra_read_callback callback, void* user, uint64_t size)
+      : read_(callback), user_(user), size_(size) {}
+  uint64_t size() const override { return size_; }
+  std::string name() const override { return "stream (read callback)"; }
+  void read(uint64_t offset, size_t size, uint8_t* out) override {
+    if (offset > size_ || size > size_ - offset || read_(user_, offset, size, out) != 0)
+      throw cobra::Error(cobra::ErrorCode::kIo, name() + ": read of " + std::to_string(size) + " bytes at " +
+                                                    std::to_string(offset) + " failed");
+  }
+
+ private:
+  cobra_read_callback read_;
+  void* user_;
+  uint64_t size_;
+};
 
 }  // namespace
 
@@ -161,44 +238,16 @@ cobra_status cobra_decoder_open_file(const char* path, cobra_decoder** decoder) 
 void cobra_decoder_close(cobra_decoder* decoder) { delete decoder; }
 
 cobra_status cobra_decoder_info(const cobra_decoder* decoder, cobra_stream_info* info) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder && info, "decoder and info are required")) return s;
-    const cobra::Decoder& d = decoder->decoder;
-    info->frames = d.frames();
-    info->vertices = d.vertices();
-    info->triangles = uint32_t(d.triangles().size());
-    info->bases = d.bases();
-    info->segments = d.segment_count();
-    info->start_frame = d.start_frame();
-    info->sample_rate = d.sample_rate();
-    return COBRA_OK;
-  });
+  return guarded([&] { return fill_info(decoder, info); });
 }
 
 cobra_status cobra_decoder_triangles(const cobra_decoder* decoder, uint32_t* out, size_t capacity) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder && out, "decoder and out are required")) return s;
-    const std::vector<cobra::Triangle>& t = decoder->decoder.triangles();
-    if (capacity < t.size() * 3)
-      return fail(COBRA_ERROR_INVALID_ARGUMENT, "triangle buffer holds " + std::to_string(capacity) +
-                                                    " indices, the stream has " + std::to_string(t.size() * 3));
-    if (!t.empty()) std::memcpy(out, t.data(), t.size() * 3 * sizeof(uint32_t));
-    return COBRA_OK;
-  });
+  return guarded([&] { return copy_triangles(decoder, out, capacity); });
 }
 
 cobra_status cobra_decoder_frames(const cobra_decoder* decoder, uint32_t first, uint32_t count, uint32_t max_bases,
                                   float* out, size_t capacity) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder && out, "decoder and out are required")) return s;
-    const cobra::Decoder& d = decoder->decoder;
-    const size_t needed = size_t(count) * d.vertices() * 3;
-    if (capacity < needed)
-      return fail(COBRA_ERROR_INVALID_ARGUMENT, "frame buffer holds " + std::to_string(capacity) + " floats, " +
-                                                    std::to_string(needed) + " needed");
-    d.decode_frames(first, count, out, max_bases == 0 ? UINT32_MAX : max_bases);
-    return COBRA_OK;
-  });
+  return guarded([&] { return decode_frames(decoder, first, count, max_bases, out, capacity); });
 }
 
 cobra_status cobra_decoder_frame(const cobra_decoder* decoder, uint32_t frame, uint32_t max_bases, float* out,
@@ -215,15 +264,52 @@ cobra_status cobra_decoder_set_threads(cobra_decoder* decoder, int threads) {
 }
 
 cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment) {
+  return guarded([&] { return copy_segment(decoder, index, segment); });
+}
+
+cobra_status cobra_stream_decoder_open_file(const char* path, cobra_stream_decoder** decoder) {
   return guarded([&] {
-    if (cobra_status s = need(decoder && segment, "decoder and segment are required")) return s;
-    cobra::Decoder::Segment s = decoder->decoder.segment(index);
-    segment->first_frame = s.first_frame;
-    segment->frames = s.frames;
-    segment->bases = s.bases;
-    segment->basis = s.basis;
-    segment->means = s.means;
-    segment->coefficients = s.coefficients;
+    if (cobra_status s = need(path && decoder, "path and decoder are required")) return s;
+    *decoder = nullptr;
+    *decoder = new cobra_stream_decoder{cobra::StreamingDecoder(cobra::open_stream_file(path))};
+    return COBRA_OK;
+  });
+}
+
+cobra_status cobra_stream_decoder_open_reader(cobra_read_callback read, void* user, uint64_t stream_size,
+                                              cobra_stream_decoder** decoder) {
+  return guarded([&] {
+    if (cobra_status s = need(read && decoder, "read and decoder are required")) return s;
+    *decoder = nullptr;
+    *decoder = new cobra_stream_decoder{
+        cobra::StreamingDecoder(std::make_unique<CallbackSource>(read, user, stream_size))};
+    return COBRA_OK;
+  });
+}
+
+void cobra_stream_decoder_close(cobra_stream_decoder* decoder) { delete decoder; }
+
+cobra_status cobra_stream_decoder_info(const cobra_stream_decoder* decoder, cobra_stream_info* info) {
+  return guarded([&] { return fill_info(decoder, info); });
+}
+
+cobra_status cobra_stream_decoder_triangles(const cobra_stream_decoder* decoder, uint32_t* out, size_t capacity) {
+  return guarded([&] { return copy_triangles(decoder, out, capacity); });
+}
+
+cobra_status cobra_stream_decoder_frames(cobra_stream_decoder* decoder, uint32_t first, uint32_t count,
+                                         uint32_t max_bases, float* out, size_t capacity) {
+  return guarded([&] { return decode_frames(decoder, first, count, max_bases, out, capacity); });
+}
+
+cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_t index, cobra_segment* segment) {
+  return guarded([&] { return copy_segment(decoder, index, segment); });
+}
+
+cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder, "decoder is required")) return s;
+    decoder->decoder.set_threads(threads);
     return COBRA_OK;
   });
 }

@@ -5,10 +5,7 @@
 
 #include "cobra/error.hpp"
 #include "codec/segment_model.hpp"
-#include "codec/stream_header.hpp"
-#include "coders/basis/basis_coder.hpp"
-#include "coders/coefficients/coefficient_coder.hpp"
-#include "coders/connectivity/connectivity.hpp"
+#include "codec/stream_sections.hpp"
 #include "common/parallel.hpp"
 #include "container/container.hpp"
 
@@ -32,8 +29,10 @@ const Section& find_section(const std::vector<Section>& sections, const SectionT
   throw Error(ErrorCode::kCorrupt, "stream has no " + tag_name(tag) + " section (truncated?)");
 }
 
-uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {
-  return uint32_t(in.get_count(header.segments.size() - 1, "segment index"));
+const Section& head_section(const std::vector<Section>& sections) {
+  if (sections.empty() || sections.front().tag != kHeaderTag)
+    throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
+  return sections.front();
 }
 
 }  // namespace
@@ -42,65 +41,28 @@ Decoder::Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits)
     : Decoder(stream.data(), stream.size(), limits) {}
 
 Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) : state_(std::make_unique<State>()) {
-  std::vector<Section> sections = read_sections(data, size);
-  for (const Section& s : sections)
-    if (s.tag != kHeaderTag && s.tag != kConnectivityTag && s.tag != kBasisTag && s.tag != kCoefficientsTag &&
-        !is_optional(s.tag))
-      throw Error(ErrorCode::kUnsupportedVersion, "stream has a required section " + tag_name(s.tag) +
-                                                      " this decoder does not know");
-  if (sections.empty() || sections.front().tag != kHeaderTag)
-    throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
-  ByteReader head = section_reader(sections.front());
+  const std::vector<Section> sections = read_sections(data, size);
+  for (const Section& s : sections) check_tag_known(s.tag);
+  StreamPrelude prelude = decode_prelude(section_reader(head_section(sections)),
+                                         section_reader(find_section(sections, kConnectivityTag)), limits,
+                                         DecodedExtent::kAllFrames);
+
+  SegmentSectionMap map(prelude.header);
+  for (size_t i = 0; i < sections.size(); ++i)
+    if (sections[i].tag == kBasisTag || sections[i].tag == kCoefficientsTag)
+      map.add(sections[i].tag, section_reader(sections[i]), i);
+  map.check_complete();
+
   State& st = *state_;
-  st.header = read_stream_header(head, limits);
-  const StreamHeader& h = st.header;
-
-  ByteReader conn = section_reader(find_section(sections, kConnectivityTag));
-  Connectivity connectivity = decode_connectivity(conn, h.vertices, h.triangles);
-  conn.expect_end();
-  st.triangles = connectivity.triangles;
-  TraversalPlan plan = plan_traversal(connectivity);
-
-  st.segments.resize(h.segments.size());
-  std::vector<uint8_t> have_basis(h.segments.size(), 0), have_coefficients(h.segments.size(), 0);
-  std::vector<CodedBasis> decoded(h.segments.size());  // until the segment's coefficients arrive
-  for (const Section& s : sections) {
-    if (s.tag != kBasisTag) continue;
-    ByteReader in = section_reader(s);
-    uint32_t index = read_segment_index(in, h);
-    if (have_basis[index]) in.fail("second basis for segment " + std::to_string(index));
-    have_basis[index] = 1;
-    uint32_t bases = uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * h.segments[index].frames),
-                                           "basis count"));
-    decoded[index] = decode_basis(in, h.segments[index].frames, bases);
-    in.expect_end();
-    SegmentModel& m = st.segments[index];
-    m.first_frame = h.segments[index].first_frame;
-    m.frames = h.segments[index].frames;
+  st.segments.reserve(prelude.header.segments.size());
+  for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
+    st.segments.push_back(decode_segment(section_reader(sections[map.basis(i)]),
+                                         section_reader(sections[map.coefficients(i)]), i, prelude, limits,
+                                         DecodedExtent::kAllFrames));
+    st.bases = std::max(st.bases, uint32_t(st.segments.back().basis.cols()));
   }
-  for (const Section& s : sections) {
-    if (s.tag != kCoefficientsTag) continue;
-    ByteReader in = section_reader(s);
-    uint32_t index = read_segment_index(in, h);
-    if (!have_basis[index] || have_coefficients[index]) in.fail("coefficients without a basis, or twice");
-    have_coefficients[index] = 1;
-    SegmentModel& m = st.segments[index];
-    const uint64_t basis_count = uint64_t(decoded[index].basis.cols());
-    uint64_t bases = in.get_count(basis_count, "basis count");
-    if (bases != basis_count) in.fail("coefficient and basis counts differ");
-    double step = in.get_f64();
-    if (!(step > 0) || !std::isfinite(step)) in.fail("coefficient step is not positive and finite");
-    std::vector<int32_t> q = decode_coefficients(in, plan, uint32_t(bases), h.vertices);
-    in.expect_end();
-    m = make_segment_model(m.first_frame, m.frames, decoded[index].basis, decoded[index].means, q.data(),
-                           h.vertices, step);
-    decoded[index] = CodedBasis();
-  }
-  for (size_t i = 0; i < h.segments.size(); ++i) {
-    if (!have_basis[i] || !have_coefficients[i])
-      throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
-    st.bases = std::max(st.bases, uint32_t(st.segments[i].basis.cols()));
-  }
+  st.header = std::move(prelude.header);
+  st.triangles = std::move(prelude.triangles);
 }
 
 Decoder::~Decoder() = default;
@@ -141,15 +103,7 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
   if (index >= segment_count())
     throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
                                                  std::to_string(segment_count()));
-  const SegmentModel& m = state_->segments[index];
-  Segment s;
-  s.first_frame = m.first_frame;
-  s.frames = m.frames;
-  s.bases = uint32_t(m.basis.cols());
-  s.basis = m.basis.data();
-  s.means = m.means.data();
-  s.coefficients = m.coefficients.data();
-  return s;
+  return segment_view(state_->segments[index]);
 }
 
 Animation Decoder::decode_all() const {
@@ -165,11 +119,9 @@ Animation Decoder::decode_all() const {
 }
 
 StreamInfo inspect_stream(const uint8_t* data, size_t size, const DecodeLimits& limits) {
-  std::vector<Section> sections = read_sections(data, size);
-  if (sections.empty() || sections.front().tag != kHeaderTag)
-    throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
-  ByteReader head = section_reader(sections.front());
-  StreamHeader h = read_stream_header(head, limits);
+  const std::vector<Section> sections = read_sections(data, size);
+  ByteReader head = section_reader(head_section(sections));
+  const StreamHeader h = read_stream_header(head, limits, DecodedExtent::kAllFrames);
   StreamInfo info;
   info.frames = h.frames;
   info.vertices = h.vertices;

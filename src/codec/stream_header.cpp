@@ -17,7 +17,7 @@ std::vector<uint8_t> write_stream_header(const StreamHeader& h) {
   return out.take();
 }
 
-StreamHeader read_stream_header(ByteReader& in, const DecodeLimits& limits) {
+StreamHeader read_stream_header(ByteReader& in, const DecodeLimits& limits, DecodedExtent extent) {
   auto limited = [&](uint64_t max, const char* name) {
     uint64_t v = in.get_varint();
     if (v > max)
@@ -30,9 +30,11 @@ StreamHeader read_stream_header(ByteReader& in, const DecodeLimits& limits) {
   h.vertices = limited(limits.max_vertices, "vertices");
   h.triangles = limited(limits.max_triangles, "triangles");
   if (h.frames == 0 || h.vertices == 0) in.fail("zero frames or vertices");
-  if (uint64_t(h.frames) * h.vertices * 3 > limits.max_output_values)
-    throw Error(ErrorCode::kLimit, "decoded positions (" + std::to_string(uint64_t(h.frames) * h.vertices * 3) +
-                                       " floats) exceed the decoder's limit");
+  const uint64_t values = uint64_t(h.frames) * h.vertices * 3;
+  if (extent == DecodedExtent::kAllFrames && values > limits.max_output_values)
+    throw Error(ErrorCode::kLimit, "decoded positions (" + std::to_string(values) +
+                                       " floats) exceed the decoder's limit of " +
+                                       std::to_string(limits.max_output_values));
   h.start_frame = in.get_f32();
   h.sample_rate = in.get_f32();
   uint64_t count = in.get_count(h.frames, "segment count");

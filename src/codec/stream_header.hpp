@@ -19,8 +19,12 @@ struct StreamHeader {
   std::vector<SegmentRange> segments;  // tile [0, frames) in order
 };
 
+// What limits.max_output_values caps: every decoded position (a Decoder holds them all) or one segment's model (a
+// StreamingDecoder holds one; checked when the segment is decoded).
+enum class DecodedExtent { kAllFrames, kOneSegment };
+
 std::vector<uint8_t> write_stream_header(const StreamHeader& header);
 // Checks every count against limits before anything is sized by it.
-StreamHeader read_stream_header(ByteReader& in, const DecodeLimits& limits);
+StreamHeader read_stream_header(ByteReader& in, const DecodeLimits& limits, DecodedExtent extent);
 
 }  // namespace cobra

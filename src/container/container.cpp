@@ -32,7 +32,7 @@ void ContainerWriter::add(const SectionTag& tag, const std::vector<uint8_t>& pay
   out_.put_bytes(payload);
 }
 
-std::vector<Section> read_sections(const uint8_t* data, size_t size) {
+void check_container_prefix(const uint8_t* data, size_t size) {
   if (size < kMagic.size() || std::memcmp(data, kMagic.data(), kMagic.size()) != 0)
     throw Error(ErrorCode::kNotCobra, "not a cobra stream (bad magic)");
   ByteReader in(data + kMagic.size(), size - kMagic.size(), "container");
@@ -41,26 +41,43 @@ std::vector<Section> read_sections(const uint8_t* data, size_t size) {
     throw Error(ErrorCode::kUnsupportedVersion, "format version " + std::to_string(version) +
                                                     " (this decoder reads version " + std::to_string(kFormatVersion) +
                                                     ")");
+}
+
+SectionHeader parse_section_header(const uint8_t* bytes) {
+  ByteReader in(bytes, kSectionHeaderBytes, "section header");
+  SectionHeader h;
+  std::memcpy(h.tag.data(), in.get_bytes(4), 4);
+  h.size = in.get_u32();
+  h.checksum = in.get_u32();
+  return h;
+}
+
+void verify_section(const uint8_t* header_bytes, const uint8_t* payload, size_t size, const std::string& name) {
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // fuzzers must reach the decoders behind the checksums
+  if (section_checksum(header_bytes, payload, size) != parse_section_header(header_bytes).checksum)
+    throw Error(ErrorCode::kCorrupt, name + ": checksum mismatch");
+#else
+  (void)header_bytes;
+  (void)payload;
+  (void)size;
+  (void)name;
+#endif
+}
+
+std::vector<Section> read_sections(const uint8_t* data, size_t size) {
+  check_container_prefix(data, size);
+  ByteReader in(data + kContainerPrefixBytes, size - kContainerPrefixBytes, "container");
   std::vector<Section> sections;
   while (!in.at_end()) {
-    const uint8_t* head = in.cursor();
     if (in.remaining() < kSectionHeaderBytes) in.fail("truncated section header");
-    Section s;
-    std::memcpy(s.tag.data(), in.get_bytes(4), 4);
-    const std::string name = "section " + std::to_string(sections.size()) + " (" + tag_name(s.tag) + ")";
-    s.size = in.get_u32();
-    uint32_t checksum = in.get_u32();
-    if (s.size > in.remaining())
-      throw Error(ErrorCode::kCorrupt, name + ": truncated (declares " + std::to_string(s.size) + " bytes, " +
+    const uint8_t* head = in.get_bytes(kSectionHeaderBytes);
+    const SectionHeader header = parse_section_header(head);
+    const std::string name = "section " + std::to_string(sections.size()) + " (" + tag_name(header.tag) + ")";
+    if (header.size > in.remaining())
+      throw Error(ErrorCode::kCorrupt, name + ": truncated (declares " + std::to_string(header.size) + " bytes, " +
                                            std::to_string(in.remaining()) + " left)");
-    s.payload = in.get_bytes(s.size);
-#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // fuzzers must reach the decoders behind the checksums
-    if (section_checksum(head, s.payload, s.size) != checksum)
-      throw Error(ErrorCode::kCorrupt, name + ": checksum mismatch");
-#else
-    (void)checksum;
-    (void)head;
-#endif
+    Section s{header.tag, in.get_bytes(header.size), header.size};
+    verify_section(head, s.payload, s.size, name);
     sections.push_back(s);
   }
   return sections;

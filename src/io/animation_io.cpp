@@ -65,14 +65,4 @@ std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const
   return std::move(mesh.triangles);
 }
 
-void write_animation(const std::string& path, const Animation& a, const std::string& mesh_path) {
-  AnimationFormat format = format_from_path(path);
-  if (format == AnimationFormat::kObjSequence) {
-    write_obj_sequence(path, a);
-    return;
-  }
-  write_file_atomically(path, format == AnimationFormat::kPc2 ? pc2_bytes(a) : mdd_bytes(a));
-  if (!mesh_path.empty()) write_file_atomically(mesh_path, obj_bytes(a, 0));
-}
-
 }  // namespace cobra

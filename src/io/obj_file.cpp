@@ -76,17 +76,17 @@ ObjMesh parse_obj(const uint8_t* data, size_t size, const std::string& path) {
   return mesh;
 }
 
-std::vector<uint8_t> obj_bytes(const Animation& a, uint32_t frame) {
+std::vector<uint8_t> obj_bytes(const float* positions, uint32_t vertices, const std::vector<Triangle>& triangles) {
   std::string text;
-  text.reserve(size_t(a.vertices) * 36 + a.triangles.size() * 24);
+  text.reserve(size_t(vertices) * 36 + triangles.size() * 24);
   char line[96];
-  for (uint32_t v = 0; v < a.vertices; ++v) {
-    const float* p = a.vertex(frame, v);
+  for (uint32_t v = 0; v < vertices; ++v) {
+    const float* p = positions + size_t(v) * 3;
     // %.9g round-trips every float32 exactly.
     int n = std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
     text.append(line, size_t(n));
   }
-  for (const Triangle& t : a.triangles) {
+  for (const Triangle& t : triangles) {
     int n = std::snprintf(line, sizeof line, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
     text.append(line, size_t(n));
   }

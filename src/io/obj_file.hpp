@@ -16,7 +16,7 @@ struct ObjMesh {
 ObjMesh read_obj(const std::string& path);
 // The same from a file's bytes; errors name `name` and the line.
 ObjMesh parse_obj(const uint8_t* data, size_t size, const std::string& name);
-// Frame `frame` of the animation as an OBJ text.
-std::vector<uint8_t> obj_bytes(const Animation& animation, uint32_t frame);
+// One frame's positions (V x 3 floats) and the triangles as an OBJ text.
+std::vector<uint8_t> obj_bytes(const float* positions, uint32_t vertices, const std::vector<Triangle>& triangles);
 
 }  // namespace cobra

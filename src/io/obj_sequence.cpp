@@ -109,8 +109,4 @@ Animation read_obj_sequence(const std::string& path) {
   return a;
 }
 
-void write_obj_sequence(const std::string& pattern, const Animation& a) {
-  for (uint32_t f = 0; f < a.frames; ++f) write_file_atomically(sequence_file_name(pattern, f), obj_bytes(a, f));
-}
-
 }  // namespace cobra

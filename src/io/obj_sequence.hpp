@@ -11,7 +11,5 @@ bool is_printf_pattern(const std::string& path);
 // The frame files a directory or pattern names, in frame order.
 std::vector<std::string> obj_sequence_files(const std::string& path);
 Animation read_obj_sequence(const std::string& path);
-// Writes frame f to the pattern with f (0-based) substituted.
-void write_obj_sequence(const std::string& pattern, const Animation& animation);
 
 }  // namespace cobra

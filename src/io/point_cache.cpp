@@ -95,35 +95,49 @@ void parse_mdd(const uint8_t* data, size_t size, const std::string& path, Animat
   parse_point_cache(read_mdd_header(data, size, size, path), data, animation);
 }
 
-std::vector<uint8_t> pc2_bytes(const Animation& a) {
-  ByteWriter out;
-  out.put_bytes(reinterpret_cast<const uint8_t*>(kPc2Signature), 12);
-  out.put_u32(1);
-  out.put_u32(a.vertices);
-  out.put_f32(a.start_frame);
-  out.put_f32(a.sample_rate);
-  out.put_u32(a.frames);
-  out.put_bytes(reinterpret_cast<const uint8_t*>(a.positions.data()), a.positions.size() * 4);
-  return out.take();
-}
-
-std::vector<uint8_t> mdd_bytes(const Animation& a) {
+std::vector<uint8_t> point_cache_header_bytes(AnimationFormat format, uint32_t frames, uint32_t vertices,
+                                              float start_frame, float sample_rate) {
   std::vector<uint8_t> out;
-  out.reserve(8 + a.frames * 4 + a.positions.size() * 4);
-  store_be32(a.frames, out);
-  store_be32(a.vertices, out);
-  float rate = a.sample_rate > 0 ? a.sample_rate : 1.0f;
-  for (uint32_t f = 0; f < a.frames; ++f) {
-    float t = float(f) / rate;
+  if (format == AnimationFormat::kPc2) {
+    ByteWriter w;
+    w.put_bytes(reinterpret_cast<const uint8_t*>(kPc2Signature), 12);
+    w.put_u32(1);
+    w.put_u32(vertices);
+    w.put_f32(start_frame);
+    w.put_f32(sample_rate);
+    w.put_u32(frames);
+    return w.take();
+  }
+  out.reserve(8 + size_t(frames) * 4);
+  store_be32(frames, out);
+  store_be32(vertices, out);
+  const float rate = sample_rate > 0 ? sample_rate : 1.0f;
+  for (uint32_t f = 0; f < frames; ++f) {
+    const float t = float(f) / rate;
     uint32_t bits;
     std::memcpy(&bits, &t, 4);
     store_be32(bits, out);
   }
-  for (float v : a.positions) {
-    uint32_t bits;
-    std::memcpy(&bits, &v, 4);
-    store_be32(bits, out);
+  return out;
+}
+
+void append_position_bytes(AnimationFormat format, const float* values, size_t count, std::vector<uint8_t>& out) {
+  const size_t start = out.size();
+  out.resize(start + count * 4);
+  if (format == AnimationFormat::kPc2) {
+    if (count > 0) std::memcpy(out.data() + start, values, count * 4);  // little-endian host assumed (x86, ARM)
+    return;
   }
+  for (size_t i = 0; i < count; ++i) {
+    uint32_t bits;
+    std::memcpy(&bits, values + i, 4);
+    for (int k = 0; k < 4; ++k) out[start + 4 * i + size_t(k)] = uint8_t(bits >> (24 - 8 * k));
+  }
+}
+
+std::vector<uint8_t> point_cache_bytes(AnimationFormat format, const Animation& a) {
+  std::vector<uint8_t> out = point_cache_header_bytes(format, a.frames, a.vertices, a.start_frame, a.sample_rate);
+  append_position_bytes(format, a.positions.data(), a.positions.size(), out);
   return out;
 }
 

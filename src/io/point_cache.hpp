@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cobra/animation.hpp"
+#include "cobra/io.hpp"
 
 namespace cobra {
 
@@ -25,7 +26,11 @@ void decode_positions(const PointCacheHeader& header, const uint8_t* bytes, size
 // Every length is checked against the bytes present before anything is allocated.
 void parse_pc2(const uint8_t* data, size_t size, const std::string& name, Animation& animation);
 void parse_mdd(const uint8_t* data, size_t size, const std::string& name, Animation& animation);
-std::vector<uint8_t> pc2_bytes(const Animation& animation);
-std::vector<uint8_t> mdd_bytes(const Animation& animation);
+// Writing, for format kPc2 or kMdd: the header (with MDD's frame times), then positions appended in the file's byte
+// order; point_cache_bytes is both for a whole animation.
+std::vector<uint8_t> point_cache_header_bytes(AnimationFormat format, uint32_t frames, uint32_t vertices,
+                                              float start_frame, float sample_rate);
+void append_position_bytes(AnimationFormat format, const float* values, size_t count, std::vector<uint8_t>& out);
+std::vector<uint8_t> point_cache_bytes(AnimationFormat format, const Animation& animation);
 
 }  // namespace cobra

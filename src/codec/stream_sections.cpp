@@ -1,0 +1,90 @@
+#include "codec/stream_sections.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cobra/error.hpp"
+#include "coders/basis/basis_coder.hpp"
+#include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/connectivity/connectivity.hpp"
+
+namespace cobra {
+
+void check_tag_known(const SectionTag& tag) {
+  if (tag != kHeaderTag && tag != kConnectivityTag && tag != kBasisTag && tag != kCoefficientsTag &&
+      !is_optional(tag))
+    throw Error(ErrorCode::kUnsupportedVersion,
+                "stream has a required section " + tag_name(tag) + " this decoder does not know");
+}
+
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
+                             DecodedExtent extent) {
+  StreamPrelude p;
+  p.header = read_stream_header(head, limits, extent);
+  Connectivity c = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
+  connectivity.expect_end();
+  p.plan = plan_traversal(c);
+  p.triangles = std::move(c.triangles);
+  return p;
+}
+
+uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {
+  return uint32_t(in.get_count(header.segments.size() - 1, "segment index"));
+}
+
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits) {
+  return uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * range.frames), "basis count"));
+}
+
+SegmentSectionMap::SegmentSectionMap(const StreamHeader& header)
+    : header_(header), sections_(header.segments.size(), {kNone, kNone}) {}
+
+uint32_t SegmentSectionMap::add(const SectionTag& tag, ByteReader prefix, size_t id) {
+  const uint32_t index = read_segment_index(prefix, header_);
+  size_t& slot = sections_[index][tag == kBasisTag ? 0 : 1];
+  if (slot != kNone) prefix.fail("a second " + tag_name(tag) + " section for segment " + std::to_string(index));
+  slot = id;
+  return index;
+}
+
+void SegmentSectionMap::check_complete() const {
+  for (size_t i = 0; i < sections_.size(); ++i)
+    if (sections_[i][0] == kNone || sections_[i][1] == kNone)
+      throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
+}
+
+SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
+                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent) {
+  const StreamHeader& h = prelude.header;
+  const SegmentRange range = h.segments[index];
+  if (read_segment_index(basis_in, h) != index || read_segment_index(coefficient_in, h) != index)
+    basis_in.fail("sections of segment " + std::to_string(index) + " name another segment");
+  const uint32_t bases = read_basis_count(basis_in, range, limits);
+  const uint64_t model_floats = (3ull * range.frames + h.vertices) * bases + 3ull * range.frames;
+  if (extent == DecodedExtent::kOneSegment && model_floats > limits.max_output_values)
+    throw Error(ErrorCode::kLimit, "segment " + std::to_string(index) + "'s model (" + std::to_string(model_floats) +
+                                       " floats) exceeds the decoder's limit of " +
+                                       std::to_string(limits.max_output_values));
+  CodedBasis basis = decode_basis(basis_in, range.frames, bases);
+  basis_in.expect_end();
+
+  if (coefficient_in.get_count(bases, "basis count") != bases) coefficient_in.fail("coefficient and basis counts differ");
+  const double step = coefficient_in.get_f64();
+  if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
+  std::vector<int32_t> q = decode_coefficients(coefficient_in, prelude.plan, bases, h.vertices);
+  coefficient_in.expect_end();
+  return make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), h.vertices, step);
+}
+
+Decoder::Segment segment_view(const SegmentModel& m) {
+  Decoder::Segment s;
+  s.first_frame = m.first_frame;
+  s.frames = m.frames;
+  s.bases = uint32_t(m.basis.cols());
+  s.basis = m.basis.data();
+  s.means = m.means.data();
+  s.coefficients = m.coefficients.data();
+  return s;
+}
+
+}  // namespace cobra

@@ -1,0 +1,60 @@
+// The decoder's view of a stream's sections, shared by Decoder (everything in memory) and StreamingDecoder (one
+// segment at a time): which tags are known, the head and connectivity, and one temporal segment from its BASE and
+// COEF sections.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "codec/segment_model.hpp"
+#include "codec/stream_header.hpp"
+#include "coders/coefficients/traversal_plan.hpp"
+#include "common/byte_stream.hpp"
+#include "container/stream_format.hpp"
+
+namespace cobra {
+
+// Throws kUnsupportedVersion for a required tag this decoder does not know (optional ones are skipped).
+void check_tag_known(const SectionTag& tag);
+
+// What every frame needs, decoded once: the header, the triangles and the coefficient traversal. O(V + T) memory.
+struct StreamPrelude {
+  StreamHeader header;
+  std::vector<Triangle> triangles;
+  TraversalPlan plan;
+};
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
+                             DecodedExtent extent);
+
+// A BASE payload starts with the segment index and the basis count, a COEF payload with the index (varints: the
+// first 20 bytes of a payload always hold them).
+constexpr size_t kSegmentPrefixProbe = 20;
+uint32_t read_segment_index(ByteReader& in, const StreamHeader& header);
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits);
+
+// Which section (by the caller's ids) holds each segment's basis and each its coefficients; refuses a second one and,
+// in check_complete, a missing one.
+class SegmentSectionMap {
+ public:
+  explicit SegmentSectionMap(const StreamHeader& header);
+  // Records a BASE or COEF section whose payload starts with `prefix`; returns the segment it belongs to.
+  uint32_t add(const SectionTag& tag, ByteReader prefix, size_t id);
+  void check_complete() const;
+  size_t basis(uint32_t segment) const { return sections_[segment][0]; }
+  size_t coefficients(uint32_t segment) const { return sections_[segment][1]; }
+
+ private:
+  static constexpr size_t kNone = SIZE_MAX;
+  const StreamHeader& header_;
+  std::vector<std::array<size_t, 2>> sections_;
+};
+
+// Segment `index` from the payloads of its two sections. Cost O(3F_s N_B + N_B V); with DecodedExtent::kOneSegment,
+// a model above limits.max_output_values floats is refused before it is allocated.
+SegmentModel decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
+                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent);
+
+// The public view of a decoded segment (pointers into the model).
+Decoder::Segment segment_view(const SegmentModel& model);
+
+}  // namespace cobra

@@ -1,0 +1,232 @@
+// The segment-at-a-time decoder: the Decoder's pipeline over a section index, with one segment's model held.
+#include "cobra/streaming_decoder.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "cobra/error.hpp"
+#include "codec/segment_model.hpp"
+#include "codec/stream_sections.hpp"
+#include "common/parallel.hpp"
+#include "container/container.hpp"
+
+namespace cobra {
+namespace {
+
+// Where a section sits: its 12-byte header at `offset`, then `size` payload bytes.
+struct SectionLocation {
+  SectionTag tag{};
+  uint64_t offset = 0;
+  uint32_t size = 0;
+  std::string name;
+};
+
+constexpr uint32_t kNoSegment = UINT32_MAX;
+
+}  // namespace
+
+struct StreamingDecoder::State {
+  std::unique_ptr<StreamSource> source;
+  DecodeLimits limits;
+  StreamPrelude prelude;
+  std::vector<std::array<SectionLocation, 2>> segment_sections;  // per segment: BASE, COEF
+  uint32_t bases = 0;  // the largest N_B of any segment
+  SegmentModel held;
+  uint32_t held_index = kNoSegment;
+  int threads = 1;
+  uint64_t bytes_read = 0;
+
+  std::vector<uint8_t> read(uint64_t offset, size_t size) {
+    std::vector<uint8_t> bytes(size);
+    source->read(offset, size, bytes.data());
+    bytes_read += size;
+    return bytes;
+  }
+
+  // The section's header and payload, checksum verified; in one read (one request to a remote source).
+  std::vector<uint8_t> read_section(const SectionLocation& at) {
+    std::vector<uint8_t> bytes = read(at.offset, kSectionHeaderBytes + size_t(at.size));
+    verify_section(bytes.data(), bytes.data() + kSectionHeaderBytes, at.size, at.name);
+    return bytes;
+  }
+  // The same when its header has been read already.
+  std::vector<uint8_t> read_payload_after(std::vector<uint8_t> header, const SectionLocation& at) {
+    header.resize(kSectionHeaderBytes + size_t(at.size));
+    source->read(at.offset + kSectionHeaderBytes, at.size, header.data() + kSectionHeaderBytes);
+    bytes_read += at.size;
+    verify_section(header.data(), header.data() + kSectionHeaderBytes, at.size, at.name);
+    return header;
+  }
+
+  static ByteReader payload_reader(const std::vector<uint8_t>& section_bytes, const SectionLocation& at) {
+    return ByteReader(section_bytes.data() + kSectionHeaderBytes, at.size, at.name);
+  }
+
+  void open();
+  void load(uint32_t index);
+};
+
+void StreamingDecoder::State::open() {
+  const uint64_t size = source->size();
+  const std::vector<uint8_t> prefix = read(0, size_t(std::min<uint64_t>(size, kContainerPrefixBytes)));
+  check_container_prefix(prefix.data(), prefix.size());
+
+  // The index: every section's header; the head and connectivity in full, of the rest the first bytes (their
+  // segment index).
+  std::vector<SectionLocation> sections;
+  std::vector<std::vector<uint8_t>> probes;
+  std::vector<uint8_t> head, connectivity;
+  SectionLocation head_at, connectivity_at;
+  for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
+    if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
+    std::vector<uint8_t> header_bytes = read(offset, kSectionHeaderBytes);
+    const SectionHeader header = parse_section_header(header_bytes.data());
+    SectionLocation at{header.tag, offset, header.size,
+                       "section " + std::to_string(ordinal) + " (" + tag_name(header.tag) + ")"};
+    const uint64_t left = size - offset - kSectionHeaderBytes;
+    if (header.size > left)
+      throw Error(ErrorCode::kCorrupt, at.name + ": truncated (declares " + std::to_string(header.size) +
+                                           " bytes, " + std::to_string(left) + " left)");
+    check_tag_known(header.tag);
+    if (ordinal == 0) {
+      if (header.tag != kHeaderTag) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
+      head = read_payload_after(std::move(header_bytes), at);
+      head_at = at;
+    } else if (header.tag == kConnectivityTag && connectivity.empty()) {
+      connectivity = read_payload_after(std::move(header_bytes), at);
+      connectivity_at = at;
+    } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
+      probes.push_back(read(offset + kSectionHeaderBytes, std::min<size_t>(header.size, kSegmentPrefixProbe)));
+      sections.push_back(at);
+    }
+    offset += kSectionHeaderBytes + header.size;
+  }
+  if (head.empty()) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
+  if (connectivity.empty()) throw Error(ErrorCode::kCorrupt, "stream has no CONN section (truncated?)");
+  prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at), limits,
+                           DecodedExtent::kOneSegment);
+
+  SegmentSectionMap map(prelude.header);
+  for (size_t i = 0; i < sections.size(); ++i) {
+    ByteReader probe(probes[i].data(), probes[i].size(), sections[i].name);
+    const uint32_t segment = map.add(sections[i].tag, probe, i);
+    if (sections[i].tag == kBasisTag) {
+      read_segment_index(probe, prelude.header);
+      bases = std::max(bases, read_basis_count(probe, prelude.header.segments[segment], limits));
+    }
+  }
+  map.check_complete();
+  segment_sections.resize(prelude.header.segments.size());
+  for (uint32_t s = 0; s < segment_sections.size(); ++s)
+    segment_sections[s] = {sections[map.basis(s)], sections[map.coefficients(s)]};
+}
+
+void StreamingDecoder::State::load(uint32_t index) {
+  if (held_index == index) return;
+  held = SegmentModel();  // released first: never two models at once
+  held_index = kNoSegment;
+  const auto& [basis_at, coefficients_at] = segment_sections[index];
+  const std::vector<uint8_t> basis = read_section(basis_at);
+  const std::vector<uint8_t> coefficients = read_section(coefficients_at);
+  held = decode_segment(payload_reader(basis, basis_at), payload_reader(coefficients, coefficients_at), index,
+                        prelude, limits, DecodedExtent::kOneSegment);
+  held_index = index;
+}
+
+namespace {
+
+// Errors name the source, as a tool names its input file.
+template <typename Work>
+auto naming(const StreamSource& source, Work&& work) {
+  try {
+    return work();
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::kIo || e.code() == ErrorCode::kInvalidArgument) throw;  // these name it already
+    throw Error(e.code(), source.name() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+StreamingDecoder::StreamingDecoder(std::unique_ptr<StreamSource> source, const DecodeLimits& limits)
+    : state_(std::make_unique<State>()) {
+  if (!source) throw Error(ErrorCode::kInvalidArgument, "StreamingDecoder needs a source");
+  state_->source = std::move(source);
+  state_->limits = limits;
+  naming(*state_->source, [&] { state_->open(); });
+}
+
+StreamingDecoder::~StreamingDecoder() = default;
+StreamingDecoder::StreamingDecoder(StreamingDecoder&&) noexcept = default;
+StreamingDecoder& StreamingDecoder::operator=(StreamingDecoder&&) noexcept = default;
+
+uint32_t StreamingDecoder::frames() const { return state_->prelude.header.frames; }
+uint32_t StreamingDecoder::vertices() const { return state_->prelude.header.vertices; }
+float StreamingDecoder::start_frame() const { return state_->prelude.header.start_frame; }
+float StreamingDecoder::sample_rate() const { return state_->prelude.header.sample_rate; }
+const std::vector<Triangle>& StreamingDecoder::triangles() const { return state_->prelude.triangles; }
+uint32_t StreamingDecoder::bases() const { return state_->bases; }
+uint32_t StreamingDecoder::segment_count() const { return uint32_t(state_->prelude.header.segments.size()); }
+
+StreamingDecoder::FrameRange StreamingDecoder::segment_range(uint32_t index) const {
+  if (index >= segment_count())
+    throw Error(ErrorCode::kInvalidArgument,
+                "segment " + std::to_string(index) + " of " + std::to_string(segment_count()));
+  const SegmentRange& s = state_->prelude.header.segments[index];
+  return {s.first_frame, s.frames};
+}
+
+uint32_t StreamingDecoder::segment_of(uint32_t frame) const {
+  if (frame >= frames())
+    throw Error(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " of " + std::to_string(frames()));
+  const auto& segments = state_->prelude.header.segments;
+  auto after = std::upper_bound(segments.begin(), segments.end(), frame,
+                                [](uint32_t f, const SegmentRange& s) { return f < s.first_frame; });
+  return uint32_t(after - segments.begin()) - 1;
+}
+
+void StreamingDecoder::decode_frame(uint32_t frame, float* out, uint32_t max_bases) {
+  decode_frames(frame, 1, out, max_bases);
+}
+
+void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t max_bases) {
+  if (uint64_t(first) + count > frames())
+    throw Error(ErrorCode::kInvalidArgument, "frames " + std::to_string(first) + ".." +
+                                                 std::to_string(uint64_t(first) + count) + " of " +
+                                                 std::to_string(frames()));
+  if (count == 0) return;
+  const size_t frame_values = size_t(vertices()) * 3;
+  for (uint32_t s = segment_of(first); s < segment_count(); ++s) {
+    const SegmentRange range = state_->prelude.header.segments[s];
+    const uint32_t begin = std::max(first, range.first_frame);
+    const uint32_t end = std::min(first + count, range.first_frame + range.frames);
+    if (begin >= end) break;
+    naming(*state_->source, [&] { state_->load(s); });
+    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, state_->held.basis.cols());
+    reconstruct_frames(state_->held, begin - range.first_frame, end - begin, bases,
+                       out + size_t(begin - first) * frame_values, state_->threads);
+  }
+}
+
+Decoder::Segment StreamingDecoder::segment(uint32_t index) {
+  segment_range(index);  // checks the index
+  naming(*state_->source, [&] { state_->load(index); });
+  return segment_view(state_->held);
+}
+
+void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
+
+size_t StreamingDecoder::resident_bytes() const {
+  const State& st = *state_;
+  const TraversalPlan& plan = st.prelude.plan;
+  size_t bytes = st.prelude.triangles.size() * sizeof(Triangle) + plan.order.size() * 4 + plan.kind.size() +
+                 plan.ref_begin.size() * 4 + plan.refs.size() * 4 +
+                 st.segment_sections.size() * sizeof(st.segment_sections[0]) +
+                 st.prelude.header.segments.size() * sizeof(SegmentRange);
+  bytes += size_t(st.held.basis.size() + st.held.means.size() + st.held.coefficients.size()) * sizeof(float);
+  return bytes;
+}
+
+uint64_t StreamingDecoder::bytes_read() const { return state_->bytes_read; }
+
+}  // namespace cobra
