@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "cobra/cobra.hpp"
+#include "container/container.hpp"
 #include "procedural_animation.hpp"
 #include "test_paths.hpp"
 
@@ -121,6 +122,52 @@ TEST_F(Tools, KilledOverwriteKeepsTheOldFileWhole) {
     std::vector<uint8_t> after = read_file_bytes(out);
     EXPECT_NO_THROW(Decoder{after}) << "the old stream or the new one, never a mix";
   }
+}
+
+// cobra_dec decodes segment by segment; its output is the Decoder's, and a corrupt segment met half-way leaves
+// nothing behind.
+TEST_F(Tools, DecodesSegmentBySegmentAndLeavesNothingOnALateCorruptSegment) {
+  procedural::SheetOptions o;
+  o.columns = 20, o.rows = 16, o.frames = 120;
+  write_animation(dir / "long.pc2", procedural::make_sheet_animation(o), dir / "long.obj");
+  ASSERT_EQ(run(enc + dir / "long.pc2" + " --mesh " + dir / "long.obj" + " --segment-frames 30 -o " +
+                dir / "long.cobra"),
+            0);
+  const std::vector<uint8_t> stream = read_file_bytes(dir / "long.cobra");
+  ASSERT_EQ(Decoder(stream).segment_count(), 4u);
+  ASSERT_EQ(run(dec + dir / "long.cobra" + " -o " + dir / "long_out.pc2"), 0);
+  EXPECT_EQ(read_animation(dir / "long_out.pc2", dir / "long.obj").positions, Decoder(stream).decode_all().positions);
+
+  std::vector<uint8_t> bad = stream;
+  const Section last = read_sections(stream.data(), stream.size()).back();
+  bad[size_t(last.payload - stream.data()) + last.size / 2] ^= 0x10;
+  write_file_atomically(dir / "bad.cobra", bad);
+  EXPECT_EQ(run(dec + dir / "bad.cobra" + " -o " + dir / "bad_out.pc2" + " --mesh " + dir / "bad_out.obj"), 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad_out.pc2"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad_out.obj"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "temporary left behind";
+}
+
+TEST_F(Tools, InterruptedDecodeLeavesAWholeOutputOrNone) {
+  procedural::SheetOptions big;
+  big.columns = 100, big.rows = 80, big.frames = 300;
+  EncodeOptions o;
+  o.target_kg = 1;
+  o.segment_frames = 75;
+  write_file_atomically(dir / "big.cobra", encode(procedural::make_sheet_animation(big), o));
+  ASSERT_EQ(run(dec + dir / "big.cobra" + " -o " + dir / "whole.mdd" + " --mesh " + dir / "big.obj"), 0);
+  const std::string out = dir / "big_out.mdd";
+  for (int signal_number : {SIGTERM, SIGINT})
+    for (int delay_ms : {2, 20, 60, 150}) {
+      std::filesystem::remove(out);
+      run_and_signal({COBRA_DEC_PATH, "-q", dir / "big.cobra", "-o", out}, signal_number, delay_ms);
+      if (std::filesystem::exists(out)) {
+        EXPECT_EQ(read_animation(out, dir / "big.obj").frames, big.frames) << "a whole file or none";
+      }
+      for (const auto& entry : std::filesystem::directory_iterator(dir.path))
+        EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "temporary left behind";
+    }
 }
 
 TEST_F(Tools, UnknownOptionIsAUsageError) {

@@ -1,5 +1,6 @@
 // cobra_dec: decode a cobra stream into a PC2 or MDD point cache (plus an OBJ with the triangles) or OBJ frames.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -10,6 +11,9 @@ using namespace cobra;
 using namespace cobra::tools;
 
 namespace {
+
+// Frames decoded and written at a time: 4 M floats (16 MB) or one frame.
+constexpr size_t kChunkValues = size_t(1) << 22;
 
 // The first file a write would create, for the overwrite check of OBJ sequences.
 std::string first_output_file(const std::string& output) {
@@ -46,26 +50,41 @@ int main(int argc, char** argv) {
     if (!mesh.empty()) refuse_to_overwrite(mesh, force);
     Progress progress(quiet);
     progress.stage("decoding " + input);
-    auto start = std::chrono::steady_clock::now();
-    std::vector<uint8_t> stream = read_input_bytes(input);
-    Animation animation;
-    try {
-      Decoder decoder(stream);
-      decoder.set_threads(threads);
-      animation = decoder.decode_all();
-    } catch (const Error& e) {
-      throw Error(e.code(), (input == "-" ? std::string("standard input") : input) + ": " + e.what());
+    const auto start = std::chrono::steady_clock::now();
+    // Segment by segment: memory is one segment's model and a chunk of frames, whatever the animation's length.
+    std::vector<uint8_t> standard_input;
+    std::unique_ptr<StreamSource> source;
+    if (input == "-") {
+      standard_input = read_input_bytes(input);
+      source = stream_in_memory(standard_input.data(), standard_input.size(), "standard input");
+    } else {
+      source = open_stream_file(input);
     }
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    progress.stage("writing " + output);
+    StreamingDecoder decoder(std::move(source));
+    decoder.set_threads(threads);
+    const uint32_t frames = decoder.frames(), vertices = decoder.vertices();
+    const size_t frame_values = size_t(vertices) * 3;
+    const uint32_t chunk = uint32_t(std::clamp<size_t>(kChunkValues / frame_values, 1, frames));
+    std::vector<float> positions(chunk * frame_values);
     {
-      DeferInterrupts hold;
-      write_animation(output, animation, mesh);
+      DeferInterrupts hold;  // an interrupt stops at the next chunk; the unwinding removes the unfinished output
+      AnimationWriter writer(output, frames, vertices, decoder.triangles(), decoder.start_frame(),
+                             decoder.sample_rate(), mesh);
+      for (uint32_t first = 0; first < frames; first += chunk) {
+        hold.stop_if_interrupted();
+        const uint32_t count = std::min(chunk, frames - first);
+        decoder.decode_frames(first, count, positions.data());
+        writer.write(positions.data(), count);
+        progress.stage("decoding " + input + ": frame " + std::to_string(first + count) + " of " +
+                       std::to_string(frames));
+      }
+      writer.commit();
     }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.done();
     if (!quiet)
-      std::fprintf(stderr, "%s: %u frames x %u vertices, %zu triangles (%.3f s)\n", input.c_str(), animation.frames,
-                   animation.vertices, animation.triangles.size(), seconds);
+      std::fprintf(stderr, "%s: %u frames x %u vertices, %zu triangles, %u segments (%.3f s)\n", input.c_str(), frames,
+                   vertices, decoder.triangles().size(), decoder.segment_count(), seconds);
     return kExitOk;
   });
 }

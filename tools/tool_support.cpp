@@ -3,7 +3,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <mutex>
 #include <thread>
@@ -51,6 +53,19 @@ std::mutex& output_write_lock() {
   return lock;
 }
 
+std::atomic<int>& pending_interrupt() {
+  static std::atomic<int> signal_number{0};
+  return signal_number;
+}
+
+[[noreturn]] void die_of(int number) {
+  std::signal(number, SIG_DFL);
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+  raise(number);
+  std::_Exit(128 + number);  // not reached: the signal's default action ends the process
+}
+
 // Before any other thread exists: block the signals (threads made later inherit the mask), and let one thread take
 // them. It waits for a write in progress, then dies of the signal as the process would have.
 void route_interrupts_to_one_thread() {
@@ -59,10 +74,9 @@ void route_interrupts_to_one_thread() {
   std::thread([set] {
     int number = 0;
     if (sigwait(&set, &number) != 0) return;
+    pending_interrupt() = number;
     std::lock_guard<std::mutex> after_the_write(output_write_lock());
-    std::signal(number, SIG_DFL);
-    pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
-    raise(number);
+    die_of(number);
   }).detach();
 }
 
@@ -70,6 +84,10 @@ void route_interrupts_to_one_thread() {
 
 DeferInterrupts::DeferInterrupts() { output_write_lock().lock(); }
 DeferInterrupts::~DeferInterrupts() { output_write_lock().unlock(); }
+
+void DeferInterrupts::stop_if_interrupted() const {
+  if (pending_interrupt() != 0) throw Interrupted{};
+}
 
 Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)) {}
 Progress::~Progress() { done(); }
@@ -92,6 +110,8 @@ int run_tool(const char* tool, const std::function<int()>& body) {
   route_interrupts_to_one_thread();
   try {
     return body();
+  } catch (const Interrupted&) {
+    die_of(pending_interrupt());  // after the unwinding removed what the work had begun to write
   } catch (const UsageError& e) {
     std::fprintf(stderr, "%s: %s\n", tool, e.message.c_str());
     return kExitUsage;

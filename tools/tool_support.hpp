@@ -31,7 +31,11 @@ class DeferInterrupts {
   ~DeferInterrupts();
   DeferInterrupts(const DeferInterrupts&) = delete;
   DeferInterrupts& operator=(const DeferInterrupts&) = delete;
+  // For long work held this way (decoding while writing): throws Interrupted once a signal waits, so the unwinding
+  // removes the unfinished output; run_tool then ends the process with the signal.
+  void stop_if_interrupted() const;
 };
+struct Interrupted {};
 
 // A status line on stderr, only when stderr is a terminal and not quiet; cleared by done().
 class Progress {
