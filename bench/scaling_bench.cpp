@@ -1,4 +1,4 @@
-// Speed and memory as F and V grow. Clips are built from the shared data (a clip looped back and forth to F frames,
+// Speed and memory as F and V grow, and segment-by-segment playback. Clips are built from the shared data (a clip looped back and forth to F frames,
 // tiled side by side with time offsets to multiply V) and from the procedural wave sheet. Each encode runs in a
 // child process so its peak memory (ru_maxrss) can be read against the raw input size.
 //   build/bench/cobra_scaling_bench [--benchmark_filter=...]
@@ -13,7 +13,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
 
 #include "bench_data.hpp"
@@ -24,30 +26,54 @@ using namespace cobra;
 
 namespace {
 
+Animation shared_clip(const std::string& name) {
+  const std::string base = (bench::data_directory() / name / name).string();
+  return read_animation(base + ".pc2", base + ".obj");
+}
+
 // `copies` copies of a shared clip side by side, each starting 37 frames later, played back and forth to `frames`.
 Animation tiled_clip(const std::string& name, uint32_t frames, uint32_t copies) {
-  const std::string base = (bench::data_directory() / name / name).string();
-  const Animation clip = read_animation(base + ".pc2", base + ".obj");
-  std::vector<uint32_t> order;
-  for (uint32_t f = 0; f < clip.frames; ++f) order.push_back(f);
-  for (uint32_t f = clip.frames - 2; f > 0; --f) order.push_back(f);
+  const Animation clip = shared_clip(name);
   float lo = INFINITY, hi = -INFINITY;
   for (size_t i = 0; i < clip.positions.size(); i += 3) lo = std::min(lo, clip.positions[i]), hi = std::max(hi, clip.positions[i]);
   Animation a;
   a.frames = frames;
   a.vertices = clip.vertices * copies;
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
-  for (uint32_t f = 0; f < frames; ++f)
-    for (uint32_t c = 0; c < copies; ++c) {
-      const uint32_t source = order[(f + 37 * c) % order.size()];
+  for (uint32_t c = 0; c < copies; ++c) {
+    const Animation copy = procedural::played_back_and_forth(clip, frames, 37 * c);
+    for (uint32_t f = 0; f < frames; ++f)
       for (uint32_t v = 0; v < clip.vertices; ++v)
         for (int k = 0; k < 3; ++k)
-          a.vertex(f, c * clip.vertices + v)[k] = clip.vertex(source, v)[k] + (k == 0 ? 1.1f * (hi - lo) * c : 0.0f);
-    }
-  for (uint32_t c = 0; c < copies; ++c)
+          a.vertex(f, c * clip.vertices + v)[k] = copy.vertex(f, v)[k] + (k == 0 ? 1.1f * (hi - lo) * c : 0.0f);
     for (const Triangle& t : clip.triangles)
       a.triangles.push_back({t[0] + c * clip.vertices, t[1] + c * clip.vertices, t[2] + c * clip.vertices});
+  }
   return a;
+}
+
+// Runs `work` in a child process and returns what it returned, with the child's peak resident memory in MB (0 and
+// a default Result if the child failed).
+template <class Result, class Work>
+std::pair<Result, double> in_child(Work work) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const Result r = work();
+    if (write(fds[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  Result r;
+  const bool got = read(fds[0], &r, sizeof r) == ssize_t(sizeof r);
+  close(fds[0]);
+  int status = 0;
+  struct rusage usage;
+  wait4(pid, &status, 0, &usage);
+  if (!got) return {};
+  return {r, double(usage.ru_maxrss) / 1e3};  // kilobytes on Linux
 }
 
 struct ChildResult {
@@ -58,33 +84,20 @@ struct ChildResult {
 // Builds the clip and encodes it in a child process; the stream goes to `stream_path` if given.
 template <class Make>
 ChildResult encode_in_child(Make make, const EncodeOptions& options, const std::string& stream_path = "") {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
+  auto [r, peak_mb] = in_child<ChildResult>([&] {
     Animation a = make();
-    ChildResult r;
-    r.raw_mb = double(a.positions.size()) * 4 / 1e6;
+    ChildResult c;
+    c.raw_mb = double(a.positions.size()) * 4 / 1e6;
     EncodeReport report;
     const auto start = std::chrono::steady_clock::now();
     std::vector<uint8_t> stream = encode(a, options, &report);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.bpfv = report.bpfv, r.kg = report.kg_error;
-    r.segments = uint32_t(report.segments.size()), r.bases = report.bases;
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    c.bpfv = report.bpfv, c.kg = report.kg_error;
+    c.segments = uint32_t(report.segments.size()), c.bases = report.bases;
     if (!stream_path.empty()) write_file_atomically(stream_path, stream);
-    if (write(fds[1], &r, sizeof r) != ssize_t(sizeof r)) _exit(1);
-    _exit(0);
-  }
-  close(fds[1]);
-  ChildResult r;
-  const bool got = read(fds[0], &r, sizeof r) == ssize_t(sizeof r);
-  close(fds[0]);
-  int status = 0;
-  struct rusage usage;
-  wait4(pid, &status, 0, &usage);
-  if (!got) return {};
-  r.peak_mb = double(usage.ru_maxrss) / 1e3;  // kilobytes on Linux
+    return c;
+  });
+  r.peak_mb = peak_mb;
   return r;
 }
 
@@ -185,6 +198,80 @@ void BM_Clip1000x35k(benchmark::State& state) {
   std::remove(path.c_str());
 }
 
+// Playing a long stream of several segments frame by frame from its file: the StreamingDecoder (one segment held)
+// against the Decoder (the stream and every segment's model held). Each in a child process, for its peak memory.
+struct PlaybackResult {
+  double seconds = 0, held_mb = 0;
+  uint32_t frames = 0, segments = 0;
+};
+
+template <class Open>
+PlaybackResult play_every_frame(Open open) {
+  const auto start = std::chrono::steady_clock::now();  // opening counts: the Decoder decodes every segment there
+  auto decoder = open();
+  std::vector<float> frame(size_t(decoder->vertices()) * 3);
+  for (uint32_t f = 0; f < decoder->frames(); ++f) decoder->decode_frame(f, frame.data());
+  PlaybackResult r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.frames = decoder->frames();
+  r.segments = decoder->segment_count();
+  return r;
+}
+
+void BM_StreamedPlayback(benchmark::State& state) {
+  const std::string path = "/tmp/cobra_scaling_playback.cobra";
+  EncodeOptions o = at_kg(0.1);
+  o.segment_frames = 125;
+  for (auto _ : state) {
+    const ChildResult encoded = encode_in_child([] { return tiled_clip("pdance", 1000, 5); }, o, path);
+    state.counters["raw_MB"] = encoded.raw_mb;
+    state.counters["stream_MB"] = double(std::filesystem::file_size(path)) / 1e6;
+    auto [streamed, streamed_peak] = in_child<PlaybackResult>(
+        [&] { return play_every_frame([&] { return std::make_unique<StreamingDecoder>(open_stream_file(path)); }); });
+    auto [whole, whole_peak] = in_child<PlaybackResult>(
+        [&] { return play_every_frame([&] { return std::make_unique<Decoder>(read_file_bytes(path)); }); });
+    // The held model, as the StreamingDecoder counts it, for the segment with the most basis vectors.
+    StreamingDecoder probe(open_stream_file(path));
+    size_t held = 0;
+    for (uint32_t s = 0; s < probe.segment_count(); ++s) {
+      probe.segment(s);
+      held = std::max(held, probe.resident_bytes());
+    }
+    state.SetIterationTime(streamed.seconds);
+    state.counters["segments"] = streamed.segments;
+    state.counters["child_baseline_MB"] = in_child<int>([] { return 0; }).second;  // a child that does nothing
+    state.counters["streaming_peak_MB"] = streamed_peak;
+    state.counters["decoder_peak_MB"] = whole_peak;
+    state.counters["streaming_held_MB"] = double(held) / 1e6;
+    state.counters["streaming_fps"] = streamed.frames / streamed.seconds;
+    state.counters["decoder_fps"] = whole.frames / whole.seconds;
+  }
+  std::remove(path.c_str());
+}
+
+// Segments where the motion changes: the fox walking (back and forth) for 200 frames, then surveying for 200, on one
+// mesh; the automatic choice, one PCA, and fixed segments of 200 and 100 frames, at KG 0.1.
+void BM_ChangingMotion(benchmark::State& state) {
+  const Animation clip =
+      procedural::concatenated(procedural::played_back_and_forth(shared_clip("fox_walk"), 200),
+                               procedural::played_back_and_forth(shared_clip("fox_survey"), 200));
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    for (uint32_t segment_frames : {0u, clip.frames, 200u, 100u}) {
+      EncodeOptions o = at_kg(0.1);
+      o.segment_frames = segment_frames;
+      EncodeReport r;
+      encode(clip, o, &r);
+      const std::string name = segment_frames == 0 ? "auto" : segment_frames == clip.frames
+                                                                  ? "one_pca"
+                                                                  : "fixed" + std::to_string(segment_frames);
+      state.counters[name + "_bpfv"] = r.bpfv;
+      if (segment_frames == 0) state.counters["auto_segments"] = double(r.segments.size());
+    }
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+}
+
 std::vector<int64_t> frame_counts() {
   std::vector<int64_t> f{100, 250, 500, 1000};
   if (std::getenv("COBRA_SCALING_LARGE")) f.insert(f.end(), {2000, 4000});
@@ -197,6 +284,8 @@ BENCHMARK(BM_EncodeFrames)->ArgsProduct({frame_counts()})->UseManualTime()->Iter
 BENCHMARK(BM_EncodeVertices)->Arg(1)->Arg(2)->Arg(5)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_EncodeWaveSheet)->Arg(32)->Arg(100)->Arg(200)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Clip1000x35k)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_StreamedPlayback)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_ChangingMotion)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

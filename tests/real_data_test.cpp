@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cobra/cobra.hpp"
+#include "procedural_animation.hpp"
 #include "test_paths.hpp"
 
 namespace cobra {
@@ -70,6 +71,29 @@ std::string data_set_test_name(const ::testing::TestParamInfo<std::string>& info
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealAnimation, ::testing::ValuesIn(data_set_names()), data_set_test_name);
+
+// A clip whose motion changes: the fox walking (played back and forth) for 200 frames, then surveying for 200, on
+// one mesh. One PCA pays for both motions' bases over all 400 frames; the automatic choice must find the two
+// segments and beat it clearly.
+TEST(RealData, AutomaticSegmentsBeatOnePcaWhereTheMotionChanges) {
+  const fs::path walk = data_directory() / "fox_walk" / "fox_walk", survey = data_directory() / "fox_survey" / "fox_survey";
+  if (!fs::exists(walk.string() + ".pc2") || !fs::exists(survey.string() + ".pc2"))
+    GTEST_SKIP() << "fox_walk / fox_survey not in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  const Animation clip = procedural::concatenated(
+      procedural::played_back_and_forth(read_animation(walk.string() + ".pc2", walk.string() + ".obj"), 200),
+      procedural::played_back_and_forth(read_animation(survey.string() + ".pc2", survey.string() + ".obj"), 200));
+  EncodeOptions o;
+  o.target_kg = 0.1;
+  EncodeReport automatic, one;
+  encode(clip, o, &automatic);
+  o.segment_frames = clip.frames;
+  encode(clip, o, &one);
+  ASSERT_EQ(one.segments.size(), 1u);
+  EXPECT_GE(automatic.segments.size(), 2u);
+  EXPECT_LE(automatic.kg_error, 0.1);
+  EXPECT_LT(double(automatic.total_bytes), 0.9 * double(one.total_bytes))
+      << automatic.bpfv << " bpfv against one PCA's " << one.bpfv;
+}
 
 }  // namespace
 }  // namespace cobra

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 namespace cobra::procedural {
 
@@ -60,6 +61,26 @@ Animation make_sheet_animation(const SheetOptions& o) {
       for (uint32_t& i : t) i = new_index[i];
   }
   return a;
+}
+
+Animation played_back_and_forth(const Animation& clip, uint32_t frames, uint32_t offset) {
+  std::vector<uint32_t> order;
+  for (uint32_t f = 0; f < clip.frames; ++f) order.push_back(f);
+  for (uint32_t f = clip.frames - 1; f-- > 1;) order.push_back(f);
+  Animation a = clip;
+  a.frames = frames;
+  a.positions.resize(size_t(frames) * clip.vertices * 3);
+  for (uint32_t f = 0; f < frames; ++f)
+    std::copy_n(clip.vertex(order[(f + offset) % order.size()], 0), size_t(clip.vertices) * 3, a.vertex(f, 0));
+  return a;
+}
+
+Animation concatenated(const Animation& a, const Animation& b) {
+  if (a.vertices != b.vertices) throw std::invalid_argument("concatenated: the clips' vertex counts differ");
+  Animation both = a;
+  both.frames += b.frames;
+  both.positions.insert(both.positions.end(), b.positions.begin(), b.positions.end());
+  return both;
 }
 
 }  // namespace cobra::procedural

@@ -1,4 +1,5 @@
-// Small procedural animations (a waving sheet, with optional messes of real assets) for the example and the tests.
+// Small procedural animations (a waving sheet, with optional messes of real assets) for the example and the tests,
+// and edits that build long animations out of real clips for tests and benchmarks.
 #pragma once
 #include <cstdint>
 
@@ -18,5 +19,10 @@ struct SheetOptions {
 
 // A sheet of columns x rows vertices (boundary on all sides), waving and drifting over the frames.
 Animation make_sheet_animation(const SheetOptions& options = SheetOptions());
+
+// `clip` played forward then backward (the turning frames once), starting at its frame `offset`, for `frames` frames.
+Animation played_back_and_forth(const Animation& clip, uint32_t frames, uint32_t offset = 0);
+// b's frames after a's: both must have the same vertex count; a's triangles and timing are kept.
+Animation concatenated(const Animation& a, const Animation& b);
 
 }  // namespace cobra::procedural
