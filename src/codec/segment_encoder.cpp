@@ -23,28 +23,48 @@ constexpr double kFinestRelativeStep = 1.0 / (1 << 26);
 // PCA kept: K x V instead of 3F x V per trial. What that leaves out, E^T R with E = B^ - B (small: quantisation
 // noise) and R the energy beyond K (small: K is well past what the target needs), is second order; the final exact
 // measurement holds the result to its target anyway.
-struct ClosedLoop {
-  Eigen::MatrixXd gram;  // B^T B
-  Eigen::MatrixXd rhs;   // B^T (M - m^ 1^T)
-  Eigen::MatrixXd coefficients;
-};
-
-ClosedLoop closed_loop_coefficients(const TrajectoryView& x, const Eigen::MatrixXd& pca_basis,
-                                    const Eigen::MatrixXd& pca_coefficients, const CodedBasis& coded, int threads) {
+//
+// Column tile by column tile, quantised as it goes: the N x V right-hand side and solution are never held whole
+// (2 x 8 bytes per coefficient; at 35k vertices and N_B 150, 84 MB a trial). With `modelled_error`, also add
+// to it, tile by tile in tile order (the same bits for any thread count), -2 <C^, B^T X'> + <C^, B^T B C^>: the
+// data-dependent part of ||X' - B^ C^||^2.
+std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::MatrixXd& pca_basis,
+                                         const Eigen::MatrixXd& pca_coefficients, const CodedBasis& coded, double step,
+                                         int threads, double* modelled_error) {
   const Eigen::MatrixXd& b = coded.basis;
-  ClosedLoop c;
-  c.gram = b.transpose() * b;
-  c.rhs = product(b.transpose() * pca_basis, pca_coefficients, threads);
-  c.rhs.colwise() += b.transpose() * (x.means() - coded.means);
-  Eigen::MatrixXd normal = c.gram;
+  const Eigen::Index n = b.cols(), v_count = pca_coefficients.cols();
+  const Eigen::MatrixXd gram = b.transpose() * b;
+  const Eigen::MatrixXd projected_basis = b.transpose() * pca_basis;
+  const Eigen::VectorXd mean_shift = b.transpose() * (x.means() - coded.means);
+  Eigen::MatrixXd normal = gram;
   // A basis vector quantised to all zeros makes B^T B singular; a tiny ridge keeps the solve defined.
   normal.diagonal().array() += 1e-12 * std::max(normal.trace(), 1e-300);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
-  c.coefficients.resize(c.rhs.rows(), c.rhs.cols());
-  for_column_tiles(c.rhs.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
-    c.coefficients.middleCols(first, width) = ldlt.solve(c.rhs.middleCols(first, width));
+  std::vector<int32_t> quantised(size_t(v_count) * size_t(n));
+  std::vector<double> tile_terms(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
+  for_column_tiles(v_count, threads, [&](Eigen::Index first, Eigen::Index width) {
+    Eigen::MatrixXd rhs(n, width);
+    rhs.noalias() = projected_basis * pca_coefficients.middleCols(first, width);
+    rhs.colwise() += mean_shift;
+    const Eigen::MatrixXd solution = ldlt.solve(rhs);
+    Eigen::MatrixXd dequantised(n, width);
+    for (Eigen::Index v = 0; v < width; ++v)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double q = std::nearbyint(solution(i, v) / step);
+        if (!(std::fabs(q) < double(kMaxCoefficientIndex)))
+          throw Error(ErrorCode::kInvalidArgument, "coefficient step too fine for the range of the animation");
+        quantised[size_t(first + v) * size_t(n) + size_t(i)] = int32_t(q);
+        dequantised(i, v) = q * step;
+      }
+    if (modelled_error) {
+      const Eigen::MatrixXd gc = gram * dequantised;
+      tile_terms[size_t(first / kColumnTile)] =
+          -2 * (dequantised.array() * rhs.array()).sum() + (dequantised.array() * gc.array()).sum();
+    }
   });
-  return c;
+  if (modelled_error)
+    for (double t : tile_terms) *modelled_error += t;
+  return quantised;
 }
 
 }  // namespace
@@ -143,15 +163,12 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   }
   e.basis_payload = basis_out.take();
 
-  ClosedLoop loop = closed_loop_coefficients(trajectories_, pca_.basis, pca_coefficients_, e.coded, threads_);
-  std::vector<int32_t> quantised(size_t(v_count) * n);
-  for (uint32_t v = 0; v < v_count; ++v)
-    for (uint32_t i = 0; i < n; ++i) {
-      double q = std::nearbyint(loop.coefficients(i, v) / knobs.coefficient_step);
-      if (!(std::fabs(q) < double(kMaxCoefficientIndex)))
-        throw Error(ErrorCode::kInvalidArgument, "coefficient step too fine for the range of the animation");
-      quantised[size_t(v) * n + i] = int32_t(q);
-    }
+  // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
+  // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
+  double modelled_error = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
+  const std::vector<int32_t> quantised =
+      closed_loop_indices(trajectories_, pca_.basis, pca_coefficients_, e.coded, knobs.coefficient_step, threads_,
+                          measure == Measure::kModelled ? &modelled_error : nullptr);
   ByteWriter coefficient_out;
   coefficient_out.put_varint(input_.index);
   coefficient_out.put_varint(n);
@@ -160,23 +177,7 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   e.coefficient_payload = coefficient_out.take();
 
   if (measure == Measure::kModelled) {
-    // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
-    // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32. Summed over fixed column
-    // tiles (no N x V temporaries; the same bits for any thread count).
-    const double x_norm = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
-    std::vector<double> tile_sums(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
-    for_column_tiles(v_count, threads_, [&](Eigen::Index first, Eigen::Index width) {
-      Eigen::MatrixXd c(n, width);
-      for (Eigen::Index v = 0; v < width; ++v)
-        for (uint32_t i = 0; i < n; ++i)
-          c(i, v) = double(quantised[size_t(first + v) * n + i]) * knobs.coefficient_step;
-      const Eigen::MatrixXd gc = loop.gram * c;
-      tile_sums[size_t(first / kColumnTile)] =
-          -2 * (c.array() * loop.rhs.middleCols(first, width).array()).sum() + (c.array() * gc.array()).sum();
-    });
-    double sum = x_norm;
-    for (double t : tile_sums) sum += t;
-    e.squared_error = std::max(sum, 0.0);
+    e.squared_error = std::max(modelled_error, 0.0);
     e.max_error = NAN;
     return e;
   }
@@ -184,7 +185,6 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   // The decoder's model, built from the same integers in the same way.
   e.model = make_segment_model(input_.first_frame, frames(), e.coded.basis, e.coded.means, quantised.data(), v_count,
                                knobs.coefficient_step);
-  loop = ClosedLoop();  // not needed for measuring
 
   // Measure what the decoder will produce, frame by frame (no full copy of the animation); per-frame sums added in
   // frame order, as kg_error adds them, so the figures agree to the bit.
