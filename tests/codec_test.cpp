@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "cobra/cobra.hpp"
+#include "codec/segment_model.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -31,6 +33,76 @@ TEST(Codec, DecoderReproducesTheEncodersReconstructionExactly) {
   EXPECT_EQ(kg_error(e.original, decoded), e.report.kg_error);
   EXPECT_EQ(max_vertex_error(e.original, decoded), e.report.max_error);
   EXPECT_EQ(decoded.triangles, Decoder(e.stream).triangles());
+}
+
+// Indices beyond int16 (a fine coefficient step) are held as floats; the decoder must still reproduce the encoder
+// and decode any frame alone to the same floats, and hand out the same coefficients to renderers.
+TEST(Codec, CoefficientIndicesBeyondInt16DecodeExactly) {
+  EncodeOptions o;
+  o.bases = 4;
+  o.coefficient_step = 2e-6;
+  o.basis_step = 1e-4;
+  Encoded e = encode_sheet({12, 10, 30}, o);
+  Decoder d(e.stream);
+  const Decoder::Segment s = d.segment(0);
+  float largest = 0;
+  for (size_t k = 0; k < size_t(s.bases) * d.vertices(); ++k) largest = std::max(largest, std::fabs(s.coefficients[k]));
+  ASSERT_GT(largest, 32767.0f) << "the test needs indices beyond int16";
+  const Animation all = d.decode_all();
+  EXPECT_EQ(kg_error(e.original, all), e.report.kg_error);
+  std::vector<float> frame(size_t(d.vertices()) * 3);
+  for (uint32_t f : {0u, 17u, 29u}) {
+    d.decode_frame(f, frame.data());
+    EXPECT_TRUE(std::equal(frame.begin(), frame.end(), all.vertex(f, 0))) << "frame " << f;
+  }
+}
+
+// Segment() hands out float coefficients equal to the integer indices whichever storage the decoder chose, and a
+// renderer evaluating t = B c + m from them gets the decoder's floats.
+TEST(Codec, SegmentViewEvaluatesToTheDecodedFrames) {
+  Encoded e = encode_sheet({12, 10, 30});
+  Decoder d(e.stream);
+  const Decoder::Segment s = d.segment(0);
+  const Animation all = d.decode_all();
+  const uint32_t V = d.vertices();
+  for (uint32_t f : {0u, 13u}) {
+    for (uint32_t v : {0u, V / 2, V - 1})
+      for (uint32_t k = 0; k < 3; ++k) {
+        const size_t row = size_t(k) * s.frames + f;
+        float value = s.means[row];
+        for (uint32_t i = 0; i < s.bases; ++i) value += s.basis[i * 3 * size_t(s.frames) + row] * s.coefficients[i * V + v];
+        EXPECT_EQ(value, all.vertex(f, v)[k]) << "frame " << f << " vertex " << v << " axis " << k;
+      }
+  }
+  for (size_t k = 0; k < size_t(s.bases) * V; ++k) ASSERT_EQ(s.coefficients[k], std::nearbyint(s.coefficients[k]));
+  EXPECT_EQ(d.segment(0).coefficients, s.coefficients) << "the same view on every call";
+}
+
+// The two coefficient storages, every path of the kernel (one frame, a few, 12-row groups plus a remainder, a
+// partial vertex block, fewer bases): the same floats.
+TEST(SegmentModel, Int16AndFloatStorageReconstructTheSameFloats) {
+  const uint32_t frames = 17, vertices = 613, bases = 9;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Eigen::MatrixXd basis(3 * frames, bases);
+  for (Eigen::Index k = 0; k < basis.size(); ++k) basis.data()[k] = unit(rng);
+  Eigen::VectorXd means(3 * frames);
+  for (Eigen::Index k = 0; k < means.size(); ++k) means[k] = 10 * unit(rng);
+  std::vector<int32_t> indices(size_t(vertices) * bases);
+  for (int32_t& q : indices) q = int32_t(std::lround(30000 * unit(rng)));
+  const SegmentModel narrow = make_segment_model(0, frames, basis, means, indices.data(), vertices, 1e-3);
+  const SegmentModel wide =
+      make_segment_model(0, frames, basis, means, indices.data(), vertices, 1e-3, CoefficientStorage::kWide);
+  ASSERT_FALSE(narrow.narrow_coefficients.empty());
+  ASSERT_FALSE(wide.wide_coefficients.empty());
+  for (uint32_t count : {1u, 2u, 5u, frames})
+    for (Eigen::Index used : {Eigen::Index(bases), Eigen::Index(4)})
+      for (int threads : {1, 2}) {
+        std::vector<float> a(size_t(count) * vertices * 3), b(a.size());
+        reconstruct_frames(narrow, frames - count, count, used, a.data(), threads);
+        reconstruct_frames(wide, frames - count, count, used, b.data(), 1);
+        EXPECT_EQ(a, b) << count << " frames, " << used << " bases, " << threads << " threads";
+      }
 }
 
 TEST(Codec, MeetsTheTargetKg) {

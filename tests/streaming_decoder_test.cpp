@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "cobra/cobra.h"
@@ -90,10 +91,17 @@ TEST(StreamingDecoder, HoldsOneSegmentAndReadsOnlyItsSections) {
     const uint64_t before = streaming.bytes_read();
     streaming.decode_frame(streaming.segment_range(index).first_frame + 3, frame.data());
     EXPECT_EQ(streaming.bytes_read() - before, segment_section_bytes(s.bytes, index)) << "segment " << index;
+    const size_t decoding_resident = streaming.resident_bytes();
     const Decoder::Segment held = streaming.segment(index);
+    const size_t coefficients = size_t(held.bases) * streaming.vertices();
+    const bool narrow = std::all_of(held.coefficients, held.coefficients + coefficients,
+                                    [](float c) { return std::fabs(c) <= 32767; });
+    // One model: basis and means in float, the coefficients in int16 when they fit (else float).
     const size_t model_bytes =
-        4 * (size_t(3) * held.frames * held.bases + size_t(3) * held.frames + size_t(held.bases) * streaming.vertices());
-    EXPECT_EQ(streaming.resident_bytes(), opened_resident + model_bytes) << "segment " << index;
+        4 * (size_t(3) * held.frames * held.bases + size_t(3) * held.frames) + (narrow ? 2 : 4) * coefficients;
+    EXPECT_EQ(decoding_resident, opened_resident + model_bytes) << "segment " << index;
+    // segment() adds the float copy of int16 coefficients that renderers are handed.
+    EXPECT_EQ(streaming.resident_bytes(), decoding_resident + (narrow ? 4 * coefficients : 0)) << "segment " << index;
   }
   // Frames of the held segment cost no reads.
   const uint64_t before = streaming.bytes_read();

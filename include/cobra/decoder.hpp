@@ -54,7 +54,9 @@ class COBRA_EXPORT Decoder {
     const float* basis = nullptr;         // 3 * frames x bases, column-major: rows x_1..x_F, y_1..y_F, z_1..z_F;
                                           // the decoded basis already multiplied by the coefficient step
     const float* means = nullptr;         // 3 * frames
-    const float* coefficients = nullptr;  // bases x V, row-major: coefficients[i * V + v], integer-valued
+    const float* coefficients = nullptr;  // bases x V, row-major: coefficients[i * V + v], integer-valued (the
+                                          // decoder holds them as int16 when they fit: the first segment(i) call
+                                          // then makes this float copy)
   };
   // Threads for decode_frame(s) and decode_all (default 1; 0 = every core); the floats do not depend on it. Not to be
   // called while other threads decode.

@@ -2,6 +2,7 @@
 #include "cobra/decoder.hpp"
 
 #include <algorithm>
+#include <mutex>
 
 #include "cobra/error.hpp"
 #include "codec/segment_model.hpp"
@@ -17,6 +18,11 @@ struct Decoder::State {
   std::vector<SegmentModel> segments;
   uint32_t bases = 0;
   int threads = 1;
+  // Each segment's coefficients as floats for segment(): int16 ones are copied on its first call (concurrent calls
+  // allowed).
+  mutable std::vector<std::vector<float>> float_copies;
+  mutable std::vector<const float*> float_coefficients;
+  std::unique_ptr<std::once_flag[]> float_coefficients_once;
 };
 
 namespace {
@@ -59,8 +65,11 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
     st.segments.push_back(decode_segment(section_reader(sections[map.basis(i)]),
                                          section_reader(sections[map.coefficients(i)]), i, prelude, limits,
                                          DecodedExtent::kAllFrames));
-    st.bases = std::max(st.bases, uint32_t(st.segments.back().basis.cols()));
+    st.bases = std::max(st.bases, uint32_t(st.segments.back().bases()));
   }
+  st.float_copies.resize(st.segments.size());
+  st.float_coefficients.resize(st.segments.size());
+  st.float_coefficients_once = std::make_unique<std::once_flag[]>(st.segments.size());
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.triangles);
 }
@@ -89,7 +98,7 @@ void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t
   for (const SegmentModel& s : state_->segments) {
     const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
     if (begin >= end) continue;
-    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, s.basis.cols());
+    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, s.bases());
     reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values,
                        state_->threads);
   }
@@ -103,7 +112,11 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
   if (index >= segment_count())
     throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
                                                  std::to_string(segment_count()));
-  return segment_view(state_->segments[index]);
+  const State& st = *state_;
+  const SegmentModel& m = st.segments[index];
+  std::call_once(st.float_coefficients_once[index],
+                 [&] { st.float_coefficients[index] = m.float_coefficients(st.float_copies[index]); });
+  return segment_view(m, st.float_coefficients[index]);
 }
 
 Animation Decoder::decode_all() const {

@@ -132,7 +132,7 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   reconstruct_frames(out.encoding.model, last, 1, bases, out.last_decoded.data());
   out.first_original.assign(frames, frames + frame_values);
   out.last_original.assign(frames + last * frame_values, frames + (last + 1) * frame_values);
-  out.encoding.model.coefficients.resize(0, 0);  // the rest of the model is not needed again
+  out.encoding.model.release_coefficients();  // the rest of the model is not needed again
   return out;
 }
 

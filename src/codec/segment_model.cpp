@@ -15,10 +15,11 @@ constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing e
 // out[r][v] = means[r] + sum_i b[r][i] c[i][v], for R rows and kLanes vertices at a time: the R accumulators stay in
 // registers while i runs, so each coefficient load feeds R multiply-adds. Per output value the operations and
 // their order are those of the plain loop (no FMA contraction under ISO C++), so any clone, any R, any blocking
-// gives the same floats.
+// and either coefficient storage (int16 converts to float exactly) give the same floats.
 using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
 
-// (R is fixed at kRowsPerPass: clang cannot multiversion templates.)
+// (R is fixed at kRowsPerPass: clang cannot multiversion templates.) The coefficients are floats: int16 ones are
+// converted per vertex block first, once for all the rows that share them.
 __attribute__((target_clones("avx2", "default")))
 void accumulate_rows(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
                      const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
@@ -43,43 +44,77 @@ void accumulate_rows(float* const* out, const float* means, const float* b, Eige
 }
 
 // The same sums for one frame (3 rows): accumulators for the whole block in L1 and the coefficients streamed row by
-// row, which the hardware prefetcher follows (a lone frame reads N_B x V floats once; bandwidth is all that counts).
-__attribute__((target_clones("avx2", "default")))
-void accumulate_frame(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
-                      const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+// row, which the hardware prefetcher follows (a lone frame reads N_B x V indices once; bandwidth is all that counts,
+// so int16 indices are read as they are). One multiversioned function per coefficient type.
+template <typename Coefficient>
+inline __attribute__((always_inline)) void accumulate_frame_body(float* const* out, const float* means, const float* b,
+                                                                 Eigen::Index b_stride,
+                                                                 const Coefficient* coefficients, Eigen::Index stride,
+                                                                 Eigen::Index bases, Eigen::Index width) {
   float acc[3][kVertexBlock];
   for (int r = 0; r < 3; ++r) std::fill(acc[r], acc[r] + width, means[r]);
   for (Eigen::Index i = 0; i < bases; ++i) {
-    const float* c = coefficients + i * stride;
+    const Coefficient* c = coefficients + i * stride;
     for (int r = 0; r < 3; ++r) {
       const float bri = b[r * b_stride + i];
-      for (Eigen::Index v = 0; v < width; ++v) acc[r][v] += bri * c[v];
+      for (Eigen::Index v = 0; v < width; ++v) acc[r][v] += bri * float(c[v]);
     }
   }
   for (int r = 0; r < 3; ++r)
     for (Eigen::Index v = 0; v < width; ++v) out[r][v * 3] = acc[r][v];
 }
 
+#define COBRA_FRAME_KERNEL(COEFFICIENT)                                                                      \
+  __attribute__((target_clones("avx2", "default"))) void accumulate_frame(                                   \
+      float* const* out, const float* means, const float* b, Eigen::Index b_stride,                          \
+      const COEFFICIENT* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {         \
+    accumulate_frame_body(out, means, b, b_stride, coefficients, stride, bases, width);                      \
+  }
+COBRA_FRAME_KERNEL(float)
+COBRA_FRAME_KERNEL(int16_t)
+#undef COBRA_FRAME_KERNEL
+
+// Vertex-major indices (v * n + i) as the N_B x V rows the kernels read.
+template <typename T>
+std::vector<T> coefficient_rows(const int32_t* indices, size_t n, size_t vertices) {
+  std::vector<T> rows(n * vertices);
+  for (size_t v = 0; v < vertices; ++v)
+    for (size_t i = 0; i < n; ++i) rows[i * vertices + v] = T(indices[v * n + i]);
+  return rows;
+}
+
 }  // namespace
 
+const float* SegmentModel::float_coefficients(std::vector<float>& scratch) const {
+  if (narrow_coefficients.empty()) return wide_coefficients.data();
+  scratch.assign(narrow_coefficients.begin(), narrow_coefficients.end());
+  return scratch.data();
+}
+
 SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eigen::MatrixXd& basis,
-                                const Eigen::VectorXd& means, const int32_t* indices, uint32_t vertices, double step) {
+                                const Eigen::VectorXd& means, const int32_t* indices, uint32_t vertices, double step,
+                                CoefficientStorage storage) {
   SegmentModel m;
   m.first_frame = first_frame;
   m.frames = frames;
+  m.vertices = vertices;
   m.basis = (basis * step).cast<float>();
   m.means = means.cast<float>();
-  const Eigen::Index n = basis.cols();
-  m.coefficients.resize(n, vertices);
-  for (uint32_t v = 0; v < vertices; ++v)
-    for (Eigen::Index i = 0; i < n; ++i) m.coefficients(i, v) = float(indices[size_t(v) * size_t(n) + size_t(i)]);
+  const size_t n = size_t(basis.cols()), count = n * vertices;
+  const bool narrow = storage == CoefficientStorage::kNarrowWhenItFits &&
+                      std::all_of(indices, indices + count, [](int32_t q) { return q >= INT16_MIN && q <= INT16_MAX; });
+  if (narrow) {
+    m.narrow_coefficients = coefficient_rows<int16_t>(indices, n, vertices);
+  } else {
+    m.wide_coefficients = coefficient_rows<float>(indices, n, vertices);
+  }
   return m;
 }
 
 void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, Eigen::Index bases, float* out,
                         int threads) {
-  const Eigen::Index vertices = s.coefficients.cols(), frames = s.frames;
-  const Eigen::Index stride = s.coefficients.cols();
+  const Eigen::Index vertices = s.vertices, frames = s.frames;
+  const Eigen::Index stride = vertices;
   // Output rows in order (frame, axis): their basis rows contiguous (rows[r][i]) and their means.
   const Eigen::Index row_count = 3 * Eigen::Index(count);
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(row_count, bases);
@@ -93,7 +128,18 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
   const Eigen::Index blocks = (vertices + kVertexBlock - 1) / kVertexBlock;
   parallel_for(blocks, threads, [&](int64_t b) {
     const Eigen::Index start = b * kVertexBlock, width = std::min(kVertexBlock, vertices - start);
-    const float* block = s.coefficients.data() + start;
+    // The block's coefficients as floats: the model's own, or int16 ones converted once for every row group (into
+    // a contiguous copy, which also keeps them in L2) unless there is only the one group of a lone frame.
+    const bool narrow = !s.narrow_coefficients.empty();
+    const bool convert = narrow && row_count > 3;
+    std::vector<float> converted;
+    if (convert) {
+      converted.resize(size_t(bases) * size_t(width));
+      for (Eigen::Index i = 0; i < bases; ++i)
+        std::copy_n(s.narrow_coefficients.data() + i * stride + start, width, converted.data() + i * width);
+    }
+    const float* block = convert ? converted.data() : narrow ? nullptr : s.wide_coefficients.data() + start;
+    const Eigen::Index block_stride = convert ? width : stride;
     float* targets[kRowsPerPass];
     for (Eigen::Index r0 = 0; r0 < row_count;) {
       const int group = row_count - r0 >= kRowsPerPass ? kRowsPerPass : 3;
@@ -102,10 +148,13 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
         targets[r] = out + (size_t(frame) * size_t(vertices) + size_t(start)) * 3 + axis;
       }
       const float* b_rows = rows.data() + r0 * bases;
+      const float* m = means.data() + r0;
       if (group == kRowsPerPass) {
-        accumulate_rows(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
+        accumulate_rows(targets, m, b_rows, bases, block, block_stride, bases, width);
+      } else if (block) {
+        accumulate_frame(targets, m, b_rows, bases, block, block_stride, bases, width);
       } else {
-        accumulate_frame(targets, means.data() + r0, b_rows, bases, block, stride, bases, width);
+        accumulate_frame(targets, m, b_rows, bases, s.narrow_coefficients.data() + start, stride, bases, width);
       }
       r0 += group;
     }

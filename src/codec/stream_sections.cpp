@@ -76,14 +76,14 @@ SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint
   return make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), h.vertices, step);
 }
 
-Decoder::Segment segment_view(const SegmentModel& m) {
+Decoder::Segment segment_view(const SegmentModel& m, const float* float_coefficients) {
   Decoder::Segment s;
   s.first_frame = m.first_frame;
   s.frames = m.frames;
   s.bases = uint32_t(m.basis.cols());
   s.basis = m.basis.data();
   s.means = m.means.data();
-  s.coefficients = m.coefficients.data();
+  s.coefficients = float_coefficients;
   return s;
 }
 

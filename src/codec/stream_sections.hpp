@@ -54,7 +54,7 @@ class SegmentSectionMap {
 SegmentModel decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
                             const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent);
 
-// The public view of a decoded segment (pointers into the model).
-Decoder::Segment segment_view(const SegmentModel& model);
+// The public view of a decoded segment: pointers into the model, the coefficients as floats.
+Decoder::Segment segment_view(const SegmentModel& model, const float* float_coefficients);
 
 }  // namespace cobra

@@ -32,6 +32,7 @@ struct StreamingDecoder::State {
   std::vector<std::array<SectionLocation, 2>> segment_sections;  // per segment: BASE, COEF
   uint32_t bases = 0;  // the largest N_B of any segment
   SegmentModel held;
+  std::vector<float> held_float_coefficients;  // for segment(), when the held model's are int16
   uint32_t held_index = kNoSegment;
   int threads = 1;
   uint64_t bytes_read = 0;
@@ -124,6 +125,7 @@ void StreamingDecoder::State::open() {
 void StreamingDecoder::State::load(uint32_t index) {
   if (held_index == index) return;
   held = SegmentModel();  // released first: never two models at once
+  held_float_coefficients = std::vector<float>();
   held_index = kNoSegment;
   const auto& [basis_at, coefficients_at] = segment_sections[index];
   const std::vector<uint8_t> basis = read_section(basis_at);
@@ -202,7 +204,7 @@ void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out,
     const uint32_t end = std::min(first + count, range.first_frame + range.frames);
     if (begin >= end) break;
     naming(*state_->source, [&] { state_->load(s); });
-    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, state_->held.basis.cols());
+    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, state_->held.bases());
     reconstruct_frames(state_->held, begin - range.first_frame, end - begin, bases,
                        out + size_t(begin - first) * frame_values, state_->threads);
   }
@@ -211,7 +213,10 @@ void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out,
 Decoder::Segment StreamingDecoder::segment(uint32_t index) {
   segment_range(index);  // checks the index
   naming(*state_->source, [&] { state_->load(index); });
-  return segment_view(state_->held);
+  State& st = *state_;
+  const float* coefficients = st.held_float_coefficients.empty() ? st.held.float_coefficients(st.held_float_coefficients)
+                                                                 : st.held_float_coefficients.data();
+  return segment_view(st.held, coefficients);
 }
 
 void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
@@ -223,7 +228,7 @@ size_t StreamingDecoder::resident_bytes() const {
                  plan.ref_begin.size() * 4 + plan.refs.size() * 4 +
                  st.segment_sections.size() * sizeof(st.segment_sections[0]) +
                  st.prelude.header.segments.size() * sizeof(SegmentRange);
-  bytes += size_t(st.held.basis.size() + st.held.means.size() + st.held.coefficients.size()) * sizeof(float);
+  bytes += st.held.bytes() + st.held_float_coefficients.size() * sizeof(float);
   return bytes;
 }
 
