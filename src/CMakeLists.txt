@@ -10,6 +10,7 @@ add_library(cobra_objects OBJECT
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp
+  io/read_only_file.cpp
   io/point_cache_source.cpp
   io/stream_source.cpp
   analysis/blocked_products.cpp

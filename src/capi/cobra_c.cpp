@@ -114,6 +114,13 @@ cobra_status copy_segment(Handle* decoder, uint32_t index, cobra_segment* segmen
   return COBRA_OK;
 }
 
+template <typename Handle>
+cobra_status set_threads(Handle* decoder, int threads) {
+  if (cobra_status s = need(decoder, "decoder is required")) return s;
+  decoder->decoder.set_threads(threads);
+  return COBRA_OK;
+}
+
 // A cobra_read_callback as a StreamSource.
 class CallbackSource final : public cobra::StreamSource {
  public:
@@ -256,11 +263,7 @@ cobra_status cobra_decoder_frame(const cobra_decoder* decoder, uint32_t frame, u
 }
 
 cobra_status cobra_decoder_set_threads(cobra_decoder* decoder, int threads) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder, "decoder is required")) return s;
-    decoder->decoder.set_threads(threads);
-    return COBRA_OK;
-  });
+  return guarded([&] { return set_threads(decoder, threads); });
 }
 
 cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment) {
@@ -307,11 +310,7 @@ cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_
 }
 
 cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder, "decoder is required")) return s;
-    decoder->decoder.set_threads(threads);
-    return COBRA_OK;
-  });
+  return guarded([&] { return set_threads(decoder, threads); });
 }
 
 }  // extern "C"

@@ -1,20 +1,12 @@
-// StreamSource over a file (positioned reads, so several sources may share nothing but the path) or over memory.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
+// StreamSource over a file (positioned reads) or over memory.
 #include <cstring>
 
 #include "cobra/error.hpp"
 #include "cobra/streaming_decoder.hpp"
+#include "io/read_only_file.hpp"
 
 namespace cobra {
 namespace {
-
-[[noreturn]] void io_error(const std::string& path, const std::string& what) {
-  throw Error(ErrorCode::kIo, path + ": " + what + ": " + std::strerror(errno));
-}
 
 void check_range(const StreamSource& source, uint64_t offset, size_t size) {
   if (offset > source.size() || size > source.size() - offset)
@@ -25,41 +17,16 @@ void check_range(const StreamSource& source, uint64_t offset, size_t size) {
 
 class FileStreamSource final : public StreamSource {
  public:
-  explicit FileStreamSource(const std::string& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd_ < 0) io_error(path, "cannot open for reading");
-    struct stat st;
-    if (::fstat(fd_, &st) != 0) {
-      ::close(fd_);
-      io_error(path, "cannot stat");
-    }
-    if (!S_ISREG(st.st_mode)) {
-      ::close(fd_);
-      throw Error(ErrorCode::kIo, path + ": not a regular file");
-    }
-    size_ = uint64_t(st.st_size);
-  }
-  ~FileStreamSource() override { ::close(fd_); }
-  FileStreamSource(const FileStreamSource&) = delete;
-  FileStreamSource& operator=(const FileStreamSource&) = delete;
-
-  uint64_t size() const override { return size_; }
-  std::string name() const override { return path_; }
+  explicit FileStreamSource(const std::string& path) : file_(path) {}
+  uint64_t size() const override { return file_.size(); }
+  std::string name() const override { return file_.path(); }
   void read(uint64_t offset, size_t size, uint8_t* out) override {
     check_range(*this, offset, size);
-    for (size_t done = 0; done < size;) {
-      const ssize_t got = ::pread(fd_, out + done, size - done, off_t(offset + done));
-      if (got < 0 && errno == EINTR) continue;
-      if (got < 0) io_error(path_, "cannot read");
-      if (got == 0) throw Error(ErrorCode::kIo, path_ + ": file shrank while being read");
-      done += size_t(got);
-    }
+    file_.read_exactly(offset, size, out);
   }
 
  private:
-  std::string path_;
-  int fd_ = -1;
-  uint64_t size_ = 0;
+  ReadOnlyFile file_;
 };
 
 class MemoryStreamSource final : public StreamSource {
