@@ -2,8 +2,8 @@
 // tiled side by side with time offsets to multiply V) and from the procedural wave sheet. Each encode runs in a
 // child process so its peak memory (ru_maxrss) can be read against the raw input size.
 //   build/bench/cobra_scaling_bench [--benchmark_filter=...]
-//   COBRA_SCALING_LARGE=1 adds 2000/4000 frames and 100k vertices.
-// After the run it prints the growth exponents of encode time in F and in V (log-log least squares).
+//   COBRA_SCALING_LARGE=1 adds 2000/4000 frames and 99k vertices.
+// After the run it prints the growth exponents of encode and decode time in F and in V (log-log least squares).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <type_traits>
 
 #include "bench_data.hpp"
 #include "cobra/cobra.hpp"
@@ -53,7 +54,8 @@ Animation tiled_clip(const std::string& name, uint32_t frames, uint32_t copies) 
 }
 
 // Runs `work` in a child process and returns what it returned, with the child's peak resident memory in MB (0 and
-// a default Result if the child failed).
+// a default Result if the child failed). Every measurement runs in a child: the parent never starts OpenMP threads,
+// after which forked children that use OpenMP could hang.
 template <class Result, class Work>
 std::pair<Result, double> in_child(Work work) {
   int fds[2];
@@ -77,13 +79,19 @@ std::pair<Result, double> in_child(Work work) {
 }
 
 struct ChildResult {
-  double seconds = 0, peak_mb = 0, raw_mb = 0, bpfv = 0, kg = 0;
+  double seconds = 0, decode_seconds = 0, peak_mb = 0, decode_peak_mb = 0, raw_mb = 0, bpfv = 0, kg = 0;
   uint32_t segments = 0, bases = 0;
 };
 
-// Builds the clip and encodes it in a child process; the stream goes to `stream_path` if given.
+struct DecodeResult {
+  double seconds = 0;
+};
+
+// Builds the clip and encodes it in a child process; then, in another, opens the stream and decodes every frame
+// (every core). Each child's peak memory is its own.
 template <class Make>
-ChildResult encode_in_child(Make make, const EncodeOptions& options, const std::string& stream_path = "") {
+ChildResult encode_in_child(Make make, const EncodeOptions& options, const std::string& kept_stream_path = "") {
+  const std::string path = kept_stream_path.empty() ? "/tmp/cobra_scaling_child.cobra" : kept_stream_path;
   auto [r, peak_mb] = in_child<ChildResult>([&] {
     Animation a = make();
     ChildResult c;
@@ -94,18 +102,31 @@ ChildResult encode_in_child(Make make, const EncodeOptions& options, const std::
     c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     c.bpfv = report.bpfv, c.kg = report.kg_error;
     c.segments = uint32_t(report.segments.size()), c.bases = report.bases;
-    if (!stream_path.empty()) write_file_atomically(stream_path, stream);
+    write_file_atomically(path, stream);
     return c;
   });
   r.peak_mb = peak_mb;
+  auto [decoded, decode_peak_mb] = in_child<DecodeResult>([&] {
+    const auto start = std::chrono::steady_clock::now();
+    Decoder decoder(read_file_bytes(path));
+    decoder.set_threads(0);
+    benchmark::DoNotOptimize(decoder.decode_all().positions.data());
+    return DecodeResult{std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  });
+  r.decode_seconds = decoded.seconds;
+  r.decode_peak_mb = decode_peak_mb;
+  if (kept_stream_path.empty()) std::remove(path.c_str());
   return r;
 }
 
-std::map<std::string, std::vector<std::pair<double, double>>> growth;  // series -> (size, seconds)
+std::map<std::string, std::vector<std::pair<double, double>>> growth;  // series -> (size, encode s)
+std::map<std::string, std::vector<std::pair<double, double>>> decode_growth;  // series -> (size, decode s)
 
 void report(benchmark::State& state, const ChildResult& r) {
   state.SetIterationTime(r.seconds);
   state.counters["encode_s"] = r.seconds;
+  state.counters["decode_s"] = r.decode_seconds;  // open and decode every frame
+  state.counters["decode_peak_MB"] = r.decode_peak_mb;
   state.counters["peak_MB"] = r.peak_mb;
   state.counters["raw_MB"] = r.raw_mb;
   state.counters["memory_over_raw"] = r.peak_mb / std::max(r.raw_mb, 1e-9);
@@ -127,6 +148,7 @@ void BM_EncodeFrames(benchmark::State& state) {
     ChildResult r = encode_in_child([&] { return tiled_clip("pdance", frames, 1); }, at_kg(0.1));
     report(state, r);
     growth["F (pdance, V 7061)"].push_back({double(frames), r.seconds});
+    decode_growth["F (pdance, V 7061)"].push_back({double(frames), r.decode_seconds});
   }
 }
 
@@ -136,6 +158,7 @@ void BM_EncodeVertices(benchmark::State& state) {
     ChildResult r = encode_in_child([&] { return tiled_clip("pdance", 200, copies); }, at_kg(0.1));
     report(state, r);
     growth["V (pdance tiled, F 200)"].push_back({7061.0 * copies, r.seconds});
+    decode_growth["V (pdance tiled, F 200)"].push_back({7061.0 * copies, r.decode_seconds});
   }
 }
 
@@ -145,7 +168,52 @@ void BM_EncodeWaveSheet(benchmark::State& state) {
     ChildResult r = encode_in_child([&] { return procedural::make_sheet_animation({side, side, 300}); }, at_kg(0.1));
     report(state, r);
     growth["V (wave sheet, F 300)"].push_back({double(side) * side, r.seconds});
+    decode_growth["V (wave sheet, F 300)"].push_back({double(side) * side, r.decode_seconds});
   }
+}
+
+struct DecodeSpeed {
+  double all_frames_s = 0, vertex_positions_per_s = 0, one_frame_ms = 0, one_frame_ms_1_thread = 0, gemm_bound = 0;
+};
+
+// Full and single-frame decode of a stream file, and the GEMM bound of the decode. Run in a child: a process whose
+// OpenMP threads have run cannot fork children that use OpenMP (libgomp is not fork-safe), and later benchmarks
+// fork.
+DecodeSpeed decode_speed(const std::string& path) {
+  DecodeSpeed speed;
+  Decoder d(read_file_bytes(path));
+  d.set_threads(0);
+  std::vector<float> all(size_t(d.frames()) * d.vertices() * 3);
+  double full = INFINITY;
+  for (int run = 0; run < 3; ++run) {  // the best of three (this machine's memory bandwidth varies)
+    const auto start = std::chrono::steady_clock::now();
+    d.decode_frames(0, d.frames(), all.data());
+    full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  speed.all_frames_s = full;
+  speed.vertex_positions_per_s = double(d.frames()) * d.vertices() / full;
+  for (int threads : {1, 0}) {
+    d.set_threads(threads);
+    std::mt19937 rng(1);
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 50; ++i) d.decode_frame(uint32_t(rng() % d.frames()), all.data());
+    (threads == 1 ? speed.one_frame_ms_1_thread : speed.one_frame_ms) =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 50 * 1e3;
+  }
+  // The decode's GEMM bound: Eigen's float GEMM rate (threaded by OpenMP here) on the decode's shapes, as
+  // vertex-positions per second.
+  const Eigen::Index n = d.bases(), V = d.vertices();
+  Eigen::MatrixXf basis = Eigen::MatrixXf::Random(3 * 100, n), coefficients = Eigen::MatrixXf::Random(n, V);
+  Eigen::MatrixXf out(3 * 100, V);
+  double gemm = INFINITY;
+  for (int run = 0; run < 4; ++run) {  // the best of four, the first also touching `out`
+    const auto start = std::chrono::steady_clock::now();
+    out.noalias() = basis * coefficients;
+    gemm = std::min(gemm, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    benchmark::DoNotOptimize(out.data());
+  }
+  speed.gemm_bound = 100.0 * double(V) / gemm;
+  return speed;
 }
 
 // The figure: 1000 frames x 35k vertices at KG 0.1; then decoding it, and one PCA over the whole clip.
@@ -159,41 +227,13 @@ void BM_Clip1000x35k(benchmark::State& state) {
     one_pca.segment_frames = 1000;
     ChildResult whole = encode_in_child(make, one_pca);
     state.counters["one_pca_bpfv"] = whole.bpfv;
-    Decoder d(read_file_bytes(path));
-    d.set_threads(0);
-    std::vector<float> all(size_t(d.frames()) * d.vertices() * 3);
-    auto start = std::chrono::steady_clock::now();
-    double full = INFINITY;
-    for (int run = 0; run < 3; ++run) {  // the best of three (this machine's memory bandwidth varies)
-      start = std::chrono::steady_clock::now();
-      d.decode_frames(0, d.frames(), all.data());
-      full = std::min(full, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    state.counters["decode_s"] = full;
-    state.counters["decode_Mvertex_per_s"] = double(d.frames()) * d.vertices() / full / 1e6;
-    for (int threads : {1, 0}) {
-      d.set_threads(threads);
-      std::mt19937 rng(1);
-      start = std::chrono::steady_clock::now();
-      for (int i = 0; i < 50; ++i) d.decode_frame(uint32_t(rng() % d.frames()), all.data());
-      state.counters[threads == 1 ? "one_frame_ms_1_thread" : "one_frame_ms"] =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 50 * 1e3;
-    }
-    // The decode's GEMM bound: Eigen's float GEMM rate (threaded by OpenMP here) on the decode's shapes, as
-    // vertex-positions per second.
-    const Eigen::Index n = d.bases(), V = d.vertices();
-    Eigen::MatrixXf basis = Eigen::MatrixXf::Random(3 * 100, n), coefficients = Eigen::MatrixXf::Random(n, V);
-    Eigen::MatrixXf out(3 * 100, V);
-    double gemm = INFINITY;
-    for (int run = 0; run < 4; ++run) {  // the best of four, the first also touching `out`
-      start = std::chrono::steady_clock::now();
-      out.noalias() = basis * coefficients;
-      gemm = std::min(gemm, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      benchmark::DoNotOptimize(out.data());
-    }
-    const double bound = 100.0 * V / gemm;
-    state.counters["gemm_bound_Mvertex_per_s"] = bound / 1e6;
-    state.counters["decode_over_gemm_bound"] = double(d.frames()) * V / full / bound;
+    const DecodeSpeed speed = in_child<DecodeSpeed>([&] { return decode_speed(path); }).first;
+    state.counters["decode_all_frames_s"] = speed.all_frames_s;
+    state.counters["decode_Mvertex_per_s"] = speed.vertex_positions_per_s / 1e6;
+    state.counters["one_frame_ms_1_thread"] = speed.one_frame_ms_1_thread;
+    state.counters["one_frame_ms"] = speed.one_frame_ms;
+    state.counters["gemm_bound_Mvertex_per_s"] = speed.gemm_bound / 1e6;
+    state.counters["decode_over_gemm_bound"] = speed.vertex_positions_per_s / speed.gemm_bound;
   }
   std::remove(path.c_str());
 }
@@ -210,8 +250,12 @@ PlaybackResult play_every_frame(Open open) {
   const auto start = std::chrono::steady_clock::now();  // opening counts: the Decoder decodes every segment there
   auto decoder = open();
   std::vector<float> frame(size_t(decoder->vertices()) * 3);
-  for (uint32_t f = 0; f < decoder->frames(); ++f) decoder->decode_frame(f, frame.data());
   PlaybackResult r;
+  for (uint32_t f = 0; f < decoder->frames(); ++f) {
+    decoder->decode_frame(f, frame.data());
+    if constexpr (std::is_same_v<std::decay_t<decltype(*decoder)>, StreamingDecoder>)
+      r.held_mb = std::max(r.held_mb, double(decoder->resident_bytes()) / 1e6);
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.frames = decoder->frames();
   r.segments = decoder->segment_count();
@@ -230,19 +274,11 @@ void BM_StreamedPlayback(benchmark::State& state) {
         [&] { return play_every_frame([&] { return std::make_unique<StreamingDecoder>(open_stream_file(path)); }); });
     auto [whole, whole_peak] = in_child<PlaybackResult>(
         [&] { return play_every_frame([&] { return std::make_unique<Decoder>(read_file_bytes(path)); }); });
-    // The held model, as the StreamingDecoder counts it, for the segment with the most basis vectors.
-    StreamingDecoder probe(open_stream_file(path));
-    size_t held = 0;
-    for (uint32_t s = 0; s < probe.segment_count(); ++s) {
-      probe.segment(s);
-      held = std::max(held, probe.resident_bytes());
-    }
     state.SetIterationTime(streamed.seconds);
     state.counters["segments"] = streamed.segments;
-    state.counters["child_baseline_MB"] = in_child<int>([] { return 0; }).second;  // a child that does nothing
     state.counters["streaming_peak_MB"] = streamed_peak;
     state.counters["decoder_peak_MB"] = whole_peak;
-    state.counters["streaming_held_MB"] = double(held) / 1e6;
+    state.counters["streaming_held_MB"] = streamed.held_mb;  // its own count: triangles, traversal, one model
     state.counters["streaming_fps"] = streamed.frames / streamed.seconds;
     state.counters["decoder_fps"] = whole.frames / whole.seconds;
   }
@@ -251,25 +287,44 @@ void BM_StreamedPlayback(benchmark::State& state) {
 
 // Segments where the motion changes: the fox walking (back and forth) for 200 frames, then surveying for 200, on one
 // mesh; the automatic choice, one PCA, and fixed segments of 200 and 100 frames, at KG 0.1.
+struct ChangingMotionRates {
+  double automatic = 0, one_pca = 0, fixed200 = 0, fixed100 = 0;
+  uint32_t automatic_segments = 0;
+};
+
 void BM_ChangingMotion(benchmark::State& state) {
-  const Animation clip =
-      procedural::concatenated(procedural::played_back_and_forth(shared_clip("fox_walk"), 200),
-                               procedural::played_back_and_forth(shared_clip("fox_survey"), 200));
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    for (uint32_t segment_frames : {0u, clip.frames, 200u, 100u}) {
-      EncodeOptions o = at_kg(0.1);
-      o.segment_frames = segment_frames;
-      EncodeReport r;
-      encode(clip, o, &r);
-      const std::string name = segment_frames == 0 ? "auto" : segment_frames == clip.frames
-                                                                  ? "one_pca"
-                                                                  : "fixed" + std::to_string(segment_frames);
-      state.counters[name + "_bpfv"] = r.bpfv;
-      if (segment_frames == 0) state.counters["auto_segments"] = double(r.segments.size());
-    }
+    const ChangingMotionRates rates = in_child<ChangingMotionRates>([] {
+      const Animation clip =
+          procedural::concatenated(procedural::played_back_and_forth(shared_clip("fox_walk"), 200),
+                                   procedural::played_back_and_forth(shared_clip("fox_survey"), 200));
+      ChangingMotionRates r;
+      for (auto [segment_frames, bpfv] : {std::pair{0u, &r.automatic}, std::pair{clip.frames, &r.one_pca},
+                                          std::pair{200u, &r.fixed200}, std::pair{100u, &r.fixed100}}) {
+        EncodeOptions o = at_kg(0.1);
+        o.segment_frames = segment_frames;
+        EncodeReport report;
+        encode(clip, o, &report);
+        *bpfv = report.bpfv;
+        if (segment_frames == 0) r.automatic_segments = uint32_t(report.segments.size());
+      }
+      return r;
+    }).first;
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    state.counters["auto_bpfv"] = rates.automatic;
+    state.counters["auto_segments"] = rates.automatic_segments;
+    state.counters["one_pca_bpfv"] = rates.one_pca;
+    state.counters["fixed200_bpfv"] = rates.fixed200;
+    state.counters["fixed100_bpfv"] = rates.fixed100;
   }
+}
+
+// Copies of pdance side by side: 7k, 14k, 35k vertices; 99k with COBRA_SCALING_LARGE.
+std::vector<int64_t> copy_counts() {
+  std::vector<int64_t> c{1, 2, 5};
+  if (std::getenv("COBRA_SCALING_LARGE")) c.push_back(14);
+  return c;
 }
 
 std::vector<int64_t> frame_counts() {
@@ -281,7 +336,7 @@ std::vector<int64_t> frame_counts() {
 }  // namespace
 
 BENCHMARK(BM_EncodeFrames)->ArgsProduct({frame_counts()})->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_EncodeVertices)->Arg(1)->Arg(2)->Arg(5)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_EncodeVertices)->ArgsProduct({copy_counts()})->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_EncodeWaveSheet)->Arg(32)->Arg(100)->Arg(200)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Clip1000x35k)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_StreamedPlayback)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
@@ -290,16 +345,17 @@ BENCHMARK(BM_ChangingMotion)->UseManualTime()->Iterations(1)->Unit(benchmark::kS
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
-  for (const auto& [series, points] : growth) {
-    if (points.size() < 2) continue;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const auto& [size, seconds] : points) {
-      const double x = std::log(size), y = std::log(std::max(seconds, 1e-9));
-      sx += x, sy += y, sxx += x * x, sxy += x * y;
+  for (const auto& [what, series_points] : {std::pair{"encode", &growth}, std::pair{"decode", &decode_growth}})
+    for (const auto& [series, points] : *series_points) {
+      if (points.size() < 2) continue;
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (const auto& [size, seconds] : points) {
+        const double x = std::log(size), y = std::log(std::max(seconds, 1e-9));
+        sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+      const double n = double(points.size());
+      std::printf("%s time grows as %s^%.2f\n", what, series.c_str(), (n * sxy - sx * sy) / (n * sxx - sx * sx));
     }
-    const double n = double(points.size());
-    std::printf("encode time grows as %s^%.2f\n", series.c_str(), (n * sxy - sx * sy) / (n * sxx - sx * sx));
-  }
   benchmark::Shutdown();
   return 0;
 }

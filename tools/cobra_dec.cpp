@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       "cobra_dec: decompress a cobra stream.\n"
       "OUTPUT ending in .pc2 or .mdd writes a point cache (and --mesh an OBJ of frame 0 with the triangles); a printf\n"
       "pattern such as out/f_%04d.obj writes one OBJ per frame (numbered from 0).\n"
+      "Decodes segment by segment: memory is one temporal segment and 16 MB of frames, however long the animation.\n"
       "Exit codes: 0 success, 1 corrupt stream or I/O error, 2 bad usage or output exists (use -f)."};
   std::string input, output, mesh;
   bool force = false, quiet = false;
