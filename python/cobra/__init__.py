@@ -79,6 +79,12 @@ _lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)
 _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
+_lib.cobra_stream_decoder_open_file.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p)]
+_lib.cobra_stream_decoder_close.argtypes = [ctypes.c_void_p]
+_lib.cobra_stream_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)]
+_lib.cobra_stream_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
+_lib.cobra_stream_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32,
+                                             _f32p, ctypes.c_size_t]
 
 
 def _check(status):
@@ -116,23 +122,21 @@ def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases
     return data
 
 
-class Decoder:
-    """An opened stream. len() is the frame count; frame(i) and frames(a, b) decode at O(N_B * V) per frame."""
+class _Opened:
+    """What both decoders answer: len() is the frame count; frame(i) and frames(a, b) decode at O(N_B * V) per
+    frame. `_calls` names the C functions of the handle type."""
 
-    def __init__(self, data):
-        buffer = np.frombuffer(bytes(data), dtype=np.uint8)
-        handle = ctypes.c_void_p()
-        _check(_lib.cobra_decoder_open(buffer.ctypes.data_as(_u8p), buffer.size, ctypes.byref(handle)))
-        self._handle = handle
+    def _start(self, handle, calls):
+        self._handle, self._calls = handle, calls
         info = _StreamInfo()
-        _check(_lib.cobra_decoder_info(self._handle, ctypes.byref(info)))
+        _check(calls.info(self._handle, ctypes.byref(info)))
         self.frame_count, self.vertex_count, self.bases = info.frames, info.vertices, info.bases
-        self.sample_rate = info.sample_rate
+        self.segment_count, self.sample_rate = info.segments, info.sample_rate
         self._triangle_count = info.triangles
 
     def close(self):
         if getattr(self, "_handle", None):
-            _lib.cobra_decoder_close(self._handle)
+            self._calls.close(self._handle)
             self._handle = None
 
     def __del__(self):
@@ -150,7 +154,7 @@ class Decoder:
     @property
     def triangles(self):
         t = np.empty((self._triangle_count, 3), dtype=np.uint32)
-        _check(_lib.cobra_decoder_triangles(self._handle, t.ctypes.data_as(_u32p), t.size))
+        _check(self._calls.triangles(self._handle, t.ctypes.data_as(_u32p), t.size))
         return t
 
     def frames(self, first, last, bases=0):
@@ -158,8 +162,7 @@ class Decoder:
         if not 0 <= first <= last <= self.frame_count:
             raise IndexError(f"frames {first}..{last} of {self.frame_count}")
         out = np.empty((last - first, self.vertex_count, 3), dtype=np.float32)
-        _check(_lib.cobra_decoder_frames(self._handle, first, last - first, int(bases), out.ctypes.data_as(_f32p),
-                                         out.size))
+        _check(self._calls.frames(self._handle, first, last - first, int(bases), out.ctypes.data_as(_f32p), out.size))
         return out
 
     def frame(self, index, bases=0):
@@ -169,3 +172,33 @@ class Decoder:
         if not 0 <= index < self.frame_count:
             raise IndexError(f"frame {index} of {self.frame_count}")
         return self.frames(index, index + 1, bases)[0]
+
+
+class _Calls:
+    def __init__(self, prefix):
+        for name in ("close", "info", "triangles", "frames"):
+            setattr(self, name, getattr(_lib, f"{prefix}_{name}"))
+
+
+_DECODER_CALLS = _Calls("cobra_decoder")
+_STREAM_DECODER_CALLS = _Calls("cobra_stream_decoder")
+
+
+class Decoder(_Opened):
+    """A stream in memory (bytes), opened and verified whole."""
+
+    def __init__(self, data):
+        buffer = np.frombuffer(bytes(data), dtype=np.uint8)
+        handle = ctypes.c_void_p()
+        _check(_lib.cobra_decoder_open(buffer.ctypes.data_as(_u8p), buffer.size, ctypes.byref(handle)))
+        self._start(handle, _DECODER_CALLS)
+
+
+class StreamingDecoder(_Opened):
+    """A stream file played segment by segment: memory is one temporal segment's model, whatever the length. A
+    corrupt segment raises CobraError when a frame of it is first asked for."""
+
+    def __init__(self, path):
+        handle = ctypes.c_void_p()
+        _check(_lib.cobra_stream_decoder_open_file(str(path).encode(), ctypes.byref(handle)))
+        self._start(handle, _STREAM_DECODER_CALLS)

@@ -87,3 +87,21 @@ def test_library_errors_become_exceptions_with_the_message():
 
 def test_version():
     assert cobra.library_version().count(".") == 2
+
+
+def test_streaming_decoder_plays_a_file_as_the_decoder(tmp_path):
+    positions, triangles = sheet(frames=30)
+    data = cobra.encode(positions, triangles, kg=0.1)
+    path = tmp_path / "clip.cobra"
+    path.write_bytes(data)
+    whole = cobra.Decoder(data)
+    with cobra.StreamingDecoder(path) as streaming:
+        assert len(streaming) == len(whole) and streaming.segment_count >= 1
+        assert np.array_equal(streaming.triangles, whole.triangles)
+        for index in (29, 0, 14):
+            assert np.array_equal(streaming.frame(index), whole.frame(index))
+        assert np.array_equal(streaming.frames(3, 27), whole.frames(3, 27))
+    path.write_bytes(data[: len(data) // 2])
+    with pytest.raises(cobra.CobraError) as error:
+        cobra.StreamingDecoder(path)
+    assert "clip.cobra" in str(error.value)
