@@ -79,7 +79,8 @@ TEST(CoefficientCoder, IntegerRoundTripOnAMessyMesh) {
   const uint32_t bases = 5;
   std::vector<int32_t> q(size_t(a.vertices) * bases);
   for (uint32_t v = 0; v < a.vertices; ++v)
-    for (uint32_t i = 0; i < bases; ++i) q[v * bases + i] = int32_t(1000 * a.vertex(0, v)[i % 3]) / int32_t(i + 1);
+    for (uint32_t i = 0; i < bases; ++i)
+      q[size_t(i) * a.vertices + v] = int32_t(1000 * a.vertex(0, v)[i % 3]) / int32_t(i + 1);
   ByteWriter out;
   encode_coefficients(plan, q, bases, out);
   std::vector<uint8_t> bytes = out.take();

@@ -53,7 +53,7 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
         const double q = std::nearbyint(solution(i, v) / step);
         if (!(std::fabs(q) < double(kMaxCoefficientIndex)))
           throw Error(ErrorCode::kInvalidArgument, "coefficient step too fine for the range of the animation");
-        quantised[size_t(first + v) * size_t(n) + size_t(i)] = int32_t(q);
+        quantised[size_t(i) * size_t(v_count) + size_t(first + v)] = int32_t(q);
         dequantised(i, v) = q * step;
       }
     if (modelled_error) {

@@ -74,15 +74,6 @@ COBRA_FRAME_KERNEL(float)
 COBRA_FRAME_KERNEL(int16_t)
 #undef COBRA_FRAME_KERNEL
 
-// Vertex-major indices (v * n + i) as the N_B x V rows the kernels read.
-template <typename T>
-std::vector<T> coefficient_rows(const int32_t* indices, size_t n, size_t vertices) {
-  std::vector<T> rows(n * vertices);
-  for (size_t v = 0; v < vertices; ++v)
-    for (size_t i = 0; i < n; ++i) rows[i * vertices + v] = T(indices[v * n + i]);
-  return rows;
-}
-
 }  // namespace
 
 const float* SegmentModel::float_coefficients(std::vector<float>& scratch) const {
@@ -104,9 +95,9 @@ SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eig
   const bool narrow = storage == CoefficientStorage::kNarrowWhenItFits &&
                       std::all_of(indices, indices + count, [](int32_t q) { return q >= INT16_MIN && q <= INT16_MAX; });
   if (narrow) {
-    m.narrow_coefficients = coefficient_rows<int16_t>(indices, n, vertices);
+    m.narrow_coefficients.assign(indices, indices + count);
   } else {
-    m.wide_coefficients = coefficient_rows<float>(indices, n, vertices);
+    m.wide_coefficients.assign(indices, indices + count);
   }
   return m;
 }

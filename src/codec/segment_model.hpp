@@ -35,7 +35,8 @@ struct SegmentModel {
 
 enum class CoefficientStorage { kNarrowWhenItFits, kWide };
 
-// The model from the decoded basis and means, the coefficient indices (vertex-major, indices[v * N_B + i]) and step.
+// The model from the decoded basis and means, the coefficient indices (N_B x V, basis-major: indices[i * V + v]) and
+// the step.
 // kWide is for tests comparing the two storages.
 SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eigen::MatrixXd& basis,
                                 const Eigen::VectorXd& means, const int32_t* indices, uint32_t vertices, double step,

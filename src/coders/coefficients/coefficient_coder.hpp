@@ -16,7 +16,8 @@ namespace cobra {
 
 constexpr int64_t kMaxCoefficientIndex = int64_t(1) << 30;
 
-// quantised: V x N_B, vertex-major (quantised[v * bases + i]).
+// quantised: N_B x V, basis-major (quantised[i * V + v]): the traversal of one basis index reads and writes one
+// contiguous row (V x 4 bytes, in L2), not one value per cache line.
 // Residuals are computed on up to `threads` threads; the bytes do not depend on the count.
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                          ByteWriter& out, int threads = 1);

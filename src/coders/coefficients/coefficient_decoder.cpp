@@ -21,14 +21,14 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   std::vector<int32_t> quantised(size_t(vertices) * bases, 0);
   std::vector<uint32_t> magnitudes(steps), previous(steps);
   for (uint32_t i = 0; i < bases; ++i) {
-    int32_t* column = quantised.data() + i;
+    int32_t* row = quantised.data() + size_t(i) * vertices;
     for (size_t s = 0; s < steps; ++s) {
       const int context = residual_context(plan, s, magnitudes.data(), i ? previous.data() : nullptr);
       if (next[context] == by_context[context].size()) in.fail("coefficient context stream runs out");
       const int32_t residual = by_context[context][next[context]++];
-      int64_t value = predict_step(plan, s, column, bases) + residual;
+      int64_t value = predict_step(plan, s, row, 1) + residual;
       if (value > kMaxCoefficientIndex || value < -kMaxCoefficientIndex) in.fail("coefficient out of range");
-      column[size_t(plan.order[s]) * bases] = int32_t(value);
+      row[plan.order[s]] = int32_t(value);
       magnitudes[plan.order[s]] = uint32_t(std::llabs(int64_t(residual)));
     }
     std::swap(magnitudes, previous);

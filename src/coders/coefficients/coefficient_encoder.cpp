@@ -13,10 +13,9 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
   // Residuals per basis index in traversal order (independent: side by side).
   std::vector<int32_t> residuals(steps * bases);
   parallel_for(bases, threads, [&](int64_t i) {
-    const int32_t* column = quantised.data() + i;
+    const int32_t* row = quantised.data() + size_t(i) * steps;
     int32_t* r = residuals.data() + size_t(i) * steps;
-    for (size_t s = 0; s < steps; ++s)
-      r[s] = int32_t(int64_t(column[size_t(plan.order[s]) * bases]) - predict_step(plan, s, column, bases));
+    for (size_t s = 0; s < steps; ++s) r[s] = int32_t(int64_t(row[plan.order[s]]) - predict_step(plan, s, row, 1));
   });
   // Each residual's context, basis index by index in traversal order as the decoder reads, from the magnitudes of
   // this index and the previous one by input vertex (two V arrays, as the decoder holds); then the streams, sized
