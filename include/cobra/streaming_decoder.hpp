@@ -3,7 +3,8 @@
 // A StreamingDecoder reads the stream through a StreamSource (a file, memory, or the caller's own reader, e.g. HTTP
 // range requests). Opening reads the head, the connectivity and the 12-byte header of every other section; a segment's
 // sections are read, verified and decoded when a frame of it is first asked for, and replace the segment held before.
-// Held at any time: the triangles and traversal (O(V + T)) and one segment's model (3F_s x N_B + N_B x V floats).
+// Held at any time: the triangles and traversal (O(V + T)) and one segment's model (3F_s x N_B floats, N_B x V
+// coefficient indices as int16 when they fit).
 #pragma once
 #include "cobra/export.hpp"
 #include <cstdint>
@@ -63,8 +64,9 @@ class COBRA_EXPORT StreamingDecoder {
   // (kCorrupt naming the source and the section) when it is first loaded.
   void decode_frame(uint32_t frame, float* out, uint32_t max_bases = UINT32_MAX);
   void decode_frames(uint32_t first, uint32_t count, float* out, uint32_t max_bases = UINT32_MAX);
-  // Loads segment `index` (if it is not the one held) and returns its model, as Decoder::segment(). The pointers
-  // stay valid until another segment is loaded.
+  // Loads segment `index` (if it is not the one held) and returns its model, as Decoder::segment() (a float copy of
+  // int16 coefficients is made on the first call for the held segment). The pointers stay valid until another
+  // segment is loaded.
   Decoder::Segment segment(uint32_t index);
 
   // Threads for the reconstruction (default 1, 0 = every core; the floats do not depend on it).
