@@ -125,7 +125,7 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   out.encoding = rate_control(segment, goal, fixed, &out.stats);
   const size_t frame_values = size_t(where.vertices) * 3;
   const uint32_t last = where.frame_count - 1;
-  const Eigen::Index bases = out.encoding.model.basis.cols();
+  const Eigen::Index bases = out.encoding.model.bases();
   out.first_decoded.resize(frame_values);
   out.last_decoded.resize(frame_values);
   reconstruct_frames(out.encoding.model, 0, 1, bases, out.first_decoded.data());

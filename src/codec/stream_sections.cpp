@@ -80,7 +80,7 @@ Decoder::Segment segment_view(const SegmentModel& m, const float* float_coeffici
   Decoder::Segment s;
   s.first_frame = m.first_frame;
   s.frames = m.frames;
-  s.bases = uint32_t(m.basis.cols());
+  s.bases = uint32_t(m.bases());
   s.basis = m.basis.data();
   s.means = m.means.data();
   s.coefficients = float_coefficients;
