@@ -44,19 +44,15 @@ struct StreamingDecoder::State {
     return bytes;
   }
 
-  // The section's header and payload, checksum verified; in one read (one request to a remote source).
-  std::vector<uint8_t> read_section(const SectionLocation& at) {
-    std::vector<uint8_t> bytes = read(at.offset, kSectionHeaderBytes + size_t(at.size));
-    verify_section(bytes.data(), bytes.data() + kSectionHeaderBytes, at.size, at.name);
-    return bytes;
-  }
-  // The same when its header has been read already.
-  std::vector<uint8_t> read_payload_after(std::vector<uint8_t> header, const SectionLocation& at) {
-    header.resize(kSectionHeaderBytes + size_t(at.size));
-    source->read(at.offset + kSectionHeaderBytes, at.size, header.data() + kSectionHeaderBytes);
-    bytes_read += at.size;
-    verify_section(header.data(), header.data() + kSectionHeaderBytes, at.size, at.name);
-    return header;
+  // The section's header and payload, checksum verified: `have` holds its first bytes if some were read already,
+  // the rest comes in one read (one request to a remote source).
+  std::vector<uint8_t> complete_section(std::vector<uint8_t> have, const SectionLocation& at) {
+    const size_t whole = kSectionHeaderBytes + size_t(at.size), known = std::min(have.size(), whole);
+    have.resize(whole);
+    source->read(at.offset + known, whole - known, have.data() + known);
+    bytes_read += whole - known;
+    verify_section(have.data(), have.data() + kSectionHeaderBytes, at.size, at.name);
+    return have;
   }
 
   static ByteReader payload_reader(const std::vector<uint8_t>& section_bytes, const SectionLocation& at) {
@@ -80,8 +76,10 @@ void StreamingDecoder::State::open() {
   SectionLocation head_at, connectivity_at;
   for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
     if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
-    std::vector<uint8_t> header_bytes = read(offset, kSectionHeaderBytes);
-    const SectionHeader header = parse_section_header(header_bytes.data());
+    // The header and the first payload bytes (a segment section's index and basis count) in one read.
+    std::vector<uint8_t> start = read(offset, size_t(std::min<uint64_t>(size - offset, kSectionHeaderBytes +
+                                                                                      kSegmentPrefixProbe)));
+    const SectionHeader header = parse_section_header(start.data());
     SectionLocation at{header.tag, offset, header.size,
                        "section " + std::to_string(ordinal) + " (" + tag_name(header.tag) + ")"};
     const uint64_t left = size - offset - kSectionHeaderBytes;
@@ -91,13 +89,14 @@ void StreamingDecoder::State::open() {
     check_tag_known(header.tag);
     if (ordinal == 0) {
       if (header.tag != kHeaderTag) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
-      head = read_payload_after(std::move(header_bytes), at);
+      head = complete_section(std::move(start), at);
       head_at = at;
     } else if (header.tag == kConnectivityTag && connectivity.empty()) {
-      connectivity = read_payload_after(std::move(header_bytes), at);
+      connectivity = complete_section(std::move(start), at);
       connectivity_at = at;
     } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
-      probes.push_back(read(offset + kSectionHeaderBytes, std::min<size_t>(header.size, kSegmentPrefixProbe)));
+      const size_t probe = std::min<size_t>({header.size, kSegmentPrefixProbe, start.size() - kSectionHeaderBytes});
+      probes.emplace_back(start.begin() + kSectionHeaderBytes, start.begin() + kSectionHeaderBytes + probe);
       sections.push_back(at);
     }
     offset += kSectionHeaderBytes + header.size;
@@ -128,8 +127,8 @@ void StreamingDecoder::State::load(uint32_t index) {
   held_float_coefficients = std::vector<float>();
   held_index = kNoSegment;
   const auto& [basis_at, coefficients_at] = segment_sections[index];
-  const std::vector<uint8_t> basis = read_section(basis_at);
-  const std::vector<uint8_t> coefficients = read_section(coefficients_at);
+  const std::vector<uint8_t> basis = complete_section({}, basis_at);
+  const std::vector<uint8_t> coefficients = complete_section({}, coefficients_at);
   held = decode_segment(payload_reader(basis, basis_at), payload_reader(coefficients, coefficients_at), index,
                         prelude, limits, DecodedExtent::kOneSegment);
   held_index = index;
