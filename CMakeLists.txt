@@ -14,8 +14,22 @@ option(COBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(COBRA_BUILD_FUZZERS "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(CobraDependencies)
 include(CobraWarnings)
+if(EMSCRIPTEN)
+  # The WebAssembly decoder for web/ (scripts/build-wasm.sh): the decoder library and its module, nothing else.
+  include(CobraWasmDependencies)
+  add_compile_options(-fwasm-exceptions -msimd128)
+  # Optimisation levels are set per source file (src/CMakeLists.txt), not by the build type.
+  foreach(language C CXX)
+    set(CMAKE_${language}_FLAGS_RELEASE "-DNDEBUG")
+    set(CMAKE_${language}_FLAGS_MINSIZEREL "-DNDEBUG")
+  endforeach()
+  add_link_options(-fwasm-exceptions)
+  add_subdirectory(src)
+  add_subdirectory(web)
+  return()
+endif()
+include(CobraDependencies)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -1,48 +1,75 @@
 # libcobra: folders follow the data flow (io -> analysis -> coders -> container -> codec), capi/ on top.
-add_library(cobra_objects OBJECT
+# The decoder's half stands alone (it is what the WebAssembly build compiles); the encoder's half needs it too.
+set(COBRA_DECODER_SOURCES
   common/checksum.cpp
   common/error.cpp
-  io/animation_io.cpp
-  io/animation_validation.cpp
   io/file_bytes.cpp
   io/temporary_file.cpp
-  io/animation_writer.cpp
-  io/obj_file.cpp
-  io/obj_sequence.cpp
-  io/point_cache.cpp
   io/read_only_file.cpp
-  io/point_cache_source.cpp
   io/stream_source.cpp
-  analysis/blocked_products.cpp
-  analysis/trajectory_pca.cpp
-  analysis/segmentation.cpp
   coders/entropy/symbol_coder.cpp
   coders/basis/basis_quantisation.cpp
   coders/basis/signal_quantisation.cpp
   coders/basis/lpc_predictor.cpp
-  coders/basis/basis_encoder.cpp
   coders/basis/basis_decoder.cpp
   coders/connectivity/draco_mesh.cpp
   coders/connectivity/vertex_map.cpp
-  coders/connectivity/connectivity_encoder.cpp
   coders/connectivity/connectivity_decoder.cpp
   coders/coefficients/traversal_plan.cpp
-  coders/coefficients/coefficient_encoder.cpp
   coders/coefficients/coefficient_decoder.cpp
   container/container.cpp
   codec/segment_model.cpp
   codec/stream_header.cpp
+  codec/stream_sections.cpp
+  codec/decoder.cpp
+  codec/streaming_decoder.cpp
+  capi/c_status.cpp
+  capi/cobra_c_decode.cpp
+)
+set(COBRA_ENCODER_SOURCES
+  io/animation_io.cpp
+  io/animation_validation.cpp
+  io/animation_writer.cpp
+  io/obj_file.cpp
+  io/obj_sequence.cpp
+  io/point_cache.cpp
+  io/point_cache_source.cpp
+  analysis/blocked_products.cpp
+  analysis/trajectory_pca.cpp
+  analysis/segmentation.cpp
+  coders/basis/basis_encoder.cpp
+  coders/connectivity/connectivity_encoder.cpp
+  coders/coefficients/coefficient_encoder.cpp
   codec/segment_encoder.cpp
   codec/segment_planner.cpp
   codec/rate_control.cpp
   codec/encoder.cpp
-  codec/stream_sections.cpp
-  codec/decoder.cpp
-  codec/streaming_decoder.cpp
   metrics/error_metrics.cpp
   metrics/sted.cpp
-  capi/cobra_c.cpp
+  capi/cobra_c_encode.cpp
 )
+
+if(EMSCRIPTEN)
+  # The WebAssembly decoder (web/): the decoder's sources only, single-threaded, xxHash inlined.
+  add_library(cobra_decoder STATIC ${COBRA_DECODER_SOURCES})
+  target_include_directories(cobra_decoder PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(cobra_decoder PRIVATE Eigen3::Eigen OpenMeshCore draco::draco_static cobra_xxhash_inline)
+  target_compile_definitions(cobra_decoder PRIVATE EIGEN_DONT_PARALLELIZE)
+  cobra_target_warnings(cobra_decoder)
+  # -O3 for the loops every frame or coefficient goes through, -O2 elsewhere (-Os saves 11% of the module but
+  # opens streams 2-4x slower). Each file gets exactly one -O (the top-level CMakeLists.txt drops the build type's):
+  # emcc lets -Os win over a later -O3.
+  set(hot_sources codec/segment_model.cpp coders/coefficients/coefficient_decoder.cpp coders/entropy/symbol_coder.cpp
+                  coders/coefficients/traversal_plan.cpp)
+  set(cold_sources ${COBRA_DECODER_SOURCES})
+  list(REMOVE_ITEM cold_sources ${hot_sources})
+  set(COBRA_WASM_COLD_OPTIMISATION -O2 CACHE STRING "Optimisation of the WebAssembly decoder's other sources")
+  set_source_files_properties(${hot_sources} PROPERTIES COMPILE_OPTIONS -O3)
+  set_source_files_properties(${cold_sources} PROPERTIES COMPILE_OPTIONS ${COBRA_WASM_COLD_OPTIMISATION})
+  return()
+endif()
+
+add_library(cobra_objects OBJECT ${COBRA_DECODER_SOURCES} ${COBRA_ENCODER_SOURCES})
 target_include_directories(cobra_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

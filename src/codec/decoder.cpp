@@ -98,7 +98,7 @@ void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t
   for (const SegmentModel& s : state_->segments) {
     const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
     if (begin >= end) continue;
-    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, s.bases());
+    const Eigen::Index bases = basis_count_for(s, max_bases);
     reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values,
                        state_->threads);
   }

@@ -3,13 +3,22 @@
 #include <algorithm>
 #include <cstring>
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
+#include "common/multiversion.hpp"
 #include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
 
 constexpr Eigen::Index kVertexBlock = 256;
+#if defined(__wasm__)
+constexpr int kLanes = 4;           // one SIMD128 register: 12 accumulators then fit the engine's 16 vector registers
+#else
 constexpr int kLanes = 8;           // one AVX register of floats (two SSE ones)
+#endif
 constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing each load of the coefficients
 
 // out[r][v] = means[r] + sum_i b[r][i] c[i][v], for R rows and kLanes vertices at a time: the R accumulators stay in
@@ -18,19 +27,34 @@ constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing e
 // and either coefficient storage (int16 converts to float exactly) give the same floats.
 using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
 
-// (R is fixed at kRowsPerPass: clang cannot multiversion templates.) The coefficients are floats: int16 ones are
-// converted per vertex block first, once for all the rows that share them.
-__attribute__((target_clones("avx2", "default")))
-void accumulate_rows(float* const* out, const float* means, const float* b, Eigen::Index b_stride,
-                     const float* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+// kLanes coefficients as floats into v (by reference: a vector passed by value changes ABI between the clones).
+inline __attribute__((always_inline)) void load_lanes(const float* c, Lanes& v) { std::memcpy(&v, c, sizeof v); }
+#if defined(__wasm_simd128__)
+// Clang 14 scalarises every int16 -> float vector conversion on WebAssembly (lane by lane); a widening load and
+// the magic-number conversion stay vectors: the bits of 1.5 * 2^23 + x read as a float are exactly 1.5 * 2^23 + x
+// (ulp 1 there), so subtracting 1.5 * 2^23 gives float(x) exactly for |x| < 2^22. (GCC vectorises the plain loop.)
+inline __attribute__((always_inline)) void load_lanes(const int16_t* c, Lanes& v) {
+  const v128_t magic = wasm_i32x4_add(wasm_i32x4_load16x4(c), wasm_i32x4_splat(0x4B400000));
+  v = Lanes(wasm_f32x4_sub(magic, wasm_f32x4_splat(12582912.0f)));
+}
+#endif
+
+// (R is fixed at kRowsPerPass: clang cannot multiversion templates.) b holds the rows' basis values interleaved,
+// b[i * kRowsPerPass + r], so that one pointer walks them (WebAssembly has no scaled addressing). The coefficients
+// are floats: int16 ones are converted per vertex block first, once for all the rows that share them.
+COBRA_MULTIVERSIONED
+void accumulate_rows(float* const* out, const float* means, const float* b, const float* coefficients,
+                     Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
   Eigen::Index v0 = 0;
   for (; v0 + kLanes <= width; v0 += kLanes) {
     Lanes acc[kRowsPerPass];
     for (int r = 0; r < kRowsPerPass; ++r) acc[r] = Lanes{} + means[r];
-    for (Eigen::Index i = 0; i < bases; ++i) {
+    const float* bi = b;
+    const float* ci = coefficients + v0;
+    for (Eigen::Index i = 0; i < bases; ++i, bi += kRowsPerPass, ci += stride) {
       Lanes c;
-      std::memcpy(&c, coefficients + i * stride + v0, sizeof c);
-      for (int r = 0; r < kRowsPerPass; ++r) acc[r] += b[r * b_stride + i] * c;
+      load_lanes(ci, c);
+      for (int r = 0; r < kRowsPerPass; ++r) acc[r] += bi[r] * c;
     }
     for (int r = 0; r < kRowsPerPass; ++r)
       for (int j = 0; j < kLanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
@@ -38,26 +62,35 @@ void accumulate_rows(float* const* out, const float* means, const float* b, Eige
   for (; v0 < width; ++v0)
     for (int r = 0; r < kRowsPerPass; ++r) {
       float acc = means[r];
-      for (Eigen::Index i = 0; i < bases; ++i) acc += b[r * b_stride + i] * coefficients[i * stride + v0];
+      for (Eigen::Index i = 0; i < bases; ++i) acc += b[i * kRowsPerPass + r] * coefficients[i * stride + v0];
       out[r][v0 * 3] = acc;
     }
 }
 
-// The same sums for one frame (3 rows): accumulators for the whole block in L1 and the coefficients streamed row by
-// row, which the hardware prefetcher follows (a lone frame reads N_B x V indices once; bandwidth is all that counts,
-// so int16 indices are read as they are). One multiversioned function per coefficient type.
+// The same sums for one frame (3 rows, b[i * 3 + r]): accumulators for the whole block in L1 and the coefficients
+// streamed row by row, which the hardware prefetcher follows (a lone frame reads N_B x V indices once; bandwidth is
+// all that counts, so int16 indices are read as they are). One multiversioned function per coefficient type.
 template <typename Coefficient>
 inline __attribute__((always_inline)) void accumulate_frame_body(float* const* out, const float* means, const float* b,
-                                                                 Eigen::Index b_stride,
                                                                  const Coefficient* coefficients, Eigen::Index stride,
                                                                  Eigen::Index bases, Eigen::Index width) {
   float acc[3][kVertexBlock];
   for (int r = 0; r < 3; ++r) std::fill(acc[r], acc[r] + width, means[r]);
-  for (Eigen::Index i = 0; i < bases; ++i) {
-    const Coefficient* c = coefficients + i * stride;
+  const Coefficient* c = coefficients;
+  for (Eigen::Index i = 0; i < bases; ++i, c += stride) {
     for (int r = 0; r < 3; ++r) {
-      const float bri = b[r * b_stride + i];
-      for (Eigen::Index v = 0; v < width; ++v) acc[r][v] += bri * float(c[v]);
+      const float bri = b[i * 3 + r];
+      Eigen::Index v = 0;
+#if defined(__wasm_simd128__)
+      for (; v + kLanes <= width; v += kLanes) {  // clang does not vectorise int16 -> float there (see load_lanes)
+        Lanes a, cv;
+        load_lanes(acc[r] + v, a);
+        load_lanes(c + v, cv);
+        a += bri * cv;
+        std::memcpy(acc[r] + v, &a, sizeof a);
+      }
+#endif
+      for (; v < width; ++v) acc[r][v] += bri * float(c[v]);
     }
   }
   for (int r = 0; r < 3; ++r)
@@ -65,10 +98,10 @@ inline __attribute__((always_inline)) void accumulate_frame_body(float* const* o
 }
 
 #define COBRA_FRAME_KERNEL(COEFFICIENT)                                                                      \
-  __attribute__((target_clones("avx2", "default"))) void accumulate_frame(                                   \
-      float* const* out, const float* means, const float* b, Eigen::Index b_stride,                          \
-      const COEFFICIENT* coefficients, Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {         \
-    accumulate_frame_body(out, means, b, b_stride, coefficients, stride, bases, width);                      \
+  COBRA_MULTIVERSIONED void accumulate_frame(float* const* out, const float* means, const float* b,           \
+                                             const COEFFICIENT* coefficients, Eigen::Index stride,           \
+                                             Eigen::Index bases, Eigen::Index width) {                       \
+    accumulate_frame_body(out, means, b, coefficients, stride, bases, width);                                \
   }
 COBRA_FRAME_KERNEL(float)
 COBRA_FRAME_KERNEL(int16_t)
@@ -106,16 +139,19 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
                         int threads) {
   const Eigen::Index vertices = s.vertices, frames = s.frames;
   const Eigen::Index stride = vertices;
-  // Output rows in order (frame, axis): their basis rows contiguous (rows[r][i]) and their means.
+  // Output rows in order (frame, axis), in groups of kRowsPerPass while that many remain, then of 3. A group from
+  // row r0 holds its basis values at rows[r0 * bases + i * group + r] (interleaved, as the kernels walk them).
   const Eigen::Index row_count = 3 * Eigen::Index(count);
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(row_count, bases);
+  const Eigen::Index full_passes_end = row_count / kRowsPerPass * kRowsPerPass;
+  std::vector<float> rows(size_t(row_count) * size_t(bases));
   Eigen::VectorXf means(row_count);
-  for (uint32_t f = 0; f < count; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Index source = k * frames + first + f;
-      for (Eigen::Index i = 0; i < bases; ++i) rows(3 * f + k, i) = s.basis(source, i);
-      means(3 * f + k) = s.means(source);
-    }
+  for (Eigen::Index row = 0; row < row_count; ++row) {
+    const Eigen::Index source = (row % 3) * frames + first + row / 3;
+    const Eigen::Index group = row < full_passes_end ? kRowsPerPass : 3;
+    const Eigen::Index r = row < full_passes_end ? row % kRowsPerPass : (row - full_passes_end) % 3, r0 = row - r;
+    for (Eigen::Index i = 0; i < bases; ++i) rows[size_t(r0 * bases + i * group + r)] = s.basis(source, i);
+    means(row) = s.means(source);
+  }
   const Eigen::Index blocks = (vertices + kVertexBlock - 1) / kVertexBlock;
   parallel_for(blocks, threads, [&](int64_t b) {
     const Eigen::Index start = b * kVertexBlock, width = std::min(kVertexBlock, vertices - start);
@@ -126,8 +162,19 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
     std::vector<float> converted;
     if (convert) {
       converted.resize(size_t(bases) * size_t(width));
-      for (Eigen::Index i = 0; i < bases; ++i)
-        std::copy_n(s.narrow_coefficients.data() + i * stride + start, width, converted.data() + i * width);
+      for (Eigen::Index i = 0; i < bases; ++i) {
+        const int16_t* from = s.narrow_coefficients.data() + i * stride + start;
+        float* to = converted.data() + i * width;
+        Eigen::Index v = 0;
+#if defined(__wasm_simd128__)
+        for (; v + kLanes <= width; v += kLanes) {
+          Lanes c;
+          load_lanes(from + v, c);
+          std::memcpy(to + v, &c, sizeof c);
+        }
+#endif
+        for (; v < width; ++v) to[v] = float(from[v]);
+      }
     }
     const float* block = convert ? converted.data() : narrow ? nullptr : s.wide_coefficients.data() + start;
     const Eigen::Index block_stride = convert ? width : stride;
@@ -141,11 +188,11 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
       const float* b_rows = rows.data() + r0 * bases;
       const float* m = means.data() + r0;
       if (group == kRowsPerPass) {
-        accumulate_rows(targets, m, b_rows, bases, block, block_stride, bases, width);
+        accumulate_rows(targets, m, b_rows, block, block_stride, bases, width);
       } else if (block) {
-        accumulate_frame(targets, m, b_rows, bases, block, block_stride, bases, width);
+        accumulate_frame(targets, m, b_rows, block, block_stride, bases, width);
       } else {
-        accumulate_frame(targets, m, b_rows, bases, s.narrow_coefficients.data() + start, stride, bases, width);
+        accumulate_frame(targets, m, b_rows, s.narrow_coefficients.data() + start, stride, bases, width);
       }
       r0 += group;
     }

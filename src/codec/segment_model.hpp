@@ -2,6 +2,7 @@
 // encoder (for its own error figures) and the decoder run, so they agree to the bit.
 #pragma once
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,12 @@ struct SegmentModel {
     wide_coefficients = std::vector<float>();
   }
 };
+
+// The basis vectors a reconstruction asking for at most `max_bases` uses (in uint32_t: Eigen::Index is 32-bit on
+// wasm32, where UINT32_MAX, "all of them", would turn negative).
+inline Eigen::Index basis_count_for(const SegmentModel& segment, uint32_t max_bases) {
+  return Eigen::Index(std::min<uint64_t>(max_bases, uint64_t(segment.bases())));
+}
 
 enum class CoefficientStorage { kNarrowWhenItFits, kWide };
 

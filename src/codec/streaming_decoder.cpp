@@ -203,7 +203,7 @@ void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out,
     const uint32_t end = std::min(first + count, range.first_frame + range.frames);
     if (begin >= end) break;
     naming(*state_->source, [&] { state_->load(s); });
-    const Eigen::Index bases = std::min<Eigen::Index>(max_bases, state_->held.bases());
+    const Eigen::Index bases = basis_count_for(state_->held, max_bases);
     reconstruct_frames(state_->held, begin - range.first_frame, end - begin, bases,
                        out + size_t(begin - first) * frame_values, state_->threads);
   }

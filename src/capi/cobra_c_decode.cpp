@@ -1,13 +1,17 @@
-// The C ABI: a thin layer over the C++ API that turns exceptions into status codes and a per-thread message.
-#include "cobra/cobra.h"
-
-#include <cstdlib>
+// The C ABI's decoders: cobra_decoder (a whole stream in memory) and cobra_stream_decoder (one segment at a time),
+// thin handles over cobra::Decoder and cobra::StreamingDecoder.
 #include <cstring>
 #include <memory>
-#include <new>
-#include <string>
 
-#include "cobra/cobra.hpp"
+#include "capi/c_status.hpp"
+#include "cobra/cobra.h"
+#include "cobra/decoder.hpp"
+#include "cobra/io.hpp"
+#include "cobra/streaming_decoder.hpp"
+
+using cobra::capi::fail;
+using cobra::capi::guarded;
+using cobra::capi::need;
 
 struct cobra_decoder {
   cobra::Decoder decoder;
@@ -19,50 +23,6 @@ struct cobra_stream_decoder {
 
 namespace {
 
-thread_local std::string last_error;
-
-cobra_status status_of(cobra::ErrorCode code) {
-  switch (code) {
-    case cobra::ErrorCode::kOk: return COBRA_OK;
-    case cobra::ErrorCode::kInvalidArgument: return COBRA_ERROR_INVALID_ARGUMENT;
-    case cobra::ErrorCode::kIo: return COBRA_ERROR_IO;
-    case cobra::ErrorCode::kBadInput: return COBRA_ERROR_BAD_INPUT;
-    case cobra::ErrorCode::kNotCobra: return COBRA_ERROR_NOT_COBRA;
-    case cobra::ErrorCode::kUnsupportedVersion: return COBRA_ERROR_UNSUPPORTED_VERSION;
-    case cobra::ErrorCode::kCorrupt: return COBRA_ERROR_CORRUPT;
-    case cobra::ErrorCode::kLimit: return COBRA_ERROR_LIMIT;
-    case cobra::ErrorCode::kInternal: return COBRA_ERROR_INTERNAL;
-  }
-  return COBRA_ERROR_INTERNAL;
-}
-
-cobra_status fail(cobra_status status, const std::string& message) {
-  last_error = message;
-  return status;
-}
-
-// Runs body, mapping every exception to a status; nothing escapes into C.
-template <typename Body>
-cobra_status guarded(Body&& body) {
-  try {
-    return body();
-  } catch (const cobra::Error& e) {
-    return fail(status_of(e.code()), e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(COBRA_ERROR_OUT_OF_MEMORY, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(COBRA_ERROR_INTERNAL, e.what());
-  } catch (...) {
-    return fail(COBRA_ERROR_INTERNAL, "unknown exception");
-  }
-}
-
-cobra_status need(bool ok, const char* what) {
-  return ok ? COBRA_OK : fail(COBRA_ERROR_INVALID_ARGUMENT, what);
-}
-
-
-// The calls both decoder handles answer alike; Handle is cobra_decoder or cobra_stream_decoder (const or not).
 template <typename Handle>
 cobra_status fill_info(Handle* decoder, cobra_stream_info* info) {
   if (cobra_status s = need(decoder && info, "decoder and info are required")) return s;
@@ -143,81 +103,6 @@ class CallbackSource final : public cobra::StreamSource {
 }  // namespace
 
 extern "C" {
-
-unsigned cobra_version(void) { return COBRA_VERSION_NUMBER; }
-const char* cobra_version_string(void) { return cobra::version_string(); }
-
-const char* cobra_status_name(cobra_status status) {
-  switch (status) {
-    case COBRA_OK: return "ok";
-    case COBRA_ERROR_OUT_OF_MEMORY: return "out of memory";
-    default:
-      if (status > COBRA_OK && status <= COBRA_ERROR_INTERNAL) return cobra::error_code_name(cobra::ErrorCode(status));
-      return "unknown status";
-  }
-}
-
-const char* cobra_last_error(void) { return last_error.c_str(); }
-void cobra_free(void* pointer) { std::free(pointer); }
-
-void cobra_encode_options_init(cobra_encode_options* options) {
-  if (!options) return;
-  cobra::EncodeOptions defaults;
-  options->struct_size = sizeof(cobra_encode_options);
-  options->target_kg = defaults.target_kg;
-  options->target_max_error = defaults.target_max_error;
-  options->target_bpfv = defaults.target_bpfv;
-  options->target_bytes = defaults.target_bytes;
-  options->bases = defaults.bases;
-  options->coefficient_step = defaults.coefficient_step;
-  options->basis_step = defaults.basis_step;
-}
-
-cobra_status cobra_encode(const float* positions, uint32_t frames, uint32_t vertices, const uint32_t* triangles,
-                          uint32_t triangle_count, const cobra_encode_options* options, uint8_t** stream,
-                          size_t* stream_size, cobra_encode_report* report) {
-  return guarded([&] {
-    if (cobra_status s = need(positions && stream && stream_size, "positions, stream and stream_size are required"))
-      return s;
-    if (cobra_status s = need(triangles || triangle_count == 0, "triangles is NULL but triangle_count is not 0"))
-      return s;
-    cobra::Animation a;
-    a.frames = frames;
-    a.vertices = vertices;
-    a.positions.assign(positions, positions + size_t(frames) * vertices * 3);
-    a.triangles.resize(triangle_count);
-    if (triangle_count) std::memcpy(a.triangles.data(), triangles, size_t(triangle_count) * 3 * sizeof(uint32_t));
-    cobra::EncodeOptions o;
-    if (options) {
-      if (options->struct_size < sizeof(cobra_encode_options))
-        return fail(COBRA_ERROR_INVALID_ARGUMENT, "options were not set up by cobra_encode_options_init");
-      o.target_kg = options->target_kg;
-      o.target_max_error = options->target_max_error;
-      o.target_bpfv = options->target_bpfv;
-      o.target_bytes = options->target_bytes;
-      o.bases = options->bases;
-      o.coefficient_step = options->coefficient_step;
-      o.basis_step = options->basis_step;
-    }
-    cobra::EncodeReport r;
-    std::vector<uint8_t> bytes = cobra::encode(a, o, &r);
-    uint8_t* out = static_cast<uint8_t*>(std::malloc(bytes.size()));
-    if (!out) return fail(COBRA_ERROR_OUT_OF_MEMORY, "out of memory for the stream");
-    std::memcpy(out, bytes.data(), bytes.size());
-    *stream = out;
-    *stream_size = bytes.size();
-    if (report) {
-      report->bytes = r.total_bytes;
-      report->bpfv = r.bpfv;
-      report->kg_error = r.kg_error;
-      report->max_error = r.max_error;
-      report->bases = r.bases;
-      report->coefficient_step = r.coefficient_step;
-      report->basis_step = r.basis_step;
-    }
-    return COBRA_OK;
-  });
-}
 
 cobra_status cobra_decoder_open(const uint8_t* data, size_t size, cobra_decoder** decoder) {
   return guarded([&] {
