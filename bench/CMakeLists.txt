@@ -20,3 +20,5 @@ cobra_bench(cobra_rate_control_sweep SOURCES rate_control_sweep.cpp LIBS cobra_i
 cobra_bench(cobra_scaling_bench SOURCES scaling_bench.cpp LIBS cobra cobra_procedural benchmark::benchmark Eigen3::Eigen)
 # The paper's experiments (Table 1, the tripling experiment, the stream shares) as CSV; scripts/study_report.py.
 cobra_bench(cobra_study SOURCES study.cpp LIBS cobra_internal)
+# Decode speed of given stream files on one thread: the native side of web/bench/web_bench.js.
+cobra_bench(cobra_stream_decode_bench SOURCES stream_decode_bench.cpp LIBS cobra benchmark::benchmark)

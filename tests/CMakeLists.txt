@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The hostile-stream table, shared by the suite and by cobra_write_bad_streams (for the WebAssembly decoder's tests).
+add_library(cobra_bad_streams STATIC bad_streams.cpp)
+target_link_libraries(cobra_bad_streams PUBLIC cobra_internal cobra_procedural)
+cobra_target_warnings(cobra_bad_streams)
+add_executable(cobra_write_bad_streams write_bad_streams.cpp)
+target_link_libraries(cobra_write_bad_streams PRIVATE cobra_bad_streams nlohmann_json::nlohmann_json)
+cobra_target_warnings(cobra_write_bad_streams)
+
 add_executable(cobra_tests
   io_test.cpp
   pca_test.cpp
@@ -18,7 +26,7 @@ add_executable(cobra_tests
   segments_test.cpp
   streaming_decoder_test.cpp
 )
-target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural cobra_bad_streams GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE
   COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   COBRA_ENC_PATH="$<TARGET_FILE:cobra_enc>"

@@ -63,6 +63,17 @@ TEST_F(Tools, WritesEveryOutputFormat) {
   EXPECT_EQ(a.triangles, b.triangles);
 }
 
+TEST_F(Tools, DecodesAPreviewFromTheFirstBasisVectors) {
+  ASSERT_EQ(run(enc + dir / "in.pc2" + " --mesh " + dir / "in.obj" + " -o " + dir / "a.cobra"), 0);
+  ASSERT_EQ(run(dec + dir / "a.cobra" + " -o " + dir / "preview.pc2" + " --bases 2"), 0);
+  const Decoder d(read_file_bytes(dir / "a.cobra"));
+  ASSERT_GT(d.bases(), 2u);
+  std::vector<float> expected(size_t(d.frames()) * d.vertices() * 3);
+  d.decode_frames(0, d.frames(), expected.data(), 2);
+  EXPECT_EQ(read_animation(dir / "preview.pc2", dir / "in.obj").positions, expected);
+  EXPECT_NE(d.decode_all().positions, expected);
+}
+
 TEST_F(Tools, BadInputFailsWithCodeOneAndLeavesNoOutput) {
   std::ofstream(dir / "junk.cobra") << "this is not a cobra stream";
   EXPECT_EQ(run(dec + dir / "junk.cobra" + " -o " + dir / "x.pc2"), 1);

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", input, "cobra stream, '-' for standard input")->required();
   app.add_option("-o,--output", output, "decoded animation (.pc2, .mdd, or an OBJ pattern)")->required();
   app.add_option("--mesh", mesh, "also write the triangles and frame 0 as this OBJ (point caches)");
+  uint32_t max_bases = 0;
+  app.add_option("--bases", max_bases,
+                 "a preview from the first K basis vectors of each segment (cheaper, coarser; default 0: all)")
+      ->check(CLI::NonNegativeNumber);
   int threads = 0;
   app.add_option("--threads", threads, "threads to use (default 0: every core; the output is the same)")
       ->check(CLI::NonNegativeNumber);
@@ -74,7 +78,7 @@ int main(int argc, char** argv) {
       for (uint32_t first = 0; first < frames; first += chunk) {
         hold.stop_if_interrupted();
         const uint32_t count = std::min(chunk, frames - first);
-        decoder.decode_frames(first, count, positions.data());
+        decoder.decode_frames(first, count, positions.data(), max_bases ? max_bases : UINT32_MAX);
         writer.write(positions.data(), count);
         progress.stage("decoding " + input + ": frame " + std::to_string(first + count) + " of " +
                        std::to_string(frames));

@@ -1,0 +1,225 @@
+#include "bad_streams.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "cobra/cobra.hpp"
+#include "codec/stream_header.hpp"
+#include "common/byte_stream.hpp"
+#include "container/container.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+// ---- streams: a valid one, taken apart into sections and put back together with fresh checksums ----
+
+struct Parts {
+  std::vector<std::pair<SectionTag, std::vector<uint8_t>>> sections;
+
+  static Parts of(const std::vector<uint8_t>& stream) {
+    Parts p;
+    for (const Section& s : read_sections(stream.data(), stream.size()))
+      p.sections.push_back({s.tag, std::vector<uint8_t>(s.payload, s.payload + s.size)});
+    return p;
+  }
+  std::vector<uint8_t>& payload(const SectionTag& tag) {
+    for (auto& s : sections)
+      if (s.first == tag) return s.second;
+    throw std::logic_error("no such section");
+  }
+  void remove(const SectionTag& tag) {
+    sections.erase(std::remove_if(sections.begin(), sections.end(), [&](auto& s) { return s.first == tag; }),
+                   sections.end());
+  }
+  std::vector<uint8_t> bytes() const {
+    ContainerWriter w;
+    for (const auto& s : sections) w.add(s.first, s.second);
+    return w.finish();
+  }
+};
+
+const std::vector<uint8_t>& valid_stream() {
+  static const std::vector<uint8_t> stream = [] {
+    procedural::SheetOptions o;
+    o.columns = 6, o.rows = 5, o.frames = 8;
+    return encode(procedural::make_sheet_animation(o), EncodeOptions());
+  }();
+  return stream;
+}
+
+StreamHeader valid_header() {
+  Parts p = Parts::of(valid_stream());
+  std::vector<uint8_t>& head = p.payload(kHeaderTag);
+  ByteReader in(head.data(), head.size(), "HEAD");
+  return read_stream_header(in, DecodeLimits(), DecodedExtent::kAllFrames);
+}
+
+std::vector<uint8_t> with_header(const std::function<void(StreamHeader&)>& change) {
+  Parts p = Parts::of(valid_stream());
+  StreamHeader h = valid_header();
+  change(h);
+  p.payload(kHeaderTag) = write_stream_header(h);
+  return p.bytes();
+}
+
+std::vector<uint8_t> with_parts(const std::function<void(Parts&)>& change) {
+  Parts p = Parts::of(valid_stream());
+  change(p);
+  return p.bytes();
+}
+
+std::vector<uint8_t> flipped(size_t byte_from_end_of_section, const SectionTag& tag) {
+  // Flip a payload byte of the given section without fixing its checksum.
+  std::vector<uint8_t> s = valid_stream();
+  for (const Section& sec : read_sections(s.data(), s.size()))
+    if (sec.tag == tag) {
+      size_t at = size_t(sec.payload - s.data()) + sec.size - 1 - byte_from_end_of_section;
+      s[at] ^= 0x10;
+      return s;
+    }
+  throw std::logic_error("no such section");
+}
+
+// Rewrites the leading varints of BASE (segment, N_B) or COEF (segment, N_B, then f64 step).
+std::vector<uint8_t> with_segment_fields(const SectionTag& tag, uint64_t segment, uint64_t bases,
+                                         const double* step = nullptr) {
+  return with_parts([&](Parts& p) {
+    std::vector<uint8_t>& payload = p.payload(tag);
+    ByteReader in(payload.data(), payload.size(), "x");
+    in.get_varint();
+    in.get_varint();
+    if (step) in.get_f64();
+    ByteWriter out;
+    out.put_varint(segment);
+    out.put_varint(bases);
+    if (step) out.put_f64(*step);
+    out.put_bytes(in.cursor(), in.remaining());
+    payload = out.take();
+  });
+}
+
+std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_order) {
+  return with_parts([&](Parts& p) {
+    std::vector<uint8_t>& payload = p.payload(kBasisTag);
+    ByteReader in(payload.data(), payload.size(), "x");
+    uint64_t segment = in.get_varint(), bases = in.get_varint();
+    const uint8_t method = in.get_u8();
+    in.get_f64(), in.get_f64(), in.get_f64();
+    double means_step = in.get_f64();
+    in.get_u8();
+    ByteWriter out;
+    out.put_varint(segment);
+    out.put_varint(bases);
+    out.put_u8(method);
+    out.put_f64(k), out.put_f64(q), out.put_f64(a), out.put_f64(means_step);
+    out.put_u8(uint8_t(first_order));
+    out.put_bytes(in.cursor(), in.remaining());
+    payload = out.take();
+  });
+}
+
+std::vector<uint8_t> with_draco_byte_changed() {
+  return with_parts([](Parts& p) {
+    std::vector<uint8_t>& c = p.payload(kConnectivityTag);
+    c[c.size() / 3] ^= 0x5a;  // inside the edgebreaker blob or the map; checksum recomputed: only decoding can tell
+  });
+}
+
+
+}  // namespace
+
+const std::vector<StreamCase>& stream_cases() {
+  static const std::vector<StreamCase> cases = {
+      {"Empty", [] { return std::vector<uint8_t>(); }, ErrorCode::kNotCobra},
+      {"MagicOnlyPart", [] { return std::vector<uint8_t>(kMagic.begin(), kMagic.begin() + 7); }, ErrorCode::kNotCobra},
+      {"WrongMagic", [] { auto s = valid_stream(); s[2] ^= 1; return s; }, ErrorCode::kNotCobra},
+      {"TextModeDamage", [] { auto s = valid_stream(); s.erase(s.begin() + 4); return s; }, ErrorCode::kNotCobra},
+      {"VersionTwo", [] { auto s = valid_stream(); s[8] = 2; return s; }, ErrorCode::kUnsupportedVersion},
+      {"VersionZero", [] { auto s = valid_stream(); s[8] = 0; return s; }, ErrorCode::kUnsupportedVersion},
+      {"NoSections", [] { auto s = valid_stream(); s.resize(12); return s; }, ErrorCode::kCorrupt},
+      {"TruncatedSectionHeader", [] { auto s = valid_stream(); s.resize(17); return s; }, ErrorCode::kCorrupt},
+      {"TruncatedPayload", [] { auto s = valid_stream(); s.resize(s.size() - 1); return s; }, ErrorCode::kCorrupt},
+      {"TrailingGarbage", [] { auto s = valid_stream(); s.push_back(0); return s; }, ErrorCode::kCorrupt},
+      {"LengthTooLong", [] { auto s = valid_stream(); s[16] = 0xff, s[17] = 0xff; return s; }, ErrorCode::kCorrupt},
+      {"FlippedHeaderBit", [] { return flipped(0, kHeaderTag); }, ErrorCode::kCorrupt},
+      {"FlippedConnectivityBit", [] { return flipped(3, kConnectivityTag); }, ErrorCode::kCorrupt},
+      {"FlippedBasisBit", [] { return flipped(5, kBasisTag); }, ErrorCode::kCorrupt},
+      {"FlippedCoefficientBit", [] { return flipped(2, kCoefficientsTag); }, ErrorCode::kCorrupt},
+      {"MissingConnectivity", [] { return with_parts([](Parts& p) { p.remove(kConnectivityTag); }); }, ErrorCode::kCorrupt},
+      {"MissingBasis", [] { return with_parts([](Parts& p) { p.remove(kBasisTag); }); }, ErrorCode::kCorrupt},
+      {"MissingCoefficients", [] { return with_parts([](Parts& p) { p.remove(kCoefficientsTag); }); }, ErrorCode::kCorrupt},
+      {"HeaderNotFirst", [] { return with_parts([](Parts& p) { std::swap(p.sections[0], p.sections[1]); }); },
+       ErrorCode::kCorrupt},
+      {"DuplicateBasis",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({kBasisTag, p.payload(kBasisTag)}); }); },
+       ErrorCode::kCorrupt},
+      {"UnknownRequiredSection",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({{'X', 'T', 'R', 'A'}, {1, 2, 3}}); }); },
+       ErrorCode::kUnsupportedVersion},
+      {"UnknownOptionalSectionIsSkipped",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({{'x', 't', 'r', 'a'}, {1, 2, 3}}); }); },
+       ErrorCode::kOk},
+      {"FramesAboveLimit", [] { return with_header([](StreamHeader& h) { h.frames = (1u << 20) + 1; }); },
+       ErrorCode::kLimit},
+      {"VerticesAboveLimit", [] { return with_header([](StreamHeader& h) { h.vertices = (1u << 26) + 1; }); },
+       ErrorCode::kLimit},
+      {"OutputAboveLimit",
+       [] { return with_header([](StreamHeader& h) { h.frames = 1u << 20, h.vertices = 1u << 20; }); },
+       ErrorCode::kLimit, ErrorCode::kCorrupt},
+      {"TrianglesAboveLimit", [] { return with_header([](StreamHeader& h) { h.triangles = (1u << 27) + 1; }); },
+       ErrorCode::kLimit},
+      {"ZeroFrames", [] { return with_header([](StreamHeader& h) { h.frames = 0; h.segments.clear(); }); },
+       ErrorCode::kCorrupt},
+      {"SegmentsWithAGap", [] { return with_header([](StreamHeader& h) { h.segments[0].first_frame = 1; }); },
+       ErrorCode::kCorrupt},
+      {"SegmentsTooShort", [] { return with_header([](StreamHeader& h) { h.segments[0].frames -= 1; }); },
+       ErrorCode::kCorrupt},
+      {"NoSegments", [] { return with_header([](StreamHeader& h) { h.segments.clear(); }); }, ErrorCode::kCorrupt},
+      {"TriangleCountDisagrees", [] { return with_header([](StreamHeader& h) { h.triangles += 1; }); },
+       ErrorCode::kCorrupt},
+      {"VertexCountDisagrees", [] { return with_header([](StreamHeader& h) { h.vertices -= 1; }); },
+       ErrorCode::kCorrupt},
+      {"HeaderTrailingBytes",
+       [] { return with_parts([](Parts& p) { p.payload(kHeaderTag).push_back(0); }); }, ErrorCode::kCorrupt},
+      {"BasisSegmentOutOfRange", [] { return with_segment_fields(kBasisTag, 1, 2); }, ErrorCode::kCorrupt},
+      {"BasisCountAboveThreeF", [] { return with_segment_fields(kBasisTag, 0, 25); }, ErrorCode::kCorrupt},
+      {"CoefficientCountDisagrees",
+       [] { double step = 0.01; return with_segment_fields(kCoefficientsTag, 0, 1, &step); }, ErrorCode::kCorrupt},
+      {"NegativeCoefficientStep",
+       [] {
+         Decoder d(valid_stream());
+         double step = -1;
+         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
+       },
+       ErrorCode::kCorrupt},
+      {"NaNCoefficientStep",
+       [] {
+         Decoder d(valid_stream());
+         double step = std::nan("");
+         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
+       },
+       ErrorCode::kCorrupt},
+      {"NegativeBasisSteps", [] { return with_basis_law(-1, 1, 0, 2); }, ErrorCode::kCorrupt},
+      {"InfiniteBasisSteps", [] { return with_basis_law(INFINITY, 1, 0, 2); }, ErrorCode::kCorrupt},
+      {"PredictorOrderZero", [] { return with_basis_law(1e-3, 1, 0, 0); }, ErrorCode::kCorrupt},
+      {"PredictorOrderFive", [] { return with_basis_law(1e-3, 1, 0, 5); }, ErrorCode::kCorrupt},
+      {"ConnectivityContentDamaged", with_draco_byte_changed, ErrorCode::kCorrupt},
+      {"UnknownBasisMethod",
+       [] {
+         return with_parts([](Parts& p) {
+           std::vector<uint8_t>& b = p.payload(kBasisTag);
+           b[2] = 9;  // after the one-byte segment index and basis count
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"UnknownConnectivityMethod",
+       [] { return with_parts([](Parts& p) { p.payload(kConnectivityTag)[0] = 7; }); }, ErrorCode::kCorrupt},
+      {"EmptyCoefficientPayload",
+       [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},
+  };
+  return cases;
+}
+
+}  // namespace cobra
