@@ -1,0 +1,81 @@
+/** The Emscripten module holding the WebAssembly decoder (from loadCobra()). */
+export interface CobraModule {
+  readonly HEAPU8: Uint8Array;
+}
+
+export interface LoadOptions {
+  /** Where cobra_decoder.wasm is (default: dist/ beside the package). */
+  wasmUrl?: string | URL;
+  /** The .wasm bytes themselves, instead of fetching them. */
+  wasmBinary?: ArrayBuffer | Uint8Array;
+}
+
+export interface OpenOptions extends LoadOptions {
+  /** A module loadCobra() already gave. */
+  module?: CobraModule | Promise<CobraModule>;
+}
+
+export interface FrameOptions {
+  /** Use only the first K basis vectors of each segment: a cheaper, coarser preview (0 = all). */
+  maxBases?: number;
+}
+
+/** The PCA model of one temporal segment: position = means + sum_i basis * coefficients, in order of i. */
+export interface CobraSegment {
+  firstFrame: number;
+  frameCount: number;
+  bases: number;
+  /** 3F x N_B, column-major (rows x_1..x_F, y_1..y_F, z_1..z_F), scaled by the coefficient step. */
+  basis: Float32Array;
+  /** 3F. */
+  means: Float32Array;
+  /** N_B x V, row-major, integer-valued. */
+  coefficients: Float32Array;
+}
+
+export type StreamSource = ArrayBuffer | ArrayBufferView | Response | PromiseLike<ArrayBuffer | ArrayBufferView | Response>;
+
+/** Frame rate used when a stream records none (PC2 caches carry none). */
+export const DEFAULT_FRAME_RATE: number;
+
+/** A failing library call, with the library's message and its category (status name, e.g. "corrupt stream"). */
+export class CobraError extends Error {
+  readonly category: string;
+  readonly detail: string;
+}
+
+export function loadCobra(options?: LoadOptions): Promise<CobraModule>;
+
+export class CobraDecoder {
+  static open(source: StreamSource, options?: OpenOptions): Promise<CobraDecoder>;
+  constructor(module: CobraModule, bytes: Uint8Array);
+
+  readonly module: CobraModule;
+  readonly byteLength: number;
+  readonly frameCount: number;
+  readonly vertexCount: number;
+  readonly triangleCount: number;
+  /** The largest N_B of any segment. */
+  readonly basisCount: number;
+  readonly segmentCount: number;
+  /** Frames per second. */
+  readonly frameRate: number;
+  /** Point-cache metadata carried through (PC2 start frame and sample rate). */
+  readonly startFrame: number;
+  readonly sampleRate: number;
+  readonly bpfv: number;
+  /** 3 vertex indices per triangle. */
+  readonly triangles: Uint32Array;
+
+  /** One frame, V x 3 floats (xyz interleaved), into out (allocated if not given). */
+  frame(index: number, out?: Float32Array, options?: FrameOptions): Float32Array;
+  /** Frames [first, first + count), count x V x 3 floats. */
+  frames(first: number, count: number, out?: Float32Array, options?: FrameOptions): Float32Array;
+  segment(index: number): CobraSegment;
+  segmentOf(frame: number): number;
+  /** Frees the decoder's memory in the module. */
+  dispose(): void;
+}
+
+/** Bytes the module's allocator holds for live allocations. */
+export function heapInUse(module: CobraModule): number;

@@ -1,0 +1,251 @@
+// The cobra decoder in WebAssembly: libcobra's own decoder sources behind its C ABI (include/cobra/cobra.h), compiled
+// with Emscripten. This module loads the .wasm once and wraps a stream in a CobraDecoder.
+import createCobraModule from '../dist/cobra_decoder.mjs';
+
+const defaultWasmUrl = new URL('../dist/cobra_decoder.wasm', import.meta.url);
+
+// Sizes of the C ABI's structs in wasm32 (uint32_t, float and pointers are all 4 bytes).
+const STREAM_INFO_BYTES = 28; // frames, vertices, triangles, bases, segments, start_frame, sample_rate
+const SEGMENT_BYTES = 24; // first_frame, frames, bases, basis*, means*, coefficients*
+// frames() decodes through a scratch buffer of at most this many floats (64 MB) at a time.
+const CHUNK_FLOATS = 16 << 20;
+// Streams that record no frame rate (PC2 caches carry none) play at this one.
+export const DEFAULT_FRAME_RATE = 30;
+
+/** A library call that failed: `category` is the library's status name (e.g. "corrupt stream"). */
+export class CobraError extends Error {
+  constructor(category, message) {
+    super(`${category}: ${message}`);
+    this.name = 'CobraError';
+    this.category = category;
+    this.detail = message;
+  }
+}
+
+let sharedModule = null;
+
+async function wasmBytes(url) {
+  if (url.protocol === 'file:') {
+    const { readFile } = await import('node:fs/promises');
+    return readFile(url);
+  }
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`cobra: cannot fetch ${url}: HTTP ${response.status}`);
+  return response.arrayBuffer();
+}
+
+/**
+ * Loads and instantiates the WebAssembly decoder (once; later calls return the same module).
+ * options.wasmUrl: where the .wasm is (default: dist/ beside this package); options.wasmBinary: its bytes instead.
+ */
+export function loadCobra(options = {}) {
+  if (sharedModule && !options.wasmUrl && !options.wasmBinary) return sharedModule;
+  const loading = (async () => {
+    const binary = options.wasmBinary ?? (await wasmBytes(new URL(options.wasmUrl ?? defaultWasmUrl, import.meta.url)));
+    return createCobraModule({
+      // The Emscripten glue would fetch the .wasm itself, which Node cannot do for a file: give it the bytes.
+      instantiateWasm(imports, receive) {
+        WebAssembly.instantiate(binary, imports).then((result) => receive(result.instance));
+        return {};
+      },
+    });
+  })();
+  if (!options.wasmUrl && !options.wasmBinary) sharedModule = loading;
+  return loading;
+}
+
+async function bytesOf(source) {
+  source = await source;
+  if (source instanceof Uint8Array) return source;
+  if (source instanceof ArrayBuffer) return new Uint8Array(source);
+  if (ArrayBuffer.isView(source)) return new Uint8Array(source.buffer, source.byteOffset, source.byteLength);
+  if (source && typeof source.arrayBuffer === 'function') {
+    if ('ok' in source && !source.ok) throw new Error(`cobra: HTTP ${source.status} for ${source.url}`);
+    return new Uint8Array(await source.arrayBuffer());
+  }
+  throw new TypeError('cobra: a stream is an ArrayBuffer, a typed array or a fetch Response');
+}
+
+/** One cobra stream, decoded in WebAssembly. Call dispose() when done: the decoder lives in the module's heap. */
+export class CobraDecoder {
+  /** Opens a stream from an ArrayBuffer, a typed array, a fetch Response, or a promise of one of them. */
+  static async open(source, options = {}) {
+    const [module, bytes] = await Promise.all([options.module ?? loadCobra(options), bytesOf(source)]);
+    return new CobraDecoder(module, bytes);
+  }
+
+  /** Opens bytes with a module that loadCobra() already gave (no await). */
+  constructor(module, bytes) {
+    this.module = module;
+    this.byteLength = bytes.byteLength;
+    const m = module;
+    const data = m._malloc(Math.max(bytes.byteLength, 1));
+    const handle = m._malloc(4);
+    try {
+      m.HEAPU8.set(bytes, data);
+      this.#check(m._cobra_decoder_open(data, bytes.byteLength, handle));
+      this.handle = m.HEAPU32[handle >> 2];
+    } finally {
+      m._free(handle);
+      m._free(data);
+    }
+    const info = m._malloc(STREAM_INFO_BYTES);
+    try {
+      this.#check(m._cobra_decoder_info(this.handle, info));
+      const u32 = m.HEAPU32, f32 = m.HEAPF32, i = info >> 2;
+      this.frameCount = u32[i];
+      this.vertexCount = u32[i + 1];
+      this.triangleCount = u32[i + 2];
+      this.basisCount = u32[i + 3];
+      this.segmentCount = u32[i + 4];
+      this.startFrame = f32[i + 5];
+      this.sampleRate = f32[i + 6];
+    } finally {
+      m._free(info);
+    }
+    this.frameRate = DEFAULT_FRAME_RATE;
+    this.#frameFloats = this.vertexCount * 3;
+  }
+
+  #frameFloats = 0;
+  #scratch = 0;
+  #scratchFloats = 0;
+  #triangles = null;
+  #segments = null;
+
+  #check(status) {
+    if (status === 0) return;
+    const m = this.module;
+    throw new CobraError(m.UTF8ToString(m._cobra_status_name(status)), m.UTF8ToString(m._cobra_last_error()));
+  }
+
+  #live() {
+    if (!this.handle) throw new Error('cobra: this decoder was disposed');
+    return this.handle;
+  }
+
+  #scratchFor(floats) {
+    if (floats > this.#scratchFloats) {
+      this.module._free(this.#scratch);
+      this.#scratch = this.module._malloc(floats * 4);
+      if (!this.#scratch) throw new CobraError('out of memory', `cannot allocate ${floats * 4} bytes`);
+      this.#scratchFloats = floats;
+    }
+    return this.#scratch;
+  }
+
+  /** Bits per frame per vertex of the whole stream. */
+  get bpfv() {
+    return (8 * this.byteLength) / (this.frameCount * this.vertexCount);
+  }
+
+  /** The triangles, 3 vertex indices each (a copy made once). */
+  get triangles() {
+    if (!this.#triangles) {
+      const m = this.module, n = this.triangleCount * 3;
+      const at = m._malloc(Math.max(n, 1) * 4);
+      try {
+        this.#check(m._cobra_decoder_triangles(this.#live(), at, n));
+        this.#triangles = m.HEAPU32.slice(at >> 2, (at >> 2) + n);
+      } finally {
+        m._free(at);
+      }
+    }
+    return this.#triangles;
+  }
+
+  /**
+   * Frames [first, first + count) into out (count x V x 3 floats, xyz interleaved; allocated if not given).
+   * maxBases: use only the first K basis vectors of each segment (a cheaper, coarser preview; 0 = all).
+   */
+  frames(first, count, out, { maxBases = 0 } = {}) {
+    const total = count * this.#frameFloats;
+    out ??= new Float32Array(total);
+    if (out.length < total) throw new RangeError(`cobra: output holds ${out.length} floats, ${total} needed`);
+    const m = this.module, handle = this.#live();
+    const chunk = Math.max(1, Math.min(count, Math.floor(CHUNK_FLOATS / Math.max(this.#frameFloats, 1))));
+    for (let done = 0; done < count; done += chunk) {
+      const n = Math.min(chunk, count - done), floats = n * this.#frameFloats;
+      const at = this.#scratchFor(floats);
+      this.#check(m._cobra_decoder_frames(handle, first + done, n, maxBases, at, floats));
+      out.set(m.HEAPF32.subarray(at >> 2, (at >> 2) + floats), done * this.#frameFloats);
+    }
+    return out;
+  }
+
+  /** One frame (V x 3 floats) at O(N_B * V), without decoding any other. */
+  frame(index, out, options) {
+    return this.frames(index, 1, out, options);
+  }
+
+  /** The temporal segment that holds a frame. */
+  segmentOf(frame) {
+    if (!(frame >= 0 && frame < this.frameCount)) throw new RangeError(`cobra: frame ${frame} of ${this.frameCount}`);
+    const ranges = this.#segmentRanges();
+    let lo = 0, hi = ranges.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (ranges[mid].firstFrame <= frame) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  #segmentRanges() {
+    if (!this.#segments) {
+      this.#segments = [];
+      for (let i = 0; i < this.segmentCount; ++i) {
+        const s = this.#segmentPointers(i);
+        this.#segments.push({ firstFrame: s.firstFrame, frameCount: s.frameCount });
+      }
+    }
+    return this.#segments;
+  }
+
+  #segmentPointers(index) {
+    const m = this.module, at = m._malloc(SEGMENT_BYTES);
+    try {
+      this.#check(m._cobra_decoder_segment(this.#live(), index, at));
+      const u32 = m.HEAPU32, i = at >> 2;
+      return { firstFrame: u32[i], frameCount: u32[i + 1], bases: u32[i + 2], basis: u32[i + 3], means: u32[i + 4],
+               coefficients: u32[i + 5] };
+    } finally {
+      m._free(at);
+    }
+  }
+
+  /**
+   * The PCA model of one temporal segment, for evaluating t = B c + m on the GPU: copies of exactly what the decoder
+   * evaluates. basis: 3F x N_B column-major (rows x_1..x_F, y_1..y_F, z_1..z_F, scaled by the coefficient step);
+   * means: 3F; coefficients: N_B x V row-major, integer-valued. A frame's position of vertex v, axis k, is
+   * means[k F + f] + sum over i of basis[i 3F + k F + f] * coefficients[i V + v], summed in order of i.
+   */
+  segment(index) {
+    const s = this.#segmentPointers(index);
+    const f32 = this.module.HEAPF32, rows = 3 * s.frameCount;
+    const view = (pointer, length) => f32.slice(pointer >> 2, (pointer >> 2) + length);
+    return {
+      firstFrame: s.firstFrame,
+      frameCount: s.frameCount,
+      bases: s.bases,
+      basis: view(s.basis, rows * s.bases),
+      means: view(s.means, rows),
+      coefficients: view(s.coefficients, s.bases * this.vertexCount),
+    };
+  }
+
+  /** Frees the decoder's memory in the module; the object is unusable afterwards. Calling it twice is harmless. */
+  dispose() {
+    if (!this.handle) return;
+    this.module._cobra_decoder_close(this.handle);
+    this.module._free(this.#scratch);
+    this.handle = 0;
+    this.#scratch = 0;
+    this.#scratchFloats = 0;
+  }
+}
+
+/** Bytes the module's allocator holds for live allocations (for leak checks). */
+export function heapInUse(module) {
+  return module._cobra_wasm_heap_in_use();
+}
