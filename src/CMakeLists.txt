@@ -20,6 +20,7 @@ set(COBRA_DECODER_SOURCES
   container/container.cpp
   codec/segment_model.cpp
   codec/stream_header.cpp
+  codec/clip_table.cpp
   codec/stream_sections.cpp
   codec/decoder.cpp
   codec/streaming_decoder.cpp
@@ -30,6 +31,7 @@ set(COBRA_ENCODER_SOURCES
   io/animation_io.cpp
   io/animation_validation.cpp
   io/animation_writer.cpp
+  io/clip_file.cpp
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp
@@ -74,7 +76,7 @@ target_include_directories(cobra_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen Spectra::Spectra OpenMeshCore draco::draco_static
-                      PkgConfig::XXHASH OpenMP::OpenMP_CXX)
+                      PkgConfig::XXHASH OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 # Eigen must not thread its own products: its blocking then depends on the thread count, and so would our bits.
 target_compile_definitions(cobra_objects PRIVATE EIGEN_DONT_PARALLELIZE)
 # Hidden by default: only COBRA_EXPORT (C++) and COBRA_API (C) symbols are visible outside the shared library.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cobra/cobra.hpp"
+#include "codec/clip_table.hpp"
 #include "codec/stream_header.hpp"
 #include "common/byte_stream.hpp"
 #include "container/container.hpp"
@@ -216,6 +217,36 @@ const std::vector<StreamCase>& stream_cases() {
        ErrorCode::kCorrupt},
       {"UnknownConnectivityMethod",
        [] { return with_parts([](Parts& p) { p.payload(kConnectivityTag)[0] = 7; }); }, ErrorCode::kCorrupt},
+      {"ClipBeyondTheFrames",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({kClipsTag, write_clip_table({{"a", 5, 4, 30}})}); }); },
+       ErrorCode::kCorrupt},
+      {"ClipsOverlapping",
+       [] {
+         return with_parts([](Parts& p) {
+           p.sections.push_back({kClipsTag, write_clip_table({{"a", 0, 5, 30}, {"b", 4, 4, 30}})});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"SecondClipTable",
+       [] {
+         return with_parts([](Parts& p) {
+           p.sections.push_back({kClipsTag, write_clip_table({{"a", 0, 8, 30}})});
+           p.sections.push_back({kClipsTag, write_clip_table({{"a", 0, 8, 30}})});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"ClipTableTruncated",
+       [] {
+         return with_parts([](Parts& p) {
+           std::vector<uint8_t> table = write_clip_table({{"walk", 0, 8, 30}});
+           table.resize(table.size() - 2);
+           p.sections.push_back({kClipsTag, table});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"ValidClipTableIsRead",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({kClipsTag, write_clip_table({{"a", 0, 8, 30}})}); }); },
+       ErrorCode::kOk},
       {"EmptyCoefficientPayload",
        [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},
   };

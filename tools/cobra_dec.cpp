@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("INPUT", input, "cobra stream, '-' for standard input")->required();
   app.add_option("-o,--output", output, "decoded animation (.pc2, .mdd, or an OBJ pattern)")->required();
   app.add_option("--mesh", mesh, "also write the triangles and frame 0 as this OBJ (point caches)");
+  std::string clip_name;
+  app.add_option("--clip", clip_name, "decode only this clip (its name, or its index in the clip table)");
   uint32_t max_bases = 0;
   app.add_option("--bases", max_bases,
                  "a preview from the first K basis vectors of each segment (cheaper, coarser; default 0: all)")
@@ -67,18 +69,25 @@ int main(int argc, char** argv) {
     }
     StreamingDecoder decoder(std::move(source));
     decoder.set_threads(threads);
-    const uint32_t frames = decoder.frames(), vertices = decoder.vertices();
+    uint32_t first_frame = 0, frames = decoder.frames();
+    if (!clip_name.empty()) {
+      const Clip& clip = find_clip(decoder.clips(), clip_name);
+      first_frame = clip.first_frame;
+      frames = clip.frames;
+    }
+    const uint32_t vertices = decoder.vertices();
     const size_t frame_values = size_t(vertices) * 3;
     const uint32_t chunk = uint32_t(std::clamp<size_t>(kChunkValues / frame_values, 1, frames));
     std::vector<float> positions(chunk * frame_values);
     {
       DeferInterrupts hold;  // an interrupt stops at the next chunk; the unwinding removes the unfinished output
-      AnimationWriter writer(output, frames, vertices, decoder.triangles(), decoder.start_frame(),
-                             decoder.sample_rate(), mesh);
+      AnimationWriter writer(output, frames, vertices, decoder.triangles(),
+                             decoder.start_frame() + float(first_frame) * decoder.sample_rate(), decoder.sample_rate(),
+                             mesh);
       for (uint32_t first = 0; first < frames; first += chunk) {
         hold.stop_if_interrupted();
         const uint32_t count = std::min(chunk, frames - first);
-        decoder.decode_frames(first, count, positions.data(), max_bases ? max_bases : UINT32_MAX);
+        decoder.decode_frames(first_frame + first, count, positions.data(), max_bases ? max_bases : UINT32_MAX);
         writer.write(positions.data(), count);
         progress.stage("decoding " + input + ": frame " + std::to_string(first + count) + " of " +
                        std::to_string(frames));

@@ -42,6 +42,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
                              {"bytes", s.bytes}, {"kg_error", s.kg_error}, {"max_error", s.max_error},
                              {"first_frame_max_error", s.first_frame_max_error},
                              {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump}});
+  j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";
   j["encode_seconds"] = seconds;
   return j;
 }
@@ -105,6 +106,18 @@ int main(int argc, char** argv) {
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")
       ->check(CLI::PositiveNumber);
+  std::string clips_path;
+  float fps = 0;
+  app.add_option("--clips", clips_path,
+                 "name the clips of a point cache: a file of lines 'name first count [fps]', or a JSON array of "
+                 "{name, first, count, fps}");
+  app.add_option("--fps", fps, "frames per second of the input (point caches do not say; default: unknown)")
+      ->check(CLI::PositiveNumber);
+  std::map<std::string, ClipBasis> clip_bases{
+      {"auto", ClipBasis::kAuto}, {"shared", ClipBasis::kShared}, {"separate", ClipBasis::kSeparate}};
+  app.add_option("--clip-basis", options.clip_basis,
+                 "auto (default: whichever the rate model prefers), shared (one PCA over whole clips) or separate")
+      ->transform(CLI::CheckedTransformer(clip_bases, CLI::ignore_case));
   app.add_option("--threads", options.threads, "threads to use (default 0: every core; the stream is the same)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
@@ -126,16 +139,26 @@ int main(int argc, char** argv) {
     auto encoding = [&](uint32_t frames, uint32_t vertices) {
       progress.stage("encoding " + std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices");
     };
+    // The clips: from --clips, or with --fps one over every frame, named after the input.
+    auto name_clips = [&](Animation& a, uint32_t frames) {
+      if (!clips_path.empty()) a.clips = read_clip_file(clips_path);
+      else if (fps > 0) a.clips = {Clip{input_stem(input), 0, frames, 0}};
+      for (Clip& c : a.clips)
+        if (c.frame_rate == 0) c.frame_rate = fps;
+    };
     if (format_from_path(input) == AnimationFormat::kObjSequence) {
       Animation animation = read_animation(input, mesh);
+      name_clips(animation, animation.frames);
       encoding(animation.frames, animation.vertices);
       stream = encode(animation, options, &report);
     } else {
       // Point caches stream: the encoder reads a window of frames at a time, never the whole file.
       std::unique_ptr<FrameSource> frames = open_point_cache(input);
-      std::vector<Triangle> triangles = point_cache_triangles(input, mesh, frames->vertices());
+      Animation layout;
+      layout.triangles = point_cache_triangles(input, mesh, frames->vertices());
+      name_clips(layout, frames->frames());
       encoding(frames->frames(), frames->vertices());
-      stream = encode(*frames, triangles, options, &report);
+      stream = encode(*frames, layout, options, &report);
     }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + output);

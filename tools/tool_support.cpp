@@ -18,6 +18,8 @@
 
 namespace cobra::tools {
 
+std::string input_stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
 void refuse_to_overwrite(const std::string& path, bool force) {
   if (path != "-" && !force && std::filesystem::exists(path))
     throw UsageError{path + ": already exists; use -f to overwrite"};

@@ -21,6 +21,9 @@ std::vector<uint8_t> read_input_bytes(const std::string& path);
 // "-" writes standard output; otherwise atomically (temporary file beside it, then rename).
 void write_output_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
 
+// A file's name without its folder and extension ("dir/walk.pc2" -> "walk"): the default name of a clip.
+std::string input_stem(const std::string& path);
+
 // Holds back SIGINT, SIGTERM, SIGHUP and SIGQUIT for its lifetime: wrapped around writing outputs (temporary file,
 // then rename), an interrupted run leaves neither a partial output nor a stray temporary. Only SIGKILL can still
 // leave the temporary behind, never a partial output. run_tool blocks those signals in every thread (the encoder's

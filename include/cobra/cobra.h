@@ -125,6 +125,19 @@ typedef struct cobra_segment {
 
 COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);
 
+/* A named run of frames. A stream without a clip table has none (its frames are one unnamed clip). Decode a clip
+ * with cobra_decoder_frames(decoder, clip.first_frame, clip.frames, ...). */
+typedef struct cobra_clip {
+  const char* name; /* UTF-8, NUL-terminated; valid until the decoder is closed */
+  uint32_t first_frame, frames;
+  float frame_rate; /* frames per second, 0 when unknown */
+} cobra_clip;
+
+COBRA_API cobra_status cobra_decoder_clip_count(const cobra_decoder* decoder, uint32_t* count);
+COBRA_API cobra_status cobra_decoder_clip(const cobra_decoder* decoder, uint32_t index, cobra_clip* clip);
+/* The index of the clip called `name` (or whose index `name` spells); COBRA_ERROR_INVALID_ARGUMENT if none. */
+COBRA_API cobra_status cobra_decoder_find_clip(const cobra_decoder* decoder, const char* name, uint32_t* index);
+
 /* ---- streaming playback: one temporal segment held at a time ---- */
 
 /* Reads the stream at offsets instead of holding it: the head, the connectivity and the section index on open, then a
@@ -151,6 +164,10 @@ COBRA_API cobra_status cobra_stream_decoder_frames(cobra_stream_decoder* decoder
 COBRA_API cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_t index,
                                                     cobra_segment* segment);
 COBRA_API cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads);
+COBRA_API cobra_status cobra_stream_decoder_clip_count(const cobra_stream_decoder* decoder, uint32_t* count);
+COBRA_API cobra_status cobra_stream_decoder_clip(const cobra_stream_decoder* decoder, uint32_t index, cobra_clip* clip);
+COBRA_API cobra_status cobra_stream_decoder_find_clip(const cobra_stream_decoder* decoder, const char* name,
+                                                      uint32_t* index);
 
 #ifdef __cplusplus
 }

@@ -35,6 +35,9 @@ class COBRA_EXPORT Decoder {
   float start_frame() const;
   float sample_rate() const;
   const std::vector<Triangle>& triangles() const;
+  // The clip table (empty when the stream has none: its frames are one unnamed clip). Decode a clip with
+  // decode_frames(clip.first_frame, clip.frames, ...); find_clip (animation.hpp) looks one up by name.
+  const std::vector<Clip>& clips() const;
 
   // Positions of one frame, V * 3 floats (xyz interleaved), in input vertex order, at O(N_B * V) cost without
   // touching other frames. With max_bases < N_B, only the first max_bases basis vectors are used: a cheaper, coarser

@@ -30,6 +30,14 @@ enum class BasisPrediction {
   kNone,                                           // the quantised values as they are
 };
 
+// Whether clips share a PCA basis: a character's clips move the same joints, so one PCA over several whole clips can
+// cost less than one each; segments never mix clips otherwise.
+enum class ClipBasis {
+  kAuto,      // per window of whole clips, whichever the segment planner's rate model prefers (the default)
+  kShared,    // one PCA per window of whole clips
+  kSeparate,  // each clip its own segments
+};
+
 // One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
 // for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
@@ -49,6 +57,7 @@ struct EncodeOptions {
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.
   uint32_t segment_frames = 0;
+  ClipBasis clip_basis = ClipBasis::kAuto;
   // Threads to use (0: every core). The stream is identical for any count.
   int threads = 0;
 };
@@ -91,7 +100,9 @@ struct EncodeReport {
 // Encodes; throws cobra::Error on invalid input. report may be null.
 COBRA_EXPORT std::vector<uint8_t> encode(const Animation& animation, const EncodeOptions& options, EncodeReport* report = nullptr);
 // The same from frames read on demand (memory: one window of frames, not the animation); the same stream as
-// encoding those frames from memory.
+// encoding those frames from memory. `mesh` gives the triangles, clips and static attributes (not its positions).
+COBRA_EXPORT std::vector<uint8_t> encode(FrameSource& frames, const Animation& mesh, const EncodeOptions& options,
+                                         EncodeReport* report = nullptr);
 COBRA_EXPORT std::vector<uint8_t> encode(FrameSource& frames, const std::vector<Triangle>& triangles,
                                          const EncodeOptions& options, EncodeReport* report = nullptr);
 

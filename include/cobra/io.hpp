@@ -28,6 +28,10 @@ COBRA_EXPORT std::unique_ptr<FrameSource> open_point_cache(const std::string& pa
 COBRA_EXPORT std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const std::string& mesh_path,
                                                          uint32_t vertices);
 
+// A clip table for a point cache: text lines "name first count [fps]" ('#' comments), or a JSON array of
+// {"name", "first", "count", "fps"}. Throws kBadInput naming the file; the encoder checks the clips fit the frames.
+COBRA_EXPORT std::vector<Clip> read_clip_file(const std::string& path);
+
 // Writes an animation; for point caches the triangles go to mesh_path as an OBJ of frame 0 (skipped when empty).
 // Each file is written to a temporary name beside the target and renamed, so a failure leaves nothing half-written.
 COBRA_EXPORT void write_animation(const std::string& path, const Animation& animation, const std::string& mesh_path = "");

@@ -50,6 +50,9 @@ class COBRA_EXPORT StreamingDecoder {
   float start_frame() const;
   float sample_rate() const;
   const std::vector<Triangle>& triangles() const;
+  // The clip table (empty when the stream has none: its frames are one unnamed clip). Decode a clip with
+  // decode_frames(clip.first_frame, clip.frames, ...); find_clip (animation.hpp) looks one up by name.
+  const std::vector<Clip>& clips() const;
   uint32_t bases() const;  // the largest N_B of any segment (read from the section index)
 
   struct FrameRange {

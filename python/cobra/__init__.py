@@ -4,17 +4,22 @@
     data = cobra.encode(positions, triangles, kg=0.1)   # positions (F, V, 3), triangles (T, 3)
     d = cobra.Decoder(data)
     len(d), d.vertex_count, d.triangles, d.frame(0), d.frames(10, 20), d.frame(5, bases=4)
+    d.clips, d.clip("walk")                             # the clip table; one clip's frames
 
 Errors raised by the library arrive as cobra.CobraError with the library's message and status name.
 """
 import ctypes
 import ctypes.util
 import os
+from collections import namedtuple
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["encode", "Decoder", "CobraError", "library_version"]
+__all__ = ["encode", "Decoder", "StreamingDecoder", "Clip", "CobraError", "library_version"]
+
+Clip = namedtuple("Clip", "name first_frame frames frame_rate")
+Clip.__doc__ = "A named run of frames; frame_rate is frames per second, 0 when unknown."
 
 
 class CobraError(Exception):
@@ -61,6 +66,11 @@ class _StreamInfo(ctypes.Structure):
                 ("sample_rate", ctypes.c_float)]
 
 
+class _Clip(ctypes.Structure):
+    _fields_ = [("name", ctypes.c_char_p), ("first_frame", ctypes.c_uint32), ("frames", ctypes.c_uint32),
+                ("frame_rate", ctypes.c_float)]
+
+
 _u8p = ctypes.POINTER(ctypes.c_uint8)
 _f32p = ctypes.POINTER(ctypes.c_float)
 _u32p = ctypes.POINTER(ctypes.c_uint32)
@@ -79,6 +89,10 @@ _lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)
 _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
+for _prefix in ("cobra_decoder", "cobra_stream_decoder"):
+    getattr(_lib, f"{_prefix}_clip_count").argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint32)]
+    getattr(_lib, f"{_prefix}_clip").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Clip)]
+    getattr(_lib, f"{_prefix}_find_clip").argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.POINTER(ctypes.c_uint32)]
 _lib.cobra_stream_decoder_open_file.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p)]
 _lib.cobra_stream_decoder_close.argtypes = [ctypes.c_void_p]
 _lib.cobra_stream_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)]
@@ -165,6 +179,25 @@ class _Opened:
         _check(self._calls.frames(self._handle, first, last - first, int(bases), out.ctypes.data_as(_f32p), out.size))
         return out
 
+    @property
+    def clips(self):
+        """The clip table, a list of Clip (empty when the stream has none)."""
+        count = ctypes.c_uint32()
+        _check(self._calls.clip_count(self._handle, ctypes.byref(count)))
+        out = []
+        for i in range(count.value):
+            c = _Clip()
+            _check(self._calls.clip(self._handle, i, ctypes.byref(c)))
+            out.append(Clip(c.name.decode(), c.first_frame, c.frames, c.frame_rate))
+        return out
+
+    def clip(self, name, bases=0):
+        """The frames of the clip called `name` (or of index `name`) as an array (frames, V, 3)."""
+        index = ctypes.c_uint32()
+        _check(self._calls.find_clip(self._handle, str(name).encode(), ctypes.byref(index)))
+        c = self.clips[index.value]
+        return self.frames(c.first_frame, c.first_frame + c.frames, bases)
+
     def frame(self, index, bases=0):
         """Frame `index` as an array (V, 3)."""
         if index < 0:
@@ -176,7 +209,7 @@ class _Opened:
 
 class _Calls:
     def __init__(self, prefix):
-        for name in ("close", "info", "triangles", "frames"):
+        for name in ("close", "info", "triangles", "frames", "clip_count", "clip", "find_clip"):
             setattr(self, name, getattr(_lib, f"{prefix}_{name}"))
 
 

@@ -105,3 +105,34 @@ def test_streaming_decoder_plays_a_file_as_the_decoder(tmp_path):
     with pytest.raises(cobra.CobraError) as error:
         cobra.StreamingDecoder(path)
     assert "clip.cobra" in str(error.value)
+
+
+def _write_pc2(path, positions):
+    f, v, _ = positions.shape
+    header = b"POINTCACHE2\0" + np.array([1, v], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
+    path.write_bytes(header + np.array([f], "<i4").tobytes() + positions.astype("<f4").tobytes())
+
+
+def _write_obj(path, positions, triangles):
+    lines = [f"v {x} {y} {z}" for x, y, z in positions[0]] + [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in triangles]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_clips_are_listed_and_decoded_by_name(tmp_path):
+    import os
+    import subprocess
+    from pathlib import Path
+    build = Path(os.environ.get("COBRA_BUILD", Path(__file__).resolve().parents[2] / "build"))
+    positions, triangles = sheet(frames=60)
+    _write_pc2(tmp_path / "a.pc2", positions)
+    _write_obj(tmp_path / "a.obj", positions, triangles)
+    (tmp_path / "clips.txt").write_text("walk 0 25 30\nrun 25 35 24\n")
+    subprocess.run([str(build / "tools" / "cobra_enc"), "-q", str(tmp_path / "a.pc2"), "--mesh", str(tmp_path / "a.obj"),
+                    "--clips", str(tmp_path / "clips.txt"), "-o", str(tmp_path / "a.cobra")], check=True)
+    for d in (cobra.Decoder((tmp_path / "a.cobra").read_bytes()), cobra.StreamingDecoder(tmp_path / "a.cobra")):
+        assert d.clips == [cobra.Clip("walk", 0, 25, 30.0), cobra.Clip("run", 25, 35, 24.0)]
+        assert np.array_equal(d.clip("run"), d.frames(25, 60))
+        assert np.array_equal(d.clip(0), d.frames(0, 25))
+        with pytest.raises(cobra.CobraError, match="'walk', 'run'"):
+            d.clip("jump")
+    assert cobra.Decoder(cobra.encode(positions, triangles)).clips == []

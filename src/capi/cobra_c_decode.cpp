@@ -100,6 +100,35 @@ class CallbackSource final : public cobra::StreamSource {
   uint64_t size_;
 };
 
+template <typename Handle>
+cobra_status clip_count(Handle* decoder, uint32_t* count) {
+  if (cobra_status s = need(decoder && count, "decoder and count are required")) return s;
+  *count = uint32_t(decoder->decoder.clips().size());
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status copy_clip(Handle* decoder, uint32_t index, cobra_clip* clip) {
+  if (cobra_status s = need(decoder && clip, "decoder and clip are required")) return s;
+  const std::vector<cobra::Clip>& clips = decoder->decoder.clips();
+  if (index >= clips.size())
+    return fail(COBRA_ERROR_INVALID_ARGUMENT, "clip " + std::to_string(index) + " of " + std::to_string(clips.size()));
+  const cobra::Clip& c = clips[index];
+  clip->name = c.name.c_str();
+  clip->first_frame = c.first_frame;
+  clip->frames = c.frames;
+  clip->frame_rate = c.frame_rate;
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status find_clip_index(Handle* decoder, const char* name, uint32_t* index) {
+  if (cobra_status s = need(decoder && name && index, "decoder, name and index are required")) return s;
+  const std::vector<cobra::Clip>& clips = decoder->decoder.clips();
+  *index = uint32_t(&cobra::find_clip(clips, name) - clips.data());
+  return COBRA_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -155,6 +184,18 @@ cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index,
   return guarded([&] { return copy_segment(decoder, index, segment); });
 }
 
+cobra_status cobra_decoder_clip_count(const cobra_decoder* decoder, uint32_t* count) {
+  return guarded([&] { return clip_count(decoder, count); });
+}
+
+cobra_status cobra_decoder_clip(const cobra_decoder* decoder, uint32_t index, cobra_clip* clip) {
+  return guarded([&] { return copy_clip(decoder, index, clip); });
+}
+
+cobra_status cobra_decoder_find_clip(const cobra_decoder* decoder, const char* name, uint32_t* index) {
+  return guarded([&] { return find_clip_index(decoder, name, index); });
+}
+
 cobra_status cobra_stream_decoder_open_file(const char* path, cobra_stream_decoder** decoder) {
   return guarded([&] {
     if (cobra_status s = need(path && decoder, "path and decoder are required")) return s;
@@ -196,6 +237,18 @@ cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_
 
 cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads) {
   return guarded([&] { return set_threads(decoder, threads); });
+}
+
+cobra_status cobra_stream_decoder_clip_count(const cobra_stream_decoder* decoder, uint32_t* count) {
+  return guarded([&] { return clip_count(decoder, count); });
+}
+
+cobra_status cobra_stream_decoder_clip(const cobra_stream_decoder* decoder, uint32_t index, cobra_clip* clip) {
+  return guarded([&] { return copy_clip(decoder, index, clip); });
+}
+
+cobra_status cobra_stream_decoder_find_clip(const cobra_stream_decoder* decoder, const char* name, uint32_t* index) {
+  return guarded([&] { return find_clip_index(decoder, name, index); });
 }
 
 }  // extern "C"

@@ -15,6 +15,7 @@ namespace cobra {
 struct Decoder::State {
   StreamHeader header;
   std::vector<Triangle> triangles;
+  std::vector<Clip> clips;
   std::vector<SegmentModel> segments;
   uint32_t bases = 0;
   int threads = 1;
@@ -52,6 +53,8 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
   StreamPrelude prelude = decode_prelude(section_reader(head_section(sections)),
                                          section_reader(find_section(sections, kConnectivityTag)), limits,
                                          DecodedExtent::kAllFrames);
+  for (const Section& s : sections)
+    if (is_metadata_tag(s.tag)) read_metadata(prelude, s.tag, section_reader(s));
 
   SegmentSectionMap map(prelude.header);
   for (size_t i = 0; i < sections.size(); ++i)
@@ -72,6 +75,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
   st.float_coefficients_once = std::make_unique<std::once_flag[]>(st.segments.size());
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.triangles);
+  st.clips = std::move(prelude.clips);
 }
 
 Decoder::~Decoder() = default;
@@ -84,6 +88,7 @@ uint32_t Decoder::bases() const { return state_->bases; }
 float Decoder::start_frame() const { return state_->header.start_frame; }
 float Decoder::sample_rate() const { return state_->header.sample_rate; }
 const std::vector<Triangle>& Decoder::triangles() const { return state_->triangles; }
+const std::vector<Clip>& Decoder::clips() const { return state_->clips; }
 
 void Decoder::decode_frame(uint32_t frame, float* out, uint32_t max_bases) const {
   decode_frames(frame, 1, out, max_bases);
@@ -126,6 +131,7 @@ Animation Decoder::decode_all() const {
   a.triangles = state_->triangles;
   a.start_frame = state_->header.start_frame;
   a.sample_rate = state_->header.sample_rate;
+  a.clips = state_->clips;
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
   decode_frames(0, a.frames, a.positions.data());
   return a;

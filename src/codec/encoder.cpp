@@ -7,6 +7,7 @@
 
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
+#include "codec/clip_table.hpp"
 #include "codec/rate_control.hpp"
 #include "codec/segment_encoder.hpp"
 #include "codec/segment_planner.hpp"
@@ -170,14 +171,23 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
    private:
     const Animation& a_;
   } source(a);
-  return encode(source, a.triangles, options, report);
+  return encode(source, a, options, report);
 }
 
 std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& triangles, const EncodeOptions& options,
                             EncodeReport* report) {
+  Animation mesh;
+  mesh.triangles = triangles;
+  return encode(source, mesh, options, report);
+}
+
+std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
+                            EncodeReport* report) {
   check_options(options);
   const uint32_t F = source.frames(), V = source.vertices();
+  const std::vector<Triangle>& triangles = mesh.triangles;
   validate_layout(F, V, triangles);
+  validate_clips(mesh.clips, F);
   const int threads = resolve_thread_count(options.threads);
   const SourceStatistics statistics = scan(source);
 
@@ -220,29 +230,35 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
 
   // Windows of frames, each planned into segments and encoded before the next is read.
   std::vector<EncodedSegment> segments;
-  const std::vector<FrameRun> windows = split_evenly(F, (F + window_frame_limit(V) - 1) / window_frame_limit(V));
-  // Automatic segments need a model of the error goal; fixed knobs and size goals keep one segment per window
-  // unless the caller asks for a length.
-  auto segment_frames_in = [&](const FrameRun& window) {
+  // Clips never share a segment but by sharing a window's one PCA.
+  const std::vector<Window> windows = plan_windows(F, mesh.clips, window_frame_limit(V));
+  const ClipSharing sharing = options.clip_basis == ClipBasis::kShared     ? ClipSharing::kShared
+                              : options.clip_basis == ClipBasis::kSeparate ? ClipSharing::kSeparate
+                                                                          : ClipSharing::kAuto;
+  // Automatic segments need a model of the error goal; fixed knobs and size goals keep one segment per window (per
+  // clip) unless the caller asks for a length.
+  auto segment_frames_in = [&](const Window& window) {
     return options.segment_frames                                 ? options.segment_frames
-           : fixed.bases || goal.kind == RateGoal::Kind::kBytes ? window.frames
+           : fixed.bases || goal.kind == RateGoal::Kind::kBytes ? window.run.frames
                                                                  : 0u;
   };
+  const std::vector<uint8_t> clip_table = mesh.clips.empty() ? std::vector<uint8_t>() : write_clip_table(mesh.clips);
   // A size goal is shared by the segments in proportion to their frames, after the sections every stream has.
   double payload_bytes = 0;
   if (goal.kind == RateGoal::Kind::kBytes) {
     size_t count = 0;
-    for (const FrameRun& w : windows)
-      count += std::max<size_t>(1, size_t(std::lround(double(w.frames) / segment_frames_in(w))));
+    for (const Window& w : windows)
+      count += std::max<size_t>(1, size_t(std::lround(double(w.run.frames) / segment_frames_in(w)))) + w.cuts.size();
     const size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
-                               connectivity_out.size();
+                               connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size());
     payload_bytes = double(bytes_target) - double(fixed_bytes);
     if (payload_bytes <= 0)
       throw Error(ErrorCode::kInvalidArgument, "a stream of " + std::to_string(bytes_target) +
                                                    " bytes cannot hold even the connectivity (" +
                                                    std::to_string(fixed_bytes) + " bytes)");
   }
-  for (const FrameRun& window : windows) {
+  for (const Window& planned_window : windows) {
+    const FrameRun& window = planned_window.run;
     FrameWindow frames(source, window.first_frame, window.frames);
     const double window_share = double(window.frames) / F;
     const double window_budget = goal.kind == RateGoal::Kind::kSquaredError ? goal.value * window_share
@@ -250,7 +266,8 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
                                      ? aimed_squared_error(goal, window.frames, V, 0)
                                      : 1e-5 * statistics.spread * window_share;  // plan a size goal near KG 0.3
     std::vector<PlannedSegment> plan_w =
-        plan_segments(frames.data(), window.frames, V, window_budget, segment_frames_in(window), threads);
+        plan_segments(frames.data(), planned_window, V, window_budget, segment_frames_in(planned_window), threads,
+                      sharing);
     std::vector<EncodedSegment> encoded(plan_w.size());
     // Segments side by side when there are enough of them, else threads inside each; the same bytes either way.
     const int outer = int(std::min<size_t>(size_t(threads), plan_w.size()));
@@ -274,6 +291,7 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
   ContainerWriter container;
   container.add(kHeaderTag, head);
   container.add(kConnectivityTag, connectivity_out.bytes());
+  if (!clip_table.empty()) container.add(kClipsTag, clip_table);
   for (const EncodedSegment& s : segments) {
     container.add(kBasisTag, s.encoding.basis_payload);
     container.add(kCoefficientsTag, s.encoding.coefficient_payload);
@@ -287,7 +305,9 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
     r.vertices = V;
     r.triangles = header.triangles;
     r.total_bytes = stream.size();
-    r.section_bytes["container"] = kMagic.size() + 4 + (2 + 2 * segments.size()) * kSectionHeaderBytes;
+    r.section_bytes["container"] =
+        kMagic.size() + 4 + (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1)) * kSectionHeaderBytes;
+    if (!clip_table.empty()) r.section_bytes["clips"] = clip_table.size();
     r.section_bytes["header"] = head.size();
     r.section_bytes["connectivity"] = connectivity_out.size();
     r.bpfv = 8.0 * double(stream.size()) / (double(F) * V);

@@ -62,26 +62,90 @@ uint32_t window_frame_limit(uint32_t vertices) {
   return uint32_t(std::clamp<uint64_t>(by_memory, kMinSegmentFrames, kMaxWindowFrames));
 }
 
-std::vector<PlannedSegment> plan_segments(const float* window, uint32_t frames, uint32_t vertices,
-                                          double budget, uint32_t fixed_frames, int threads) {
+namespace {
+
+// The pieces between a window's cuts, each split into `parts` even runs (a power of two), or into the most of the
+// halvings that keep its runs at least kMinSegmentFrames long; the runs are relative to the window.
+std::vector<FrameRun> split_pieces(const Window& w, uint32_t parts) {
+  std::vector<FrameRun> runs;
+  uint32_t begin = 0;
+  for (size_t k = 0; k <= w.cuts.size(); ++k) {
+    const uint32_t end = k < w.cuts.size() ? w.cuts[k] : w.run.frames;
+    uint32_t fit = parts;
+    while (fit > 1 && (end - begin) / fit < kMinSegmentFrames) fit /= 2;
+    for (FrameRun r : split_evenly(end - begin, fit)) runs.push_back({begin + r.first_frame, r.frames});
+    begin = end;
+  }
+  return runs;
+}
+
+}  // namespace
+
+std::vector<Window> plan_windows(uint32_t frames, const std::vector<Clip>& clips, uint32_t limit) {
+  // Runs at the clips' boundaries (clips and the gaps between them).
+  std::vector<FrameRun> runs;
+  uint32_t next = 0;
+  for (const Clip& c : clips) {
+    if (c.first_frame > next) runs.push_back({next, c.first_frame - next});
+    runs.push_back({c.first_frame, c.frames});
+    next = c.first_frame + c.frames;
+  }
+  if (next < frames) runs.push_back({next, frames - next});
+  std::vector<Window> windows;
+  for (const FrameRun& r : runs) {
+    Window* last = windows.empty() ? nullptr : &windows.back();
+    if (r.frames > limit) {
+      for (FrameRun piece : split_evenly(r.frames, (r.frames + limit - 1) / limit))
+        windows.push_back({{r.first_frame + piece.first_frame, piece.frames}, {}});
+    } else if (last && last->run.frames + r.frames <= limit) {
+      last->cuts.push_back(last->run.frames);
+      last->run.frames += r.frames;
+    } else {
+      windows.push_back({r, {}});
+    }
+  }
+  return windows;
+}
+
+std::vector<PlannedSegment> plan_segments(const float* window, const Window& where, uint32_t vertices,
+                                          double budget, uint32_t fixed_frames, int threads, ClipSharing sharing) {
+  const uint32_t frames = where.run.frames;
+  const bool whole_only = sharing == ClipSharing::kShared || (where.cuts.empty() && fixed_frames >= frames);
   std::optional<TrajectoryGram> window_gram;
-  if (3ull * frames <= vertices && (fixed_frames == 0 || fixed_frames < frames))
+  if (3ull * frames <= vertices && !(fixed_frames && whole_only))
     window_gram = trajectory_gram(TrajectoryView(window, frames, vertices), threads);
 
-  if (fixed_frames) {
-    const uint32_t parts = std::max(1u, uint32_t(std::lround(double(frames) / fixed_frames)));
-    Candidate c = make_candidate(split_evenly(frames, parts), window, frames, vertices, window_gram, threads);
-    if (parts == 1) return planned(c, nullptr, budget);
+  if (fixed_frames && sharing != ClipSharing::kShared) {
+    std::vector<FrameRun> runs;
+    uint32_t begin = 0;
+    for (size_t k = 0; k <= where.cuts.size(); ++k) {
+      const uint32_t end = k < where.cuts.size() ? where.cuts[k] : frames;
+      const uint32_t parts = std::max(1u, uint32_t(std::lround(double(end - begin) / fixed_frames)));
+      for (FrameRun r : split_evenly(end - begin, parts)) runs.push_back({begin + r.first_frame, r.frames});
+      begin = end;
+    }
+    Candidate c = make_candidate(std::move(runs), window, frames, vertices, window_gram, threads);
+    if (c.runs.size() == 1) return planned(c, nullptr, budget);
     SegmentationModel model = model_of(c, vertices, budget);
     return planned(c, &model, budget);
   }
-  std::vector<uint32_t> splits;  // 1, 2, 4, ... while the runs stay long enough
-  for (uint32_t parts = 1; parts == 1 || frames / parts >= kMinSegmentFrames; parts *= 2) splits.push_back(parts);
+  // Candidates from the most segments to one PCA over the window (which takes the window's Gram: last); a tie goes
+  // to fewer segments.
+  std::vector<std::vector<FrameRun>> candidates;
+  if (sharing != ClipSharing::kShared) {
+    for (uint32_t parts = 1;; parts *= 2) {
+      std::vector<FrameRun> runs = split_pieces(where, parts);
+      if (!candidates.empty() && runs.size() == candidates.back().size()) break;  // no piece splits further
+      candidates.push_back(std::move(runs));
+    }
+  }
+  if (sharing != ClipSharing::kSeparate && (candidates.empty() || candidates.front().size() > 1))
+    candidates.insert(candidates.begin(), {FrameRun{0, frames}});
   std::optional<Candidate> best;
   std::optional<SegmentationModel> best_model;
-  // Finest split first, one PCA last (it takes the window's Gram); a tie goes to fewer segments.
-  for (auto parts = splits.rbegin(); parts != splits.rend(); ++parts) {
-    Candidate c = make_candidate(split_evenly(frames, *parts), window, frames, vertices, window_gram, threads);
+  for (auto runs = candidates.rbegin(); runs != candidates.rend(); ++runs) {
+    Candidate c = make_candidate(*runs, window, frames, vertices, window_gram, threads);
+    if (sharing == ClipSharing::kShared) return planned(c, nullptr, budget);
     SegmentationModel model = model_of(c, vertices, budget);
     if (!best_model || model.bits <= best_model->bits) {
       best = std::move(c);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cobra/error.hpp"
+#include "codec/clip_table.hpp"
 #include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
@@ -26,6 +27,15 @@ StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const Dec
   p.plan = plan_traversal(c);
   p.triangles = std::move(c.triangles);
   return p;
+}
+
+bool is_metadata_tag(const SectionTag& tag) { return tag == kClipsTag; }
+
+void read_metadata(StreamPrelude& p, const SectionTag& tag, ByteReader payload) {
+  if (std::find(p.metadata_read.begin(), p.metadata_read.end(), tag) != p.metadata_read.end())
+    payload.fail("a second " + tag_name(tag) + " section");
+  p.metadata_read.push_back(tag);
+  if (tag == kClipsTag) p.clips = read_clip_table(payload, p.header.frames);
 }
 
 uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {

@@ -17,14 +17,22 @@ namespace cobra {
 // Throws kUnsupportedVersion for a required tag this decoder does not know (optional ones are skipped).
 void check_tag_known(const SectionTag& tag);
 
-// What every frame needs, decoded once: the header, the triangles and the coefficient traversal. O(V + T) memory.
+// What every frame needs, decoded once: the header, the triangles and the coefficient traversal, and what the
+// optional sections this decoder knows add (the clip table). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
   std::vector<Triangle> triangles;
   TraversalPlan plan;
+  std::vector<Clip> clips;
+  std::vector<SectionTag> metadata_read;  // the optional sections taken in, to refuse a second of one
 };
 StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
                              DecodedExtent extent);
+
+// Optional sections the decoders read in full when they open a stream (others are skipped unread).
+bool is_metadata_tag(const SectionTag& tag);
+// Takes one of them into the prelude (after decode_prelude); refuses a second section of a tag, or a bad one.
+void read_metadata(StreamPrelude& prelude, const SectionTag& tag, ByteReader payload);
 
 // A BASE payload starts with the segment index and the basis count, a COEF payload with the index (varints: the
 // first 20 bytes of a payload always hold them).

@@ -74,6 +74,7 @@ void StreamingDecoder::State::open() {
   std::vector<std::vector<uint8_t>> probes;
   std::vector<uint8_t> head, connectivity;
   SectionLocation head_at, connectivity_at;
+  std::vector<std::pair<SectionLocation, std::vector<uint8_t>>> metadata;
   for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
     if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
     // The header and the first payload bytes (a segment section's index and basis count) in one read.
@@ -94,6 +95,8 @@ void StreamingDecoder::State::open() {
     } else if (header.tag == kConnectivityTag && connectivity.empty()) {
       connectivity = complete_section(std::move(start), at);
       connectivity_at = at;
+    } else if (is_metadata_tag(header.tag)) {
+      metadata.emplace_back(at, complete_section(std::move(start), at));
     } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
       const size_t probe = std::min<size_t>({header.size, kSegmentPrefixProbe, start.size() - kSectionHeaderBytes});
       probes.emplace_back(start.begin() + kSectionHeaderBytes, start.begin() + kSectionHeaderBytes + probe);
@@ -105,6 +108,7 @@ void StreamingDecoder::State::open() {
   if (connectivity.empty()) throw Error(ErrorCode::kCorrupt, "stream has no CONN section (truncated?)");
   prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at), limits,
                            DecodedExtent::kOneSegment);
+  for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.tag, payload_reader(bytes, at));
 
   SegmentSectionMap map(prelude.header);
   for (size_t i = 0; i < sections.size(); ++i) {
@@ -166,6 +170,7 @@ uint32_t StreamingDecoder::vertices() const { return state_->prelude.header.vert
 float StreamingDecoder::start_frame() const { return state_->prelude.header.start_frame; }
 float StreamingDecoder::sample_rate() const { return state_->prelude.header.sample_rate; }
 const std::vector<Triangle>& StreamingDecoder::triangles() const { return state_->prelude.triangles; }
+const std::vector<Clip>& StreamingDecoder::clips() const { return state_->prelude.clips; }
 uint32_t StreamingDecoder::bases() const { return state_->bases; }
 uint32_t StreamingDecoder::segment_count() const { return uint32_t(state_->prelude.header.segments.size()); }
 

@@ -17,6 +17,7 @@ constexpr SectionTag kHeaderTag = {'H', 'E', 'A', 'D'};
 constexpr SectionTag kConnectivityTag = {'C', 'O', 'N', 'N'};
 constexpr SectionTag kBasisTag = {'B', 'A', 'S', 'E'};         // one per temporal segment
 constexpr SectionTag kCoefficientsTag = {'C', 'O', 'E', 'F'};  // one per temporal segment
+constexpr SectionTag kClipsTag = {'c', 'l', 'i', 'p'};         // optional: the clip table
 
 // Every section: tag[4], u32 payload length, u32 checksum of (tag, length, payload), payload.
 constexpr size_t kSectionHeaderBytes = 12;

@@ -4,6 +4,7 @@
 
 #include "cobra/animation.hpp"
 #include "cobra/error.hpp"
+#include "codec/clip_table.hpp"
 #include "io/animation_validation.hpp"
 
 namespace cobra {
@@ -36,6 +37,10 @@ void validate_positions(const float* positions, uint32_t first_frame, uint32_t f
            std::to_string(first_frame + i / 3 / vertices) + " has a non-finite coordinate");
 }
 
+void validate_clips(const std::vector<Clip>& clips, uint32_t frames) {
+  if (const std::string problem = clip_table_problem(clips, frames); !problem.empty()) fail(problem);
+}
+
 void validate_position_count(const Animation& a) {
   if (a.frames && a.vertices && a.positions.size() != size_t(a.frames) * a.vertices * 3)
     fail("positions hold " + std::to_string(a.positions.size()) + " values, expected F*V*3 = " +
@@ -45,6 +50,7 @@ void validate_position_count(const Animation& a) {
 void validate(const Animation& a) {
   validate_position_count(a);
   validate_layout(a.frames, a.vertices, a.triangles);
+  validate_clips(a.clips, a.frames);
   validate_positions(a.positions.data(), 0, a.frames, a.vertices);
 }
 

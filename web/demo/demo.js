@@ -79,6 +79,10 @@ async function load(source, name) {
   $('bases').max = String(d.basisCount);
   $('bases').value = String(d.basisCount);
   $('play').textContent = 'Pause';
+  const clips = $('clip');
+  clips.replaceChildren(new Option('all frames', ''), ...d.clips.map((c, i) => new Option(
+    `${c.name || `clip ${i}`} (${c.frameCount} frames${c.frameRate ? `, ${c.frameRate} fps` : ''})`, String(i))));
+  $('clip-row').hidden = d.clips.length === 0;
   updatePanel();
   return player;
 }
@@ -87,7 +91,7 @@ function updatePanel() {
   if (!player) return;
   const d = player.decoder;
   $('frame').value = String(player.frame);
-  $('frame-label').textContent = `${player.frame + 1} / ${d.frameCount}`;
+  $('frame-label').textContent = `${player.frame + 1} / ${d.frameCount}` + (player.clip ? ` (${player.clip.name})` : '');
   const k = player.maxBases || d.basisCount;
   $('bases-label').textContent = `${k} of ${d.basisCount}`;
   const decode = player.mode === 'gpu' ? 'none (vertex shader)' : `${player.lastDecodeMilliseconds.toFixed(2)} ms`;
@@ -130,6 +134,12 @@ $('play').addEventListener('click', () => {
   if (player.playing) player.pause();
   else player.play();
   $('play').textContent = player.playing ? 'Pause' : 'Play';
+});
+$('clip').addEventListener('change', (e) => {
+  if (!player) return;
+  player.playClip(e.target.value === '' ? null : e.target.value);
+  $('play').textContent = 'Pause';
+  updatePanel();
 });
 $('frame').addEventListener('input', (e) => {
   if (!player) return;

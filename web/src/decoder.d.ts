@@ -33,6 +33,15 @@ export interface CobraSegment {
   coefficients: Float32Array;
 }
 
+/** A named run of frames. */
+export interface CobraClip {
+  readonly name: string;
+  readonly firstFrame: number;
+  readonly frameCount: number;
+  /** Frames per second, 0 when unknown. */
+  readonly frameRate: number;
+}
+
 export type StreamSource = ArrayBuffer | ArrayBufferView | Response | PromiseLike<ArrayBuffer | ArrayBufferView | Response>;
 
 /** Frame rate used when a stream records none (PC2 caches carry none). */
@@ -58,8 +67,10 @@ export class CobraDecoder {
   /** The largest N_B of any segment. */
   readonly basisCount: number;
   readonly segmentCount: number;
-  /** Frames per second. */
+  /** Frames per second: the first clip's that says, else DEFAULT_FRAME_RATE. */
   readonly frameRate: number;
+  /** The clip table (empty when the stream has none). */
+  readonly clips: readonly CobraClip[];
   /** Point-cache metadata carried through (PC2 start frame and sample rate). */
   readonly startFrame: number;
   readonly sampleRate: number;
@@ -71,6 +82,10 @@ export class CobraDecoder {
   frame(index: number, out?: Float32Array, options?: FrameOptions): Float32Array;
   /** Frames [first, first + count), count x V x 3 floats. */
   frames(first: number, count: number, out?: Float32Array, options?: FrameOptions): Float32Array;
+  /** The clip called `name` (or of index `name`); throws CobraError if there is none. */
+  clip(name: string | number): CobraClip;
+  /** The frames of one clip. */
+  clipFrames(name: string | number, out?: Float32Array, options?: FrameOptions): Float32Array;
   segment(index: number): CobraSegment;
   segmentOf(frame: number): number;
   /** Frees the decoder's memory in the module. */

@@ -7,6 +7,7 @@ const defaultWasmUrl = new URL('../dist/cobra_decoder.wasm', import.meta.url);
 // Sizes of the C ABI's structs in wasm32 (uint32_t, float and pointers are all 4 bytes).
 const STREAM_INFO_BYTES = 28; // frames, vertices, triangles, bases, segments, start_frame, sample_rate
 const SEGMENT_BYTES = 24; // first_frame, frames, bases, basis*, means*, coefficients*
+const CLIP_BYTES = 16; // name*, first_frame, frames, frame_rate
 // frames() decodes through a scratch buffer of at most this many floats (64 MB) at a time.
 const CHUNK_FLOATS = 16 << 20;
 // Streams that record no frame rate (PC2 caches carry none) play at this one.
@@ -103,8 +104,9 @@ export class CobraDecoder {
     } finally {
       m._free(info);
     }
-    this.frameRate = DEFAULT_FRAME_RATE;
     this.#frameFloats = this.vertexCount * 3;
+    this.clips = this.#readClips();
+    this.frameRate = this.clips.find((c) => c.frameRate > 0)?.frameRate ?? DEFAULT_FRAME_RATE;
   }
 
   #frameFloats = 0;
@@ -112,6 +114,44 @@ export class CobraDecoder {
   #scratchFloats = 0;
   #triangles = null;
   #segments = null;
+
+  #readClips() {
+    const m = this.module, at = m._malloc(Math.max(CLIP_BYTES, 4));
+    try {
+      this.#check(m._cobra_decoder_clip_count(this.handle, at));
+      const count = m.HEAPU32[at >> 2], clips = [];
+      for (let index = 0; index < count; ++index) {
+        this.#check(m._cobra_decoder_clip(this.handle, index, at));
+        const i = at >> 2;
+        clips.push(Object.freeze({
+          name: m.UTF8ToString(m.HEAPU32[i]), firstFrame: m.HEAPU32[i + 1], frameCount: m.HEAPU32[i + 2],
+          frameRate: m.HEAPF32[i + 3],
+        }));
+      }
+      return Object.freeze(clips);
+    } finally {
+      m._free(at);
+    }
+  }
+
+  /** The clip called `name` (or of index `name`); a CobraError ("invalid argument") listing the clips if none. */
+  clip(name) {
+    const m = this.module, text = new TextEncoder().encode(`${name}\0`);
+    const at = m._malloc(text.length + 4);
+    try {
+      m.HEAPU8.set(text, at + 4);
+      this.#check(m._cobra_decoder_find_clip(this.#live(), at + 4, at));
+      return this.clips[m.HEAPU32[at >> 2]];
+    } finally {
+      m._free(at);
+    }
+  }
+
+  /** The frames of one clip (frameCount x V x 3 floats). */
+  clipFrames(name, out, options) {
+    const c = this.clip(name);
+    return this.frames(c.firstFrame, c.frameCount, out, options);
+  }
 
   #check(status) {
     if (status === 0) return;

@@ -1,6 +1,6 @@
 // The WebAssembly decoder against the native one: the same floats to the bit, the same refusals, no leaks.
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 
@@ -75,6 +75,27 @@ describe('frames are bit-identical to cobra_dec', () => {
       const info = await checkAgainstNative('chicken-segments', chicken, ['--segment-frames', '100', '--kg', '0.3']);
       assert.equal(info.segments, 4);
     });
+});
+
+describe('clips', () => {
+  test('are listed and decoded as cobra_dec --clip decodes them', async () => {
+    const stream = join(work.dir, 'clips.cobra'), table = join(work.dir, 'clips.txt');
+    writeFileSync(table, 'wave 0 50 30\nrest 50 40 24\nend 95 25\n');
+    encode(proceduralExample(work.dir), stream, ['--clips', table]);
+    const d = await CobraDecoder.open(readFileSync(stream), { module });
+    try {
+      assert.deepEqual(d.clips.map((c) => [c.name, c.firstFrame, c.frameCount, c.frameRate]),
+        [['wave', 0, 50, 30], ['rest', 50, 40, 24], ['end', 95, 25, 0]]);
+      assert.equal(d.frameRate, 30);
+      assert.equal(d.clip('1').name, 'rest');
+      assert.throws(() => d.clip('jump'), (e) => e.category === 'invalid argument' && /'wave', 'rest', 'end'/.test(e.detail));
+      const out = join(work.dir, 'rest.pc2');
+      run('cobra_dec', [stream, '-o', out, '--clip', 'rest', '-f', '-q']);
+      sameBits(d.clipFrames('rest'), readPc2(out).positions, 'clip rest');
+    } finally {
+      d.dispose();
+    }
+  });
 });
 
 describe('the model of a segment', () => {

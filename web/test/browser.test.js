@@ -2,7 +2,7 @@
 // path's positions (read back from its vertex shader) match the CPU path's decoded frames, segment changes, previews
 // and looping work, nothing is logged as an error, and a screenshot is saved as docs/results/web_player.png.
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
@@ -17,7 +17,10 @@ const RELATIVE_TOLERANCE = 1e-5;
 let server, browser, work, base;
 before(async () => {
   work = scratch();
-  encode(proceduralExample(work.dir), join(work.dir, 'segments.cobra'), ['--segment-frames', '30']);
+  const example = proceduralExample(work.dir);
+  encode(example, join(work.dir, 'segments.cobra'), ['--segment-frames', '30']);
+  writeFileSync(join(work.dir, 'clips.txt'), 'wave 0 60 30\nrest 60 60 20\n');
+  encode(example, join(work.dir, 'clips.cobra'), ['--clips', join(work.dir, 'clips.txt')]);
   server = await serve(0, '127.0.0.1', { '/streams/': work.dir });
   base = `http://127.0.0.1:${server.address().port}`;
   browser = await launchChromium();
@@ -132,6 +135,30 @@ test('segment changes and previews on a stream of several segments', {
   await page.fill('#url', '/demo/example.cobra');
   await page.click('#url-form button');
   await page.waitForFunction(() => window.cobraDemo.player?.decoder.segmentCount === 1);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a clip plays and loops within its frames, picked in the page', {
+  skip: existsSync(chromiumPath) ? false : `no Chromium at ${chromiumPath}`,
+}, async () => {
+  const { page, errors } = await openPage(browser, `${base}/demo/?src=/streams/clips.cobra`);
+  await page.evaluate(() => window.cobraDemo.ready);
+  assert.equal(await page.isVisible('#clip'), true, 'the clip menu shows');
+  await page.selectOption('#clip', '1');
+  const seen = await page.evaluate(async () => {
+    const { player } = window.cobraDemo;
+    const frames = new Set();
+    for (let i = 0; i < 90; ++i) {
+      player.update(1 / 20);
+      frames.add(player.frame);
+    }
+    return { frames: [...frames], rate: player.frameRate, clip: player.clip.name };
+  });
+  assert.equal(seen.clip, 'rest');
+  assert.equal(seen.rate, 20);
+  assert.ok(seen.frames.every((f) => f >= 60 && f < 120), `frames ${seen.frames}`);
+  assert.ok(seen.frames.includes(60) && seen.frames.includes(119), 'it loops through the whole clip');
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -20,7 +20,11 @@ export class CobraPlayer {
     if (!this.decoder) throw new TypeError('cobra: the geometry does not come from CobraLoader');
     this.geometry = geometry;
     this.loop = loop;
-    this.frameRate = frameRate ?? this.decoder.frameRate ?? DEFAULT_FRAME_RATE;
+    this.#defaultRate = frameRate ?? this.decoder.frameRate ?? DEFAULT_FRAME_RATE;
+    this.frameRate = this.#defaultRate;
+    this.clip = null;
+    this.#first = 0;
+    this.#count = this.decoder.frameCount;
     this.playing = true;
     this.time = 0;
     this.frame = -1;
@@ -39,6 +43,9 @@ export class CobraPlayer {
 
   #mode = 'gpu';
   #maxBases = 0;
+  #defaultRate = DEFAULT_FRAME_RATE;
+  #first = 0; // the frames played: the clip's, or all
+  #count = 0;
   #segments = new Map();
   #shown = null; // what was last shown: { frame, mode, maxBases }
 
@@ -65,6 +72,26 @@ export class CobraPlayer {
     this.#show();
   }
 
+  /**
+   * Plays one clip of the stream (its name or index, see decoder.clips), looping within it at its frame rate; null
+   * plays the whole stream again.
+   */
+  playClip(name) {
+    if (name === null || name === undefined) {
+      this.clip = null;
+      this.#first = 0;
+      this.#count = this.decoder.frameCount;
+      this.frameRate = this.#defaultRate;
+    } else {
+      this.clip = this.decoder.clip(name);
+      this.#first = this.clip.firstFrame;
+      this.#count = this.clip.frameCount;
+      this.frameRate = this.clip.frameRate > 0 ? this.clip.frameRate : this.#defaultRate;
+    }
+    this.setFrame(this.#first);
+    this.play();
+  }
+
   play() {
     this.playing = true;
   }
@@ -72,20 +99,20 @@ export class CobraPlayer {
     this.playing = false;
   }
 
-  /** Shows frame `index` of the stream (wrapped into range when looping, else clamped). */
+  /** Shows frame `index` of the stream (wrapped into the frames played when looping, else clamped to them). */
   setFrame(index) {
-    const n = this.frameCount;
-    index = Math.floor(index);
-    index = this.loop ? ((index % n) + n) % n : Math.min(Math.max(index, 0), n - 1);
-    this.frame = index;
-    this.time = index / this.frameRate;
+    const n = this.#count;
+    let offset = Math.floor(index) - this.#first;
+    offset = this.loop ? ((offset % n) + n) % n : Math.min(Math.max(offset, 0), n - 1);
+    this.frame = this.#first + offset;
+    this.time = offset / this.frameRate;
     this.#show();
   }
 
   /** Advances the clock by `seconds` while playing; call it once per rendered frame. */
   update(seconds) {
     if (!this.playing) return;
-    const duration = this.frameCount / this.frameRate;
+    const duration = this.#count / this.frameRate;
     let time = this.time + seconds;
     if (time >= duration) {
       if (this.loop) {
@@ -95,7 +122,7 @@ export class CobraPlayer {
         this.playing = false;
       }
     }
-    const frame = Math.min(this.frameCount - 1, Math.floor(time * this.frameRate));
+    const frame = this.#first + Math.min(this.#count - 1, Math.floor(time * this.frameRate));
     this.time = time;
     if (frame !== this.frame) {
       this.frame = frame;

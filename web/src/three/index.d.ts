@@ -1,6 +1,6 @@
 import type { BufferGeometry, Loader, LoadingManager, Material, Mesh, Texture, WebGLRenderer } from 'three';
 
-import type { CobraDecoder, CobraSegment } from '../decoder.js';
+import type { CobraClip, CobraDecoder, CobraSegment } from '../decoder.js';
 
 /** The geometry of an open stream: frame 0, the triangles, and the decoder in userData.cobra. */
 export function cobraGeometry(decoder: CobraDecoder): BufferGeometry;
@@ -33,6 +33,10 @@ export class CobraPlayer {
   loop: boolean;
   frameRate: number;
   readonly playing: boolean;
+  /** The clip playing (null: the whole stream). */
+  readonly clip: CobraClip | null;
+  /** Loops one clip (name or index) at its frame rate; null plays the whole stream. */
+  playClip(name: string | number | null): void;
   readonly frame: number;
   readonly time: number;
   /** CPU path: milliseconds the last frame's decode took. */
