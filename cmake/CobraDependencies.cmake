@@ -4,6 +4,8 @@ find_package(OpenMesh REQUIRED)          # Debian ships no version file: no vers
 find_package(draco REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_path(COBRA_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)   # glTF in (header-only: src/io/gltf/gltf_document.cpp
+                                                              # compiles its implementation)
 find_package(Spectra REQUIRED)             # partial eigen-solves of long segments
 find_package(OpenMP REQUIRED)              # threads (deterministic tiles, see src/common/parallel.hpp)
 find_package(PkgConfig REQUIRED)

@@ -16,7 +16,7 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   cmake ninja-build g++ pkg-config dpkg-dev \
   libeigen3-dev libopenmesh-dev libdraco-dev \
-  libxxhash-dev libcli11-dev nlohmann-json3-dev \
+  libxxhash-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev libspectra-dev libomp-14-dev \
   clang libclang-rt-14-dev \
   emscripten chromium \

@@ -32,6 +32,12 @@ set(COBRA_ENCODER_SOURCES
   io/animation_validation.cpp
   io/animation_writer.cpp
   io/clip_file.cpp
+  io/gltf/gltf_document.cpp
+  io/gltf/gltf_accessor.cpp
+  io/gltf/gltf_primitive.cpp
+  io/gltf/gltf_animation.cpp
+  io/gltf/gltf_scene.cpp
+  io/gltf/gltf_reader.cpp
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp

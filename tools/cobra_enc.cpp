@@ -52,8 +52,8 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
 int main(int argc, char** argv) {
   CLI::App app{
       "cobra_enc: compress an animated triangle mesh (PCA + COBRA basis coding).\n"
-      "INPUT is a .pc2 or .mdd point cache (with --mesh for the triangles), a directory of per-frame .obj files, or a\n"
-      "printf pattern such as frames/f_%04d.obj.\n"
+      "INPUT is a .pc2 or .mdd point cache (with --mesh for the triangles), a directory of per-frame .obj files, a\n"
+      "printf pattern such as frames/f_%04d.obj, or a glTF file (.glb, .gltf: every animation baked, each a clip).\n"
       "Give one target: --kg (default 0.15), --max-error, --bpfv or --size. The encoder searches N_B and both\n"
       "quantisation steps for the lowest rate that meets it (for --bpfv/--size: the lowest error that fits); each of\n"
       "--bases, --coef-step, --basis-step fixes that knob instead.\n"
@@ -111,8 +111,14 @@ int main(int argc, char** argv) {
   app.add_option("--clips", clips_path,
                  "name the clips of a point cache: a file of lines 'name first count [fps]', or a JSON array of "
                  "{name, first, count, fps}");
-  app.add_option("--fps", fps, "frames per second of the input (point caches do not say; default: unknown)")
+  app.add_option("--fps", fps,
+                 "glTF: sampling rate of its animations (default 30); point caches: their frames per second "
+                 "(default: unknown)")
       ->check(CLI::PositiveNumber);
+  GltfReadOptions gltf;
+  app.add_option("--mesh-node", gltf.mesh_nodes, "glTF: bake only this mesh node (repeatable; default: every one)");
+  app.add_option("--animation", gltf.animations,
+                 "glTF: bake only this animation, by name or index (repeatable; default: all, each a clip)");
   std::map<std::string, ClipBasis> clip_bases{
       {"auto", ClipBasis::kAuto}, {"shared", ClipBasis::kShared}, {"separate", ClipBasis::kSeparate}};
   app.add_option("--clip-basis", options.clip_basis,
@@ -146,7 +152,13 @@ int main(int argc, char** argv) {
       for (Clip& c : a.clips)
         if (c.frame_rate == 0) c.frame_rate = fps;
     };
-    if (format_from_path(input) == AnimationFormat::kObjSequence) {
+    if (input != "-" && is_gltf_file(input)) {
+      if (fps > 0) gltf.frame_rate = fps;
+      if (!clips_path.empty()) throw UsageError{"--clips is for point caches: a glTF's animations are its clips"};
+      Animation animation = read_gltf(input, gltf);
+      encoding(animation.frames, animation.vertices);
+      stream = encode(animation, options, &report);
+    } else if (format_from_path(input) == AnimationFormat::kObjSequence) {
       Animation animation = read_animation(input, mesh);
       name_clips(animation, animation.frames);
       encoding(animation.frames, animation.vertices);

@@ -20,6 +20,31 @@ struct Clip {
   float frame_rate = 0;  // frames per second; 0 when unknown (PC2 caches do not say)
 };
 
+// What stays the same in every frame besides the triangles: texture coordinates, colours and rest-pose normals per
+// vertex (as glTF holds them), and texture coordinates per triangle corner (as OBJ files hold them when a vertex has
+// several). Any of them may be empty.
+struct VertexAttributes {
+  std::vector<std::vector<float>> texcoords;  // sets TEXCOORD_0, _1, ...: 2 floats per vertex each
+  std::vector<float> colors;                  // COLOR_0 as RGBA: 4 floats per vertex
+  std::vector<float> normals;                 // rest-pose normals: 3 floats per vertex
+  std::vector<float> corner_texcoords;          // OBJ 'vt' values, 2 floats each
+  std::vector<uint32_t> corner_texcoord_indices;  // 3 per triangle, in Animation::triangles' order, into them
+  bool empty() const {
+    return texcoords.empty() && colors.empty() && normals.empty() && corner_texcoord_indices.empty();
+  }
+};
+
+// A run of vertices that came from one source primitive (a glTF mesh primitive of one node), so that outputs can
+// split the mesh again; its triangles are those whose vertices lie in it.
+struct MeshPart {
+  std::string name;
+  uint32_t first_vertex = 0, vertices = 0;
+  int32_t material = -1;  // index into the materials (Animation::materials), -1 for none
+  uint32_t attributes = 0;  // which of the per-vertex attributes the part has: bit i for TEXCOORD_i, and
+                            // kHasColors, kHasNormals (the others are zero-filled)
+  static constexpr uint32_t kHasColors = 1u << 30, kHasNormals = 1u << 31;
+};
+
 struct Animation {
   uint32_t frames = 0;
   uint32_t vertices = 0;
@@ -31,6 +56,11 @@ struct Animation {
   float sample_rate = 1.0f;
   // Empty: the frames are one unnamed clip of unknown frame rate.
   std::vector<Clip> clips;
+  VertexAttributes attributes;
+  std::vector<MeshPart> parts;  // empty: one part, every vertex
+  // Materials, textures, samplers and images of a glTF input, as glTF JSON ({"materials": [...], ...}; images keep
+  // their name, MIME type and URI, not their bytes), for a glTF output to point at the same images.
+  std::string materials;
 
   const float* vertex(uint32_t frame, uint32_t v) const { return &positions[(size_t(frame) * vertices + v) * 3]; }
   float* vertex(uint32_t frame, uint32_t v) { return &positions[(size_t(frame) * vertices + v) * 3]; }

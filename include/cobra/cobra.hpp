@@ -4,6 +4,7 @@
 #include "cobra/decoder.hpp"
 #include "cobra/encoder.hpp"
 #include "cobra/error.hpp"
+#include "cobra/gltf.hpp"
 #include "cobra/io.hpp"
 #include "cobra/metrics.hpp"
 #include "cobra/streaming_decoder.hpp"
