@@ -13,7 +13,10 @@ export NODE_PATH=/usr/share/nodejs EMSCRIPTEN=/usr/share/emscripten
 command -v emcmake >/dev/null || { echo "build-wasm: emscripten is not installed (run scripts/install-deps.sh)" >&2; exit 1; }
 deps=$top/build-wasm/deps
 
-if [ ! -f "$deps/prefix/.complete" ]; then
+# The dependencies are rebuilt when this recipe (the lines between the markers) changes.
+recipe=$(sed -n '/^# deps-recipe-begin/,/^# deps-recipe-end/p' "$0" | md5sum | cut -d' ' -f1)
+if [ "$(cat "$deps/prefix/.complete" 2>/dev/null)" != "$recipe" ]; then
+# deps-recipe-begin
   draco=$(ls -d "$deps"/src/draco-*/ 2>/dev/null | head -n 1)
   openmesh=$(ls -d "$deps"/src/openmesh-*/ 2>/dev/null | head -n 1)
   if [ -z "$draco" ] || [ -z "$openmesh" ]; then
@@ -21,20 +24,22 @@ if [ ! -f "$deps/prefix/.complete" ]; then
     exit 1
   fi
   echo "build-wasm: compiling Draco and OpenMesh for WebAssembly (once)"
+  rm -rf "$deps/prefix" "$deps/draco" "$deps/openmesh"
   # -O2 (-Os made opening a stream 2-4x slower for 11% less code), with WebAssembly exceptions throughout (Draco's
-  # throws unwind into the decoder's handlers). Draco without what cobra's streams never hold: legacy bitstreams,
-  # the predictive edgebreaker, point clouds.
+  # throws unwind into the decoder's handlers). Draco without what cobra's streams never hold: legacy bitstreams and
+  # the predictive edgebreaker (point clouds stay: the vertex attributes are one).
   common="-G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O2 -DCMAKE_INSTALL_PREFIX=$deps/prefix"
   common="$common -DCMAKE_CXX_FLAGS=-fwasm-exceptions"
   emcmake cmake -S "$draco" -B "$deps/draco" $common -DDRACO_JS_GLUE=OFF -DDRACO_BACKWARDS_COMPATIBILITY=OFF \
-    -DDRACO_PREDICTIVE_EDGEBREAKER=OFF -DDRACO_POINT_CLOUD_COMPRESSION=OFF >/dev/null
+    -DDRACO_PREDICTIVE_EDGEBREAKER=OFF >/dev/null
   cmake --build "$deps/draco" >/dev/null
   cmake --install "$deps/draco" >/dev/null
   emcmake cmake -S "$openmesh" -B "$deps/openmesh" $common -DBUILD_APPS=OFF -DOPENMESH_DOCS=OFF \
     -DOPENMESH_BUILD_SHARED=OFF >/dev/null
   cmake --build "$deps/openmesh" >/dev/null
   cmake --install "$deps/openmesh" >/dev/null
-  touch "$deps/prefix/.complete"
+# deps-recipe-end
+  echo "$recipe" > "$deps/prefix/.complete"
 fi
 
 emcmake cmake -S . -B build-wasm/cobra -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOBRA_WASM_PREFIX="$deps/prefix" >/dev/null

@@ -21,6 +21,8 @@ set(COBRA_DECODER_SOURCES
   codec/segment_model.cpp
   codec/stream_header.cpp
   codec/clip_table.cpp
+  codec/mesh_parts.cpp
+  coders/attributes/attribute_decoder.cpp
   codec/stream_sections.cpp
   codec/decoder.cpp
   codec/streaming_decoder.cpp
@@ -38,6 +40,7 @@ set(COBRA_ENCODER_SOURCES
   io/gltf/gltf_animation.cpp
   io/gltf/gltf_scene.cpp
   io/gltf/gltf_reader.cpp
+  io/gltf/gltf_writer.cpp
   io/obj_file.cpp
   io/obj_sequence.cpp
   io/point_cache.cpp
@@ -46,6 +49,7 @@ set(COBRA_ENCODER_SOURCES
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp
   coders/basis/basis_encoder.cpp
+  coders/attributes/attribute_encoder.cpp
   coders/connectivity/connectivity_encoder.cpp
   coders/coefficients/coefficient_encoder.cpp
   codec/segment_encoder.cpp

@@ -28,6 +28,8 @@ add_executable(cobra_tests
   clips_test.cpp
   gltf_samples_test.cpp
   gltf_bake_test.cpp
+  attributes_test.cpp
+  gltf_output_test.cpp
 )
 target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural cobra_bad_streams GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE

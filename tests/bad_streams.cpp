@@ -6,6 +6,7 @@
 
 #include "cobra/cobra.hpp"
 #include "codec/clip_table.hpp"
+#include "codec/mesh_parts.hpp"
 #include "codec/stream_header.hpp"
 #include "common/byte_stream.hpp"
 #include "container/container.hpp"
@@ -247,6 +248,34 @@ const std::vector<StreamCase>& stream_cases() {
       {"ValidClipTableIsRead",
        [] { return with_parts([](Parts& p) { p.sections.push_back({kClipsTag, write_clip_table({{"a", 0, 8, 30}})}); }); },
        ErrorCode::kOk},
+      {"AttributesNotDraco",
+       [] {
+         return with_parts([](Parts& p) {
+           ByteWriter w;
+           w.put_varint(1), w.put_u8(0), w.put_blob({1, 2, 3, 4, 5, 6, 7, 8}), w.put_varint(0);
+           p.sections.push_back({kAttributesTag, w.take()});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"AttributesUnknownFlags",
+       [] {
+         return with_parts([](Parts& p) {
+           ByteWriter w;
+           w.put_varint(0), w.put_u8(9), w.put_blob({}), w.put_varint(0);
+           p.sections.push_back({kAttributesTag, w.take()});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"PartsOverlapping",
+       [] {
+         return with_parts([](Parts& p) {
+           p.sections.push_back({kPartsTag, write_mesh_parts({{"a", 0, 20, -1, 0}, {"b", 10, 10, -1, 0}})});
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"PartBeyondTheVertices",
+       [] { return with_parts([](Parts& p) { p.sections.push_back({kPartsTag, write_mesh_parts({{"a", 25, 6, 0, 0}})}); }); },
+       ErrorCode::kCorrupt},
       {"EmptyCoefficientPayload",
        [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},
   };

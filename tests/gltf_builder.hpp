@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/base64.hpp"
+
 namespace cobra::test {
 
 class GltfBuilder {
@@ -78,7 +80,7 @@ class GltfBuilder {
   // Writes a .gltf with the buffer as a base64 data URI.
   void write(const std::string& path) {
     json d = doc;
-    d["buffers"] = json::array({{{"byteLength", bytes_.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes_)}}});
+    d["buffers"] = json::array({{{"byteLength", bytes_.size()}, {"uri", "data:application/octet-stream;base64," + base64_encode(bytes_)}}});
     std::ofstream(path) << d.dump(1);
   }
 
@@ -92,19 +94,6 @@ class GltfBuilder {
     for (size_t i = 0; i < v.size(); ++i) lo[i % n] = std::min(lo[i % n], v[i]), hi[i % n] = std::max(hi[i % n], v[i]);
     a["min"] = lo;
     a["max"] = hi;
-  }
-  static std::string base64(const std::vector<uint8_t>& b) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < b.size(); i += 3) {
-      const uint32_t n = uint32_t(b[i]) << 16 | (i + 1 < b.size() ? uint32_t(b[i + 1]) << 8 : 0) |
-                         (i + 2 < b.size() ? b[i + 2] : 0);
-      out += table[n >> 18 & 63];
-      out += table[n >> 12 & 63];
-      out += i + 1 < b.size() ? table[n >> 6 & 63] : '=';
-      out += i + 2 < b.size() ? table[n & 63] : '=';
-    }
-    return out;
   }
   std::vector<uint8_t> bytes_;
 };

@@ -166,8 +166,7 @@ int main(int argc, char** argv) {
     } else {
       // Point caches stream: the encoder reads a window of frames at a time, never the whole file.
       std::unique_ptr<FrameSource> frames = open_point_cache(input);
-      Animation layout;
-      layout.triangles = point_cache_triangles(input, mesh, frames->vertices());
+      Animation layout = point_cache_mesh(input, mesh, frames->vertices());
       name_clips(layout, frames->frames());
       encoding(frames->frames(), frames->vertices());
       stream = encode(*frames, layout, options, &report);

@@ -3,6 +3,7 @@
 #include "cobra/export.hpp"
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cobra/animation.hpp"
@@ -38,6 +39,11 @@ class COBRA_EXPORT Decoder {
   // The clip table (empty when the stream has none: its frames are one unnamed clip). Decode a clip with
   // decode_frames(clip.first_frame, clip.frames, ...); find_clip (animation.hpp) looks one up by name.
   const std::vector<Clip>& clips() const;
+  // Texture coordinates, colours and rest-pose normals (as coded: quantised), the parts of the mesh and the glTF
+  // materials, when the stream carries them (empty otherwise); corner texture coordinates follow triangles().
+  const VertexAttributes& attributes() const;
+  const std::vector<MeshPart>& parts() const;
+  const std::string& materials() const;
 
   // Positions of one frame, V * 3 floats (xyz interleaved), in input vertex order, at O(N_B * V) cost without
   // touching other frames. With max_bases < N_B, only the first max_bases basis vectors are used: a cheaper, coarser

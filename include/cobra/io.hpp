@@ -27,6 +27,8 @@ COBRA_EXPORT std::unique_ptr<FrameSource> open_point_cache(const std::string& pa
 // Throws naming the file: no mesh given, or unreadable, or the wrong vertex count.
 COBRA_EXPORT std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const std::string& mesh_path,
                                                          uint32_t vertices);
+// The same with the OBJ's texture coordinates (Animation::attributes): what encode() of the cache's frames takes.
+COBRA_EXPORT Animation point_cache_mesh(const std::string& cache_path, const std::string& mesh_path, uint32_t vertices);
 
 // A clip table for a point cache: text lines "name first count [fps]" ('#' comments), or a JSON array of
 // {"name", "first", "count", "fps"}. Throws kBadInput naming the file; the encoder checks the clips fit the frames.
@@ -42,8 +44,10 @@ COBRA_EXPORT void write_animation(const std::string& path, const Animation& anim
 class COBRA_EXPORT AnimationWriter {
  public:
   // What the file declares; exactly `frames` frames must be written before commit(). Throws kIo naming the path.
+  // OBJ outputs carry the texture coordinates of `attributes` (set 0, or per corner) when it has some.
   AnimationWriter(const std::string& path, uint32_t frames, uint32_t vertices, std::vector<Triangle> triangles,
-                  float start_frame = 0, float sample_rate = 1, const std::string& mesh_path = "");
+                  float start_frame = 0, float sample_rate = 1, const std::string& mesh_path = "",
+                  const VertexAttributes& attributes = VertexAttributes());
   ~AnimationWriter();
   AnimationWriter(const AnimationWriter&) = delete;
   AnimationWriter& operator=(const AnimationWriter&) = delete;

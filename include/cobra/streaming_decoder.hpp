@@ -53,6 +53,11 @@ class COBRA_EXPORT StreamingDecoder {
   // The clip table (empty when the stream has none: its frames are one unnamed clip). Decode a clip with
   // decode_frames(clip.first_frame, clip.frames, ...); find_clip (animation.hpp) looks one up by name.
   const std::vector<Clip>& clips() const;
+  // Texture coordinates, colours and rest-pose normals (as coded: quantised), the parts of the mesh and the glTF
+  // materials, when the stream carries them (empty otherwise); corner texture coordinates follow triangles().
+  const VertexAttributes& attributes() const;
+  const std::vector<MeshPart>& parts() const;
+  const std::string& materials() const;
   uint32_t bases() const;  // the largest N_B of any segment (read from the section index)
 
   struct FrameRange {

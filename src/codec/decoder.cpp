@@ -16,6 +16,9 @@ struct Decoder::State {
   StreamHeader header;
   std::vector<Triangle> triangles;
   std::vector<Clip> clips;
+  VertexAttributes attributes;
+  std::vector<MeshPart> parts;
+  std::string materials;
   std::vector<SegmentModel> segments;
   uint32_t bases = 0;
   int threads = 1;
@@ -76,6 +79,9 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.triangles);
   st.clips = std::move(prelude.clips);
+  st.attributes = std::move(prelude.attributes);
+  st.parts = std::move(prelude.parts);
+  st.materials = std::move(prelude.materials);
 }
 
 Decoder::~Decoder() = default;
@@ -89,6 +95,9 @@ float Decoder::start_frame() const { return state_->header.start_frame; }
 float Decoder::sample_rate() const { return state_->header.sample_rate; }
 const std::vector<Triangle>& Decoder::triangles() const { return state_->triangles; }
 const std::vector<Clip>& Decoder::clips() const { return state_->clips; }
+const VertexAttributes& Decoder::attributes() const { return state_->attributes; }
+const std::vector<MeshPart>& Decoder::parts() const { return state_->parts; }
+const std::string& Decoder::materials() const { return state_->materials; }
 
 void Decoder::decode_frame(uint32_t frame, float* out, uint32_t max_bases) const {
   decode_frames(frame, 1, out, max_bases);
@@ -132,6 +141,9 @@ Animation Decoder::decode_all() const {
   a.start_frame = state_->header.start_frame;
   a.sample_rate = state_->header.sample_rate;
   a.clips = state_->clips;
+  a.attributes = state_->attributes;
+  a.parts = state_->parts;
+  a.materials = state_->materials;
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
   decode_frames(0, a.frames, a.positions.data());
   return a;

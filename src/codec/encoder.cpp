@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
 #include "codec/clip_table.hpp"
+#include "codec/mesh_parts.hpp"
+#include "coders/attributes/attribute_coder.hpp"
 #include "codec/rate_control.hpp"
 #include "codec/segment_encoder.hpp"
 #include "codec/segment_planner.hpp"
@@ -152,6 +155,52 @@ double seam_jump(const EncodedSegment& before, const EncodedSegment& after) {
   return std::sqrt(worst);
 }
 
+// Corner texture coordinate indices follow the triangles: put them in the stream's triangle order. Each output
+// triangle is an input one, rotated (orientation kept); equal triangles pair up in order.
+std::vector<uint32_t> corners_in_output_order(const std::vector<Triangle>& input, const std::vector<uint32_t>& corners,
+                                              const std::vector<Triangle>& output) {
+  auto rotation = [](const Triangle& t) { return int(std::min_element(t.begin(), t.end()) - t.begin()); };
+  auto canonical = [&](const Triangle& t) {
+    const int r = rotation(t);
+    return Triangle{t[size_t(r)], t[size_t((r + 1) % 3)], t[size_t((r + 2) % 3)]};
+  };
+  std::map<Triangle, std::vector<size_t>> unused;
+  for (size_t t = input.size(); t-- > 0;) unused[canonical(input[t])].push_back(t);
+  std::vector<uint32_t> out;
+  out.reserve(corners.size());
+  for (const Triangle& o : output) {
+    std::vector<size_t>& candidates = unused[canonical(o)];
+    if (candidates.empty()) throw Error(ErrorCode::kInternal, "an output triangle has no input triangle");
+    const size_t t = candidates.back();
+    candidates.pop_back();
+    const int shift = rotation(input[t]) - rotation(o);
+    for (int k = 0; k < 3; ++k) out.push_back(corners[3 * t + size_t((k + shift + 3) % 3)]);
+  }
+  return out;
+}
+
+// The optional sections of what stays the same in every frame: attributes, parts, materials.
+std::vector<std::pair<SectionTag, std::vector<uint8_t>>> static_sections(const Animation& mesh, uint32_t vertices,
+                                                                         const std::vector<Triangle>& output) {
+  std::vector<std::pair<SectionTag, std::vector<uint8_t>>> sections;
+  if (!mesh.attributes.empty()) {
+    VertexAttributes attributes = mesh.attributes;
+    if (!attributes.corner_texcoord_indices.empty())
+      attributes.corner_texcoord_indices = corners_in_output_order(mesh.triangles, mesh.attributes.corner_texcoord_indices, output);
+    ByteWriter out;
+    encode_attributes(attributes, vertices, output.size(), out);
+    sections.push_back({kAttributesTag, out.take()});
+  }
+  if (!mesh.parts.empty()) sections.push_back({kPartsTag, write_mesh_parts(mesh.parts)});
+  if (!mesh.materials.empty())
+    sections.push_back({kMaterialsTag, std::vector<uint8_t>(mesh.materials.begin(), mesh.materials.end())});
+  return sections;
+}
+
+std::string static_section_name(const SectionTag& tag) {
+  return tag == kAttributesTag ? "attributes" : tag == kPartsTag ? "parts" : "materials";
+}
+
 }  // namespace
 
 std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, EncodeReport* report) {
@@ -188,6 +237,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   const std::vector<Triangle>& triangles = mesh.triangles;
   validate_layout(F, V, triangles);
   validate_clips(mesh.clips, F);
+  validate_static_data(mesh, V);
   const int threads = resolve_thread_count(options.threads);
   const SourceStatistics statistics = scan(source);
 
@@ -243,14 +293,17 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                                                  : 0u;
   };
   const std::vector<uint8_t> clip_table = mesh.clips.empty() ? std::vector<uint8_t>() : write_clip_table(mesh.clips);
+  const std::vector<std::pair<SectionTag, std::vector<uint8_t>>> static_data =
+      static_sections(mesh, V, connectivity.triangles);
   // A size goal is shared by the segments in proportion to their frames, after the sections every stream has.
   double payload_bytes = 0;
   if (goal.kind == RateGoal::Kind::kBytes) {
     size_t count = 0;
     for (const Window& w : windows)
       count += std::max<size_t>(1, size_t(std::lround(double(w.run.frames) / segment_frames_in(w)))) + w.cuts.size();
-    const size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
+    size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
                                connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size());
+    for (const auto& section : static_data) fixed_bytes += kSectionHeaderBytes + section.second.size();
     payload_bytes = double(bytes_target) - double(fixed_bytes);
     if (payload_bytes <= 0)
       throw Error(ErrorCode::kInvalidArgument, "a stream of " + std::to_string(bytes_target) +
@@ -292,6 +345,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   container.add(kHeaderTag, head);
   container.add(kConnectivityTag, connectivity_out.bytes());
   if (!clip_table.empty()) container.add(kClipsTag, clip_table);
+  for (const auto& [tag, payload] : static_data) container.add(tag, payload);
   for (const EncodedSegment& s : segments) {
     container.add(kBasisTag, s.encoding.basis_payload);
     container.add(kCoefficientsTag, s.encoding.coefficient_payload);
@@ -306,8 +360,10 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     r.triangles = header.triangles;
     r.total_bytes = stream.size();
     r.section_bytes["container"] =
-        kMagic.size() + 4 + (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1)) * kSectionHeaderBytes;
+        kMagic.size() + 4 +
+        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + static_data.size()) * kSectionHeaderBytes;
     if (!clip_table.empty()) r.section_bytes["clips"] = clip_table.size();
+    for (const auto& [tag, payload] : static_data) r.section_bytes[static_section_name(tag)] = payload.size();
     r.section_bytes["header"] = head.size();
     r.section_bytes["connectivity"] = connectivity_out.size();
     r.bpfv = 8.0 * double(stream.size()) / (double(F) * V);

@@ -5,6 +5,8 @@
 
 #include "cobra/error.hpp"
 #include "codec/clip_table.hpp"
+#include "codec/mesh_parts.hpp"
+#include "coders/attributes/attribute_coder.hpp"
 #include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
@@ -29,13 +31,18 @@ StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const Dec
   return p;
 }
 
-bool is_metadata_tag(const SectionTag& tag) { return tag == kClipsTag; }
+bool is_metadata_tag(const SectionTag& tag) {
+  return tag == kClipsTag || tag == kAttributesTag || tag == kPartsTag || tag == kMaterialsTag;
+}
 
 void read_metadata(StreamPrelude& p, const SectionTag& tag, ByteReader payload) {
   if (std::find(p.metadata_read.begin(), p.metadata_read.end(), tag) != p.metadata_read.end())
     payload.fail("a second " + tag_name(tag) + " section");
   p.metadata_read.push_back(tag);
   if (tag == kClipsTag) p.clips = read_clip_table(payload, p.header.frames);
+  if (tag == kAttributesTag) p.attributes = decode_attributes(payload, p.header.vertices, p.triangles.size());
+  if (tag == kPartsTag) p.parts = read_mesh_parts(payload, p.header.vertices);
+  if (tag == kMaterialsTag) p.materials.assign(reinterpret_cast<const char*>(payload.cursor()), payload.remaining());
 }
 
 uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {

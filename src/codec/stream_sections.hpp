@@ -18,12 +18,15 @@ namespace cobra {
 void check_tag_known(const SectionTag& tag);
 
 // What every frame needs, decoded once: the header, the triangles and the coefficient traversal, and what the
-// optional sections this decoder knows add (the clip table). O(V + T) memory.
+// optional sections this decoder knows add (clips, attributes, parts, materials). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
   std::vector<Triangle> triangles;
   TraversalPlan plan;
   std::vector<Clip> clips;
+  VertexAttributes attributes;
+  std::vector<MeshPart> parts;
+  std::string materials;
   std::vector<SectionTag> metadata_read;  // the optional sections taken in, to refuse a second of one
 };
 StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,

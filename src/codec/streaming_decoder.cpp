@@ -171,6 +171,9 @@ float StreamingDecoder::start_frame() const { return state_->prelude.header.star
 float StreamingDecoder::sample_rate() const { return state_->prelude.header.sample_rate; }
 const std::vector<Triangle>& StreamingDecoder::triangles() const { return state_->prelude.triangles; }
 const std::vector<Clip>& StreamingDecoder::clips() const { return state_->prelude.clips; }
+const VertexAttributes& StreamingDecoder::attributes() const { return state_->prelude.attributes; }
+const std::vector<MeshPart>& StreamingDecoder::parts() const { return state_->prelude.parts; }
+const std::string& StreamingDecoder::materials() const { return state_->prelude.materials; }
 uint32_t StreamingDecoder::bases() const { return state_->bases; }
 uint32_t StreamingDecoder::segment_count() const { return uint32_t(state_->prelude.header.segments.size()); }
 

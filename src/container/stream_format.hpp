@@ -18,6 +18,9 @@ constexpr SectionTag kConnectivityTag = {'C', 'O', 'N', 'N'};
 constexpr SectionTag kBasisTag = {'B', 'A', 'S', 'E'};         // one per temporal segment
 constexpr SectionTag kCoefficientsTag = {'C', 'O', 'E', 'F'};  // one per temporal segment
 constexpr SectionTag kClipsTag = {'c', 'l', 'i', 'p'};         // optional: the clip table
+constexpr SectionTag kAttributesTag = {'a', 't', 't', 'r'};    // optional: static vertex attributes
+constexpr SectionTag kPartsTag = {'p', 'a', 'r', 't'};         // optional: the parts table
+constexpr SectionTag kMaterialsTag = {'m', 'a', 't', 'l'};     // optional: materials as glTF JSON
 
 // Every section: tag[4], u32 payload length, u32 checksum of (tag, length, payload), payload.
 constexpr size_t kSectionHeaderBytes = 12;

@@ -50,19 +50,28 @@ Animation read_animation(const std::string& path, const std::string& mesh_path) 
     parse_pc2(bytes.data(), bytes.size(), path, a);
   else
     parse_mdd(bytes.data(), bytes.size(), path, a);
-  a.triangles = point_cache_triangles(path, mesh_path, a.vertices);
+  Animation mesh = point_cache_mesh(path, mesh_path, a.vertices);
+  a.triangles = std::move(mesh.triangles);
+  a.attributes = std::move(mesh.attributes);
   validate(a);
   return a;
 }
 
+Animation point_cache_mesh(const std::string& cache_path, const std::string& mesh_path, uint32_t vertices) {
+  require_mesh(cache_path, mesh_path);
+  ObjMesh obj = read_obj(mesh_path);
+  if (obj.vertex_count() != vertices)
+    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(obj.vertex_count()) + " vertices but " +
+                                          cache_path + " has " + std::to_string(vertices));
+  Animation mesh;
+  mesh.attributes = obj_attributes(obj);
+  mesh.triangles = std::move(obj.triangles);
+  return mesh;
+}
+
 std::vector<Triangle> point_cache_triangles(const std::string& cache_path, const std::string& mesh_path,
                                             uint32_t vertices) {
-  require_mesh(cache_path, mesh_path);
-  ObjMesh mesh = read_obj(mesh_path);
-  if (mesh.vertex_count() != vertices)
-    throw Error(ErrorCode::kBadInput, mesh_path + ": has " + std::to_string(mesh.vertex_count()) + " vertices but " +
-                                          cache_path + " has " + std::to_string(vertices));
-  return std::move(mesh.triangles);
+  return point_cache_mesh(cache_path, mesh_path, vertices).triangles;
 }
 
 }  // namespace cobra

@@ -14,6 +14,7 @@ struct AnimationWriter::State {
   AnimationFormat format;
   uint32_t frames, vertices, written = 0;
   std::vector<Triangle> triangles;
+  VertexAttributes attributes;
   std::optional<TemporaryFile> cache;  // point caches only
   std::vector<uint8_t> buffer;
   std::vector<float> first_frame;  // for the mesh OBJ, written on commit
@@ -21,7 +22,7 @@ struct AnimationWriter::State {
 
 AnimationWriter::AnimationWriter(const std::string& path, uint32_t frames, uint32_t vertices,
                                  std::vector<Triangle> triangles, float start_frame, float sample_rate,
-                                 const std::string& mesh_path)
+                                 const std::string& mesh_path, const VertexAttributes& attributes)
     : state_(std::make_unique<State>()) {
   State& st = *state_;
   st.path = path;
@@ -30,6 +31,7 @@ AnimationWriter::AnimationWriter(const std::string& path, uint32_t frames, uint3
   st.frames = frames;
   st.vertices = vertices;
   st.triangles = std::move(triangles);
+  st.attributes = attributes;
   if (st.format != AnimationFormat::kObjSequence) {
     st.cache.emplace(path);
     st.cache->append(point_cache_header_bytes(st.format, frames, vertices, start_frame, sample_rate));
@@ -48,7 +50,7 @@ void AnimationWriter::write(const float* positions, uint32_t count) {
   if (st.format == AnimationFormat::kObjSequence) {
     for (uint32_t f = 0; f < count; ++f)
       write_file_atomically(sequence_file_name(st.path, st.written + f),
-                            obj_bytes(positions + f * frame_values, st.vertices, st.triangles));
+                            obj_bytes(positions + f * frame_values, st.vertices, st.triangles, &st.attributes));
   } else {
     st.buffer.clear();
     append_position_bytes(st.format, positions, count * frame_values, st.buffer);
@@ -64,11 +66,12 @@ void AnimationWriter::commit() {
                                                  std::to_string(st.frames) + " frames declared were written");
   if (st.cache) st.cache->commit();
   if (!st.mesh_path.empty() && st.format != AnimationFormat::kObjSequence)
-    write_file_atomically(st.mesh_path, obj_bytes(st.first_frame.data(), st.vertices, st.triangles));
+    write_file_atomically(st.mesh_path, obj_bytes(st.first_frame.data(), st.vertices, st.triangles, &st.attributes));
 }
 
 void write_animation(const std::string& path, const Animation& a, const std::string& mesh_path) {
-  AnimationWriter writer(path, a.frames, a.vertices, a.triangles, a.start_frame, a.sample_rate, mesh_path);
+  AnimationWriter writer(path, a.frames, a.vertices, a.triangles, a.start_frame, a.sample_rate, mesh_path,
+                         a.attributes);
   writer.write(a.positions.data(), a.frames);
   writer.commit();
 }

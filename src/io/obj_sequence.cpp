@@ -91,6 +91,7 @@ Animation read_obj_sequence(const std::string& path) {
   Animation a;
   ObjMesh first = read_obj(files[0]);
   a.vertices = first.vertex_count();
+  a.attributes = obj_attributes(first);  // the first frame's texture coordinates
   a.triangles = std::move(first.triangles);
   a.frames = uint32_t(files.size());
   a.positions.reserve(size_t(a.frames) * a.vertices * 3);

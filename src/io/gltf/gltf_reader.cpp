@@ -205,7 +205,8 @@ Animation read_gltf(const std::string& path, const GltfReadOptions& options) {
   for (int index : animations) {
     gltf::AnimationClip clip = gltf::read_animation(d, index);
     for (int copy = 2; !names.insert(clip.name).second; ++copy) clip.name += " (" + std::to_string(copy) + ")";
-    const uint64_t count = uint64_t(std::floor((clip.end - clip.start) * options.frame_rate + 1e-6)) + 1;
+    // (a thousandth of a frame of slack: times stored as float32 land a hair before k / rate)
+    const uint64_t count = uint64_t(std::floor((clip.end - clip.start) * options.frame_rate + 1e-3)) + 1;
     if (count > (1u << 20)) bad(d, "'" + clip.name + "' lasts " + std::to_string(count) + " frames at this rate");
     a.clips.push_back({clip.name, a.frames, uint32_t(count), float(options.frame_rate)});
     a.frames += uint32_t(count);
