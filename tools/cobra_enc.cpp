@@ -13,7 +13,7 @@ using namespace cobra::tools;
 
 namespace {
 
-nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double seconds) {
+nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double seconds, double read_seconds) {
   nlohmann::json j;
   j["frames"] = r.frames;
   j["vertices"] = r.vertices;
@@ -42,8 +42,11 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
                              {"bytes", s.bytes}, {"kg_error", s.kg_error}, {"max_error", s.max_error},
                              {"first_frame_max_error", s.first_frame_max_error},
                              {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump}});
+  j["clips"] = nlohmann::json::array();
+  for (const Clip& c : r.clips) j["clips"].push_back({{"name", c.name}, {"first_frame", c.first_frame}, {"frames", c.frames}, {"frame_rate", c.frame_rate}});
   j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";
-  j["encode_seconds"] = seconds;
+  j["encode_seconds"] = seconds;      // reading (and baking a glTF) included
+  j["read_seconds"] = read_seconds;   // reading the input, or baking a glTF, alone
   return j;
 }
 
@@ -142,7 +145,9 @@ int main(int argc, char** argv) {
     auto start = std::chrono::steady_clock::now();
     EncodeReport report;
     std::vector<uint8_t> stream;
+    double read_seconds = 0;
     auto encoding = [&](uint32_t frames, uint32_t vertices) {
+      read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       progress.stage("encoding " + std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices");
     };
     // The clips: from --clips, or with --fps one over every frame, named after the input.
@@ -175,7 +180,7 @@ int main(int argc, char** argv) {
     progress.stage("writing " + output);
     write_output_bytes(output, stream);
     if (!stats_path.empty()) {
-      std::string text = stats_json(report, options, seconds).dump(2) + "\n";
+      std::string text = stats_json(report, options, seconds, read_seconds).dump(2) + "\n";
       write_output_bytes(stats_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
     progress.done();

@@ -138,6 +138,14 @@ COBRA_API cobra_status cobra_decoder_clip(const cobra_decoder* decoder, uint32_t
 /* The index of the clip called `name` (or whose index `name` spells); COBRA_ERROR_INVALID_ARGUMENT if none. */
 COBRA_API cobra_status cobra_decoder_find_clip(const cobra_decoder* decoder, const char* name, uint32_t* index);
 
+/* Static per-vertex attributes, when the stream carries them (a glTF or textured OBJ source): texture coordinate
+ * set `set` (2 floats per vertex), COLOR_0 (4, RGBA) or rest-pose normals (3). COBRA_ERROR_INVALID_ARGUMENT if the
+ * stream has no such attribute; capacity counts floats. */
+typedef enum cobra_attribute { COBRA_ATTRIBUTE_TEXCOORD = 0, COBRA_ATTRIBUTE_COLOR = 1, COBRA_ATTRIBUTE_NORMAL = 2 } cobra_attribute;
+COBRA_API cobra_status cobra_decoder_texcoord_sets(const cobra_decoder* decoder, uint32_t* sets);
+COBRA_API cobra_status cobra_decoder_attribute(const cobra_decoder* decoder, cobra_attribute attribute, uint32_t set,
+                                               float* out, size_t capacity);
+
 /* ---- streaming playback: one temporal segment held at a time ---- */
 
 /* Reads the stream at offsets instead of holding it: the head, the connectivity and the section index on open, then a

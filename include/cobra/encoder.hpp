@@ -95,6 +95,7 @@ struct EncodeReport {
   int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA
   int bases_tried = 0;
   std::vector<SegmentReport> segments;
+  std::vector<Clip> clips;
 };
 
 // Encodes; throws cobra::Error on invalid input. report may be null.

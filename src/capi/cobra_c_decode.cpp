@@ -196,6 +196,32 @@ cobra_status cobra_decoder_find_clip(const cobra_decoder* decoder, const char* n
   return guarded([&] { return find_clip_index(decoder, name, index); });
 }
 
+cobra_status cobra_decoder_texcoord_sets(const cobra_decoder* decoder, uint32_t* sets) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && sets, "decoder and sets are required")) return s;
+    *sets = uint32_t(decoder->decoder.attributes().texcoords.size());
+    return COBRA_OK;
+  });
+}
+
+cobra_status cobra_decoder_attribute(const cobra_decoder* decoder, cobra_attribute attribute, uint32_t set, float* out,
+                                     size_t capacity) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && out, "decoder and out are required")) return s;
+    const cobra::VertexAttributes& a = decoder->decoder.attributes();
+    const std::vector<float>* values = attribute == COBRA_ATTRIBUTE_TEXCOORD ? (set < a.texcoords.size() ? &a.texcoords[set] : nullptr)
+                                       : attribute == COBRA_ATTRIBUTE_COLOR  ? &a.colors
+                                       : attribute == COBRA_ATTRIBUTE_NORMAL ? &a.normals
+                                                                             : nullptr;
+    if (!values || values->empty()) return fail(COBRA_ERROR_INVALID_ARGUMENT, "the stream has no such vertex attribute");
+    if (capacity < values->size())
+      return fail(COBRA_ERROR_INVALID_ARGUMENT, "attribute buffer holds " + std::to_string(capacity) + " floats, " +
+                                                    std::to_string(values->size()) + " needed");
+    std::memcpy(out, values->data(), values->size() * sizeof(float));
+    return COBRA_OK;
+  });
+}
+
 cobra_status cobra_stream_decoder_open_file(const char* path, cobra_stream_decoder** decoder) {
   return guarded([&] {
     if (cobra_status s = need(path && decoder, "path and decoder are required")) return s;

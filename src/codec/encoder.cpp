@@ -410,6 +410,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     r.predictor_orders = first.coded.orders;
     r.means_predictor_order = first.coded.means_order;
     r.target = target;
+    r.clips = mesh.clips;
     // Per-segment goals add up to the whole one (errors, sizes) or equal it (max error).
     r.target_met = knobs_fixed || met;
   }

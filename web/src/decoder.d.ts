@@ -86,6 +86,8 @@ export class CobraDecoder {
   clip(name: string | number): CobraClip;
   /** The frames of one clip. */
   clipFrames(name: string | number, out?: Float32Array, options?: FrameOptions): Float32Array;
+  /** A static per-vertex attribute if the stream carries it, else null. */
+  attribute(name: 'uv' | 'color' | 'normal', set?: number): Float32Array | null;
   segment(index: number): CobraSegment;
   segmentOf(frame: number): number;
   /** Frees the decoder's memory in the module. */

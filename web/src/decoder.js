@@ -134,6 +134,36 @@ export class CobraDecoder {
     }
   }
 
+  #attributes = new Map();
+
+  /**
+   * A static per-vertex attribute, when the stream carries it (a glTF or textured OBJ source), else null:
+   * 'uv' (texture coordinate set `set`, 2 floats per vertex), 'color' (RGBA, 4) or 'normal' (rest pose, 3).
+   */
+  attribute(name, set = 0) {
+    const key = `${name}${set}`;
+    if (this.#attributes.has(key)) return this.#attributes.get(key);
+    const kinds = { uv: [0, 2], color: [1, 4], normal: [2, 3] };
+    if (!(name in kinds)) throw new TypeError(`cobra: attribute is 'uv', 'color' or 'normal', not ${name}`);
+    const m = this.module, [kind, components] = kinds[name];
+    let values = null;
+    const sets = m._malloc(4);
+    try {
+      this.#check(m._cobra_decoder_texcoord_sets(this.#live(), sets));
+      const present = name === 'uv' ? set < m.HEAPU32[sets >> 2] : true;
+      if (present) {
+        const floats = this.vertexCount * components, at = this.#scratchFor(floats);
+        // Colours and normals may be absent: the library says so with an error, which here means null.
+        if (m._cobra_decoder_attribute(this.handle, kind, set, at, floats) === 0)
+          values = m.HEAPF32.slice(at >> 2, (at >> 2) + floats);
+      }
+    } finally {
+      m._free(sets);
+    }
+    this.#attributes.set(key, values);
+    return values;
+  }
+
   /** The clip called `name` (or of index `name`); a CobraError ("invalid argument") listing the clips if none. */
   clip(name) {
     const m = this.module, text = new TextEncoder().encode(`${name}\0`);

@@ -24,7 +24,14 @@ export async function openPage(browser, url, viewport = { width: 960, height: 64
     if (message.type() === 'error') errors.push(`console: ${message.text()}`);
   });
   page.on('pageerror', (error) => errors.push(`page: ${error.message}`));
-  page.on('requestfailed', (request) => errors.push(`request: ${request.url()} ${request.failure()?.errorText}`));
+  page.on('requestfailed', async (request) => {
+    // A body the page stopped reading after it had what it needed (three.js's FileLoader streams .gltf text) is
+    // reported as aborted although it was answered: not an error.
+    const failure = request.failure()?.errorText;
+    const response = await request.response().catch(() => null);
+    if (failure === 'net::ERR_ABORTED' && response?.ok()) return;
+    errors.push(`request: ${request.url()} ${failure}`);
+  });
   await page.goto(url);
   return { page, errors };
 }

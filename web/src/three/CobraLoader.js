@@ -4,12 +4,22 @@ import { BufferAttribute, BufferGeometry, DynamicDrawUsage, FileLoader, Loader }
 
 import { CobraDecoder } from '../decoder.js';
 
-/** The geometry of an open stream: frame 0 in a dynamic position attribute, the triangles as its index. */
+/**
+ * The geometry of an open stream: frame 0 in a dynamic position attribute, the triangles as its index, and the
+ * stream's texture coordinates ('uv', 'uv1', ...) and colours when it has them.
+ */
 export function cobraGeometry(decoder) {
   const geometry = new BufferGeometry();
   const positions = new BufferAttribute(decoder.frame(0), 3);
   positions.setUsage(DynamicDrawUsage);
   geometry.setAttribute('position', positions);
+  for (let set = 0; ; ++set) {
+    const uv = decoder.attribute('uv', set);
+    if (!uv) break;
+    geometry.setAttribute(set === 0 ? 'uv' : `uv${set}`, new BufferAttribute(uv, 2));
+  }
+  const colors = decoder.attribute('color');
+  if (colors) geometry.setAttribute('color', new BufferAttribute(colors, 4));
   geometry.setIndex(new BufferAttribute(decoder.triangles, 1));
   geometry.computeVertexNormals();
   geometry.userData.cobra = decoder;
