@@ -15,7 +15,8 @@ using namespace cobra;
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
   const fs::path root = argv[1];
-  for (const char* d : {"decode_stream", "read_pc2", "read_mdd", "read_obj", "roundtrip"}) fs::create_directories(root / d);
+  for (const char* d : {"decode_stream", "read_pc2", "read_mdd", "read_obj", "read_gltf", "roundtrip"})
+    fs::create_directories(root / d);
   int n = 0;
   for (uint32_t frames : {1u, 3u, 9u})
     for (uint32_t side : {2u, 4u, 7u}) {
@@ -24,13 +25,37 @@ int main(int argc, char** argv) {
       o.components = 1 + n % 2, o.unreferenced = n % 3, o.degenerate = n % 2, o.bow_tie = n % 4 == 1;
       Animation a = procedural::make_sheet_animation(o);
       const std::string name = "seed" + std::to_string(n++);
+      // Some with what the optional sections carry: clips, attributes (per vertex, or per corner), parts, materials.
+      if (n % 3 == 1 && frames > 1) a.clips = {{"a", 0, frames / 2 + 1, 30}, {"b", frames / 2 + 1, frames - frames / 2 - 1, 24}};
+      if (!a.clips.empty() && a.clips.back().frames == 0) a.clips.pop_back();
+      if (n % 2 == 0) {
+        a.attributes.texcoords.push_back(std::vector<float>(size_t(a.vertices) * 2));
+        for (size_t i = 0; i < a.attributes.texcoords[0].size(); ++i) a.attributes.texcoords[0][i] = float(i % 7) / 7;
+        a.attributes.colors.assign(size_t(a.vertices) * 4, 0.5f);
+        a.attributes.normals.assign(size_t(a.vertices) * 3, 0.0f);
+        for (size_t v = 0; v < a.vertices; ++v) a.attributes.normals[3 * v + 2] = 1;
+        a.parts = {{"p", 0, a.vertices, 0, 1u | MeshPart::kHasColors | MeshPart::kHasNormals}};
+        a.materials = R"({"materials":[{"name":"m"}]})";
+      } else if (n % 3 == 0) {
+        a.attributes.corner_texcoords = {0, 0, 1, 0, 0, 1};
+        for (size_t t = 0; t < a.triangles.size(); ++t) a.attributes.corner_texcoord_indices.insert(a.attributes.corner_texcoord_indices.end(), {0, 1, 2});
+      }
       EncodeOptions options;
       options.target_kg = n % 2 ? 0.5 : 0.05;
       options.segment_frames = frames == 9 && n % 2 ? 3 : 0;  // some streams of several segments
-      write_file_atomically((root / "decode_stream" / name).string(), encode(a, options));
+      const std::vector<uint8_t> stream = encode(a, options);
+      write_file_atomically((root / "decode_stream" / name).string(), stream);
+      // The stream written back as glTF: binary and JSON seeds for the glTF reader.
+      if (frames > 1) {
+        StreamingDecoder decoder(stream_in_memory(stream.data(), stream.size()));
+        const fs::path glb = root / "read_gltf" / (name + ".glb");
+        write_gltf(glb.string(), decoder, GltfWriteOptions{n % 2 == 0, ""});
+        write_gltf((root / "read_gltf" / (name + ".gltf")).string(), decoder);
+      }
       write_file_atomically((root / "read_pc2" / name).string(), point_cache_bytes(AnimationFormat::kPc2, a));
       write_file_atomically((root / "read_mdd" / name).string(), point_cache_bytes(AnimationFormat::kMdd, a));
-      write_file_atomically((root / "read_obj" / name).string(), obj_bytes(a.vertex(0, 0), a.vertices, a.triangles));
+      write_file_atomically((root / "read_obj" / name).string(),
+                            obj_bytes(a.vertex(0, 0), a.vertices, a.triangles, &a.attributes));
       // The round-trip target's own layout: F-1, V-1, T, indices, int8 positions.
       if (a.vertices <= 64 && a.frames <= 16) {
         std::vector<uint8_t> seed = {uint8_t(a.frames - 1), uint8_t(a.vertices - 1),

@@ -13,7 +13,7 @@ mkdir -p "$corpus"
 build-fuzz/fuzz/cobra_fuzz_corpus "$corpus"
 status=0
 # Inputs that once failed (fuzz/regressions/TARGET/) must keep passing.
-for target in decode_stream read_pc2 read_mdd read_obj roundtrip; do
+for target in decode_stream read_pc2 read_mdd read_obj read_gltf roundtrip; do
   if [ -d "fuzz/regressions/$target" ]; then
     build-fuzz/fuzz/${target}_fuzzer fuzz/regressions/$target/* >build-fuzz/$target-regressions.log 2>&1 ||
       { echo "fuzz $target: a regression input fails again"; tail -n 40 build-fuzz/$target-regressions.log; status=1; }
@@ -28,7 +28,7 @@ report() {
     echo "fuzz $1: FAILED"; tail -n 40 "build-fuzz/$1.log"; status=1; fi
 }
 # Two at a time: one per core.
-for pair in "decode_stream read_pc2" "read_mdd read_obj" "roundtrip"; do
+for pair in "decode_stream read_pc2" "read_mdd read_obj" "read_gltf roundtrip"; do
   pids=""
   for target in $pair; do run "$target" & pids="$pids $!"; done
   set -- $pair

@@ -268,6 +268,12 @@ TEST(GltfBake, StripsAndFansAndPartsOfSeveralNodes) {
   EXPECT_EQ(a.triangles[3], (Triangle{6, 7, 4}));
   expect_near(a.vertex(1, 9), 5, 1, 0, "node b is not animated");
   EXPECT_NE(a.materials.find("\"skin\""), std::string::npos);
+  GltfReadOptions only_b;
+  only_b.mesh_nodes = {"b"};
+  b.write(dir / "test.gltf");
+  const Animation just_b = read_gltf(dir / "test.gltf", only_b);
+  EXPECT_EQ(just_b.vertices, 8u) << "--mesh-node b";
+  EXPECT_EQ(just_b.parts.front().name, "b/0");
   ASSERT_EQ(a.attributes.texcoords.size(), 1u);
   EXPECT_EQ(a.attributes.texcoords[0][2 * 4], 0.0f) << "zeros where a part has no TEXCOORD_0";
 }
@@ -310,6 +316,15 @@ TEST(GltfBake, WhatCannotBeCodedIsRefusedNamingTheFile) {
     const int n = b.node({{"mesh", b.mesh(json::array({{{"attributes", {{"POSITION", p}}}, {"indices", 99}}}))}});
     b.animation("a", {{n, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}}});
     refused(b, "indices accessor out of bounds");  // (tinygltf finds this one)
+  }
+  {
+    GltfBuilder b;
+    const int p = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    const int n = b.node({{"mesh", b.mesh(json::array({{{"attributes", {{"POSITION", p}}}}}))}});
+    b.animation("a", {{n, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}}});
+    b.doc["extensionsUsed"] = {"EXT_meshopt_compression"};
+    b.doc["extensionsRequired"] = {"EXT_meshopt_compression"};
+    refused(b, "requires the extension EXT_meshopt_compression");
   }
   std::ofstream(dir / "text.gltf") << "this is not glTF";
   EXPECT_THROW(read_gltf(dir / "text.gltf"), Error);

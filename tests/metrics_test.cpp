@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "cobra/cobra.hpp"
+#include "test_paths.hpp"
 
 namespace cobra {
 namespace {
@@ -30,14 +34,20 @@ TEST(Metrics, KgMaxAndRmsByHand) {
 }
 
 TEST(Metrics, StedSpatialByHand) {
-  // Stretch one leg of a right triangle to twice its length: relative edge changes 1, 0 and sqrt(5/2) - 1; each
-  // vertex sees two edges, the standard deviation of two values is half their distance, and the mean is 1/3.
+  // Stretch one leg of a right triangle to twice its length: relative edge changes (|e| - |e'|) / |e| of -1, 0 and
+  // 1 - sqrt(5/2), weighted by the original lengths 1, 1, sqrt(2). Every vertex's neighbourhood (its edges and its
+  // 1-ring's) is all three edges, so each has the same weighted standard deviation, and so has their mean.
   Animation a = make(1, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {{0, 1, 2}});
   Animation b = make(1, 3, {0, 0, 0, 2, 0, 0, 0, 1, 0}, {{0, 1, 2}});
+  const double w[3] = {1, 1, std::sqrt(2.0)}, x[3] = {-1, 0, 1 - std::sqrt(2.5)};
+  const double total = w[0] + w[1] + w[2], mean = (w[0] * x[0] + w[1] * x[1] + w[2] * x[2]) / total;
+  double variance = 0;
+  for (int i = 0; i < 3; ++i) variance += w[i] * (x[i] - mean) * (x[i] - mean);
+  const double expected = std::sqrt(variance / total);
   Sted s = sted(a, b);
-  EXPECT_NEAR(s.spatial, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s.spatial, expected, 1e-12);
   EXPECT_EQ(s.temporal, 0.0);
-  EXPECT_NEAR(s.combined, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s.combined, expected, 1e-12);
   EXPECT_EQ(sted(a, a).spatial, 0.0);
 }
 
@@ -47,12 +57,34 @@ TEST(Metrics, StedTemporalByHand) {
   Animation b = make(3, 2, {0, 0, 0, 0, 10, 0, 1, 0, 0, 0, 10, 0, 3, 0, 0, 0, 10, 0});
   const double dt = 0.0003;
   const double l = std::sqrt(0.01 + dt * dt), l2 = std::sqrt(0.04 + dt * dt);
-  const double change = (l2 - l) / l;  // the window covers both steps; their mean length is l
-  const double expected = (change / 2 * 2 + 0 + 0) / 4;  // std of {0, change} at both steps of vertex 0; vertex 1 still
+  // |l' - l| over the original's local mean speed (the window covers both steps: l), summed over the V (F - 1)
+  // temporal edges and averaged; vertex 1 rests in both.
+  const double expected = ((l2 - l) / l) / 4;
   Sted s = sted(a, b);
   EXPECT_NEAR(s.temporal, expected, 1e-12);
   EXPECT_EQ(s.spatial, 0.0) << "no triangles, no spatial part";
   EXPECT_NEAR(s.combined, 0.3048 * dt * expected, 1e-15);
+}
+
+// The definition as the authors' tool computes it (../shared/paper/NOTES.md), against the reference values of
+// ../shared/checks/sted.
+TEST(Metrics, StedMatchesTheReferenceTool) {
+  const std::filesystem::path checks = data_directory() / ".." / "checks" / "sted";
+  const std::filesystem::path original = data_directory() / "fox_walk" / "fox_walk";
+  if (!std::filesystem::exists(checks / "expected.json") || !std::filesystem::exists(original.string() + ".pc2"))
+    GTEST_SKIP() << checks << " or " << original << ".pc2 is missing: set COBRA_DATA";
+  const Animation a = read_animation(original.string() + ".pc2", original.string() + ".obj");
+  const Animation b = read_animation((checks / "fox_walk_distorted.pc2").string(), original.string() + ".obj");
+  std::ifstream in(checks / "expected.json");
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  const Sted s = sted(a, b);
+  EXPECT_NEAR(s.combined, expected["STED"].get<double>(), 1e-6);
+  EXPECT_NEAR(s.spatial, expected["STED_spatial"].get<double>(), 1e-6);
+  EXPECT_NEAR(s.temporal, expected["STED_temporal"].get<double>(), 1e-6);
+  EXPECT_NEAR(kg_error(a, b), expected["KG"].get<double>(), 1e-5);
+  std::printf("STED %.7f (spatial %.7f, temporal %.7f); the reference: %.7f (%.7f, %.7f)\n", s.combined, s.spatial,
+              s.temporal, expected["STED"].get<double>(), expected["STED_spatial"].get<double>(),
+              expected["STED_temporal"].get<double>());
 }
 
 TEST(Metrics, ShapesMustMatch) {

@@ -16,6 +16,7 @@ struct GltfReadOptions {
   std::vector<std::string> mesh_nodes;  // names of the mesh nodes to take; empty: every mesh node of the scene
   std::vector<std::string> animations;  // names or indices of the animations to bake; empty: all, in file order
   double frame_rate = 30;               // each animation sampled at t = t0 + k / rate while t <= t1
+  uint64_t max_values = uint64_t(1) << 32;  // the baked positions (F x V x 3 floats) are held in memory: at most this
 };
 
 // Bakes a glTF file as the specification evaluates it: the default scene's node hierarchy, TRS and matrices,

@@ -28,30 +28,37 @@ double sted_normalisation(const Animation& a) {
 
 namespace {
 
-// Undirected edges of the triangles, each once, and per vertex the edges around it.
-std::vector<std::vector<std::pair<uint32_t, uint32_t>>> edges_around(const Animation& a) {
-  std::set<std::pair<uint32_t, uint32_t>> edges;
+using Edge = std::pair<uint32_t, uint32_t>;
+
+// Undirected edges of the triangles, each once (as indices into the returned list), and per vertex its neighbourhood
+// N(v) of topological width 1: every edge incident to v or to a vertex of its 1-ring.
+std::vector<Edge> unique_edges(const Animation& a) {
+  std::set<Edge> edges;
   for (const Triangle& t : a.triangles)
     for (int k = 0; k < 3; ++k) {
-      uint32_t u = t[k], w = t[(k + 1) % 3];
+      const uint32_t u = t[size_t(k)], w = t[size_t((k + 1) % 3)];
       if (u != w) edges.insert({std::min(u, w), std::max(u, w)});
     }
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> around(a.vertices);
-  for (const auto& e : edges) {
-    around[e.first].push_back(e);
-    around[e.second].push_back(e);
-  }
-  return around;
+  return std::vector<Edge>(edges.begin(), edges.end());
 }
 
-double standard_deviation(const std::vector<double>& x) {
-  if (x.empty()) return 0;
-  double mean = 0;
-  for (double v : x) mean += v;
-  mean /= double(x.size());
-  double var = 0;
-  for (double v : x) var += (v - mean) * (v - mean);
-  return std::sqrt(var / double(x.size()));
+std::vector<std::vector<uint32_t>> neighbourhoods(const Animation& a, const std::vector<Edge>& edges) {
+  std::vector<std::vector<uint32_t>> incident(a.vertices), ring(a.vertices);
+  for (uint32_t e = 0; e < edges.size(); ++e) {
+    incident[edges[e].first].push_back(e);
+    incident[edges[e].second].push_back(e);
+    ring[edges[e].first].push_back(edges[e].second);
+    ring[edges[e].second].push_back(edges[e].first);
+  }
+  std::vector<std::vector<uint32_t>> around(a.vertices);
+  for (uint32_t v = 0; v < a.vertices; ++v) {
+    std::vector<uint32_t>& n = around[v];
+    n = incident[v];
+    for (uint32_t u : ring[v]) n.insert(n.end(), incident[u].begin(), incident[u].end());
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  return around;
 }
 
 }  // namespace
@@ -74,56 +81,53 @@ Sted sted(const Animation& a, const Animation& b, const StedParameters& p) {
   const double unit = scale > 0 ? 1.0 / scale : 1.0;
   Sted s;
 
-  // Spatial part.
-  const auto around = edges_around(a);
+  // Spatial part: per frame, each edge's relative length change; per vertex the standard deviation of it over N(v),
+  // weighted by the original edge lengths; summed over frames and vertices, divided by V F.
+  const std::vector<Edge> edges = unique_edges(a);
+  const std::vector<std::vector<uint32_t>> around = neighbourhoods(a, edges);
+  std::vector<double> length(edges.size()), deviation(edges.size());
   double spatial_sum = 0;
-  size_t spatial_count = 0;
-  std::vector<double> relative;
-  for (uint32_t f = 0; f < a.frames; ++f)
-    for (uint32_t v = 0; v < a.vertices; ++v) {
-      relative.clear();
-      for (const auto& [i, j] : around[v]) {
-        double original = distance(a.vertex(f, i), a.vertex(f, j)) * unit;
-        if (original <= 0) continue;
-        relative.push_back((distance(b.vertex(f, i), b.vertex(f, j)) * unit - original) / original);
-      }
-      if (relative.empty()) continue;
-      spatial_sum += standard_deviation(relative);
-      ++spatial_count;
+  for (uint32_t f = 0; f < a.frames; ++f) {
+    for (size_t e = 0; e < edges.size(); ++e) {
+      length[e] = distance(a.vertex(f, edges[e].first), a.vertex(f, edges[e].second)) * unit;
+      const double decoded = distance(b.vertex(f, edges[e].first), b.vertex(f, edges[e].second)) * unit;
+      deviation[e] = length[e] > 0 ? (length[e] - decoded) / length[e] : 0.0;
     }
-  s.spatial = spatial_count ? spatial_sum / double(spatial_count) : 0;
+    for (uint32_t v = 0; v < a.vertices; ++v) {
+      double weight = 0, mean = 0;
+      for (uint32_t e : around[v]) weight += length[e], mean += length[e] * deviation[e];
+      if (weight <= 0) continue;
+      mean /= weight;
+      double variance = 0;
+      for (uint32_t e : around[v]) variance += length[e] * (deviation[e] - mean) * (deviation[e] - mean);
+      spatial_sum += std::sqrt(variance / weight);
+    }
+  }
+  s.spatial = spatial_sum / (double(a.vertices) * a.frames);
 
-  // Temporal part.
+  // Temporal part: the length of each vertex's temporal edge (its step, normalised, with dt as the time axis), its
+  // change against the original's relative to the original's local mean over the frames (f - window, f + window].
   if (a.frames >= 2) {
-    const uint32_t steps = a.frames - 1;
-    std::vector<double> l(steps), l2(steps), change(steps);
+    const uint32_t steps = a.frames - 1;  // temporal edges f = 1 .. F-1, stored at f - 1
+    const int64_t w = p.window;
+    std::vector<double> l(steps), l2(steps);
     double temporal_sum = 0;
-    size_t temporal_count = 0;
-    std::vector<double> window;
     for (uint32_t v = 0; v < a.vertices; ++v) {
       for (uint32_t f = 0; f < steps; ++f) {
-        double d = distance(a.vertex(f + 1, v), a.vertex(f, v)) * unit;
-        double d2 = distance(b.vertex(f + 1, v), b.vertex(f, v)) * unit;
+        const double d = distance(a.vertex(f + 1, v), a.vertex(f, v)) * unit;
+        const double d2 = distance(b.vertex(f + 1, v), b.vertex(f, v)) * unit;
         l[f] = std::sqrt(d * d + p.dt * p.dt);
         l2[f] = std::sqrt(d2 * d2 + p.dt * p.dt);
       }
-      for (uint32_t f = 0; f < steps; ++f) {
-        const uint32_t lo = f >= uint32_t(p.window) ? f - uint32_t(p.window) : 0;
-        const uint32_t hi = std::min(steps - 1, f + uint32_t(p.window));
+      for (int64_t f = 0; f < int64_t(steps); ++f) {
+        const int64_t lo = std::max<int64_t>(0, f - w + 1), hi = std::min<int64_t>(int64_t(steps) - 1, f + w);
         double mean = 0;
-        for (uint32_t g = lo; g <= hi; ++g) mean += l[g];
+        for (int64_t g = lo; g <= hi; ++g) mean += l[size_t(g)];
         mean /= double(hi - lo + 1);
-        change[f] = (l2[f] - l[f]) / mean;
-      }
-      for (uint32_t f = 0; f < steps; ++f) {
-        const uint32_t lo = f >= uint32_t(p.window) ? f - uint32_t(p.window) : 0;
-        const uint32_t hi = std::min(steps - 1, f + uint32_t(p.window));
-        window.assign(change.begin() + lo, change.begin() + hi + 1);
-        temporal_sum += standard_deviation(window);
-        ++temporal_count;
+        temporal_sum += std::fabs(l2[size_t(f)] - l[size_t(f)]) / mean;
       }
     }
-    s.temporal = temporal_count ? temporal_sum / double(temporal_count) : 0;
+    s.temporal = temporal_sum / (double(a.vertices) * steps);
   }
   s.combined = std::sqrt(s.spatial * s.spatial + p.c * p.c * s.temporal * s.temporal);
   return s;

@@ -9,9 +9,37 @@
 namespace cobra {
 namespace {
 
+// Draco sizes its attribute buffers from the point count and attribute descriptors before it decodes anything, so a
+// hostile blob could make it allocate without bound: its header and descriptors are checked against what the encoder
+// writes first. Draco 1.5.5, point-cloud bitstream 2.3: "DRACO", major, minor, encoder type (0: point cloud), method (0:
+// sequential), u16 flags (0: no metadata), i32 points; u8 attribute decoders, each: varint attributes, per attribute
+// u8 type, u8 data type (9: float32), u8 components, u8 normalized, varint unique id, then a u8 decoder type each.
+void check_point_cloud_layout(ByteReader& in, ByteReader blob, uint32_t points, const std::vector<int>& components) {
+  static const uint8_t kHeader[] = {'D', 'R', 'A', 'C', 'O', 2, 3, 0, 0, 0, 0};
+  for (uint8_t expected : kHeader)
+    if (blob.get_u8() != expected) in.fail("the vertex attributes are not a Draco 2.3 sequential point cloud");
+  if (blob.get_u32() != points) in.fail("the vertex attributes hold the wrong number of points");
+  const uint8_t decoders = blob.get_u8();
+  size_t seen = 0;
+  for (uint8_t d = 0; d < decoders; ++d) {
+    const uint64_t count = blob.get_count(components.size() - seen, "attributes of a Draco decoder");
+    if (count == 0) in.fail("a Draco attribute decoder holds no attribute");
+    for (uint64_t i = 0; i < count; ++i, ++seen) {
+      blob.get_u8();  // attribute type
+      const uint8_t data_type = blob.get_u8(), n = blob.get_u8();
+      blob.get_u8();  // normalized
+      if (data_type != 9 || n != components[seen] || blob.get_varint() != seen)
+        in.fail("a vertex attribute is not what it must be (float32, its size, its id)");
+    }
+    for (uint64_t i = 0; i < count; ++i) blob.get_u8();  // the attributes' decoder types
+  }
+  if (seen != components.size()) in.fail("the vertex attributes are fewer than declared");
+}
+
 // The Draco point cloud in `blob`: `points` points, attribute unique id i of `components[i]` floats each.
 std::vector<std::vector<float>> point_cloud(ByteReader& in, ByteReader blob, uint32_t points,
                                             const std::vector<int>& components) {
+  check_point_cloud_layout(in, blob, points, components);
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(blob.cursor()), blob.remaining());
   draco::Decoder decoder;

@@ -52,10 +52,11 @@ bool looks_like_gltf(const std::string& path) {
   return first != std::string::npos && text[first] == '{' && text.find("\"asset\"") != std::string::npos;
 }
 
-Document load_document(const std::string& path) {
+Document load_document(const std::string& path) { return load_document(read_file_bytes(path), path); }
+
+Document load_document(const std::vector<uint8_t>& bytes, const std::string& path) {
   Document d;
   d.path = path;
-  const std::vector<uint8_t> bytes = read_file_bytes(path);
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), kBinaryMagic, 4) == 0;
   d.json = document_json(bytes, path);
   if (!d.json.is_object() || !d.json.contains("asset"))

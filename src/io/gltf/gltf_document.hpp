@@ -16,6 +16,8 @@ struct Document {
 
 // Throws kIo if the file cannot be read, kBadInput naming it if it is not glTF.
 Document load_document(const std::string& path);
+// The same from the file's bytes (external buffers are looked for beside `path`).
+Document load_document(const std::vector<uint8_t>& bytes, const std::string& path);
 
 // Whether the file starts like a glTF file (the binary magic, or a JSON object with an "asset").
 bool looks_like_gltf(const std::string& path);

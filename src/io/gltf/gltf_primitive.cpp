@@ -2,6 +2,7 @@
 
 #include <draco/compression/decode.h>
 
+#include <cmath>
 #include <map>
 
 #include "cobra/error.hpp"
@@ -129,6 +130,17 @@ std::vector<Triangle> triangles_of(const std::vector<uint32_t>& index, int mode)
   return t;
 }
 
+// Accessor values that must be indices (vertex indices, joints): whole numbers from 0 below 2^31.
+std::vector<uint32_t> as_indices(const Document& d, const std::vector<double>& values, const std::string& what) {
+  std::vector<uint32_t> out;
+  out.reserve(values.size());
+  for (double v : values) {
+    if (!(v >= 0 && v < 2147483648.0) || v != std::floor(v)) bad(d, what, "holds a value that is not an index");
+    out.push_back(uint32_t(v));
+  }
+  return out;
+}
+
 }  // namespace
 
 PrimitiveData read_primitive(const Document& d, const tinygltf::Primitive& p, const std::string& what) {
@@ -155,9 +167,7 @@ PrimitiveData read_primitive(const Document& d, const tinygltf::Primitive& p, co
   if (draco_extension == p.extensions.end()) {
     std::vector<uint32_t> index;
     if (p.indices >= 0) {
-      const AccessorValues v = read_accessor(d, p.indices, {1}, what + " indices");
-      index.reserve(v.count);
-      for (double i : v.values) index.push_back(uint32_t(i));
+      index = as_indices(d, read_accessor(d, p.indices, {1}, what + " indices").values, what + " indices");
     } else {
       for (uint32_t i = 0; i < out.vertices; ++i) index.push_back(i);
     }
@@ -170,8 +180,7 @@ PrimitiveData read_primitive(const Document& d, const tinygltf::Primitive& p, co
   for (int set = 0; source->has("JOINTS_" + std::to_string(set)); ++set) {
     const std::string n = std::to_string(set);
     if (!source->has("WEIGHTS_" + n)) bad(d, what, "has JOINTS_" + n + " without WEIGHTS_" + n);
-    std::vector<double> joints = source->values("JOINTS_" + n, 4);
-    out.joints.emplace_back(joints.begin(), joints.end());
+    out.joints.push_back(as_indices(d, source->values("JOINTS_" + n, 4), what + " JOINTS_" + n));
     out.weights.push_back(source->values("WEIGHTS_" + n, 4));
   }
   for (int set = 0; source->has("TEXCOORD_" + std::to_string(set)); ++set)

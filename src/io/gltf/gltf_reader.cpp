@@ -9,6 +9,7 @@
 #include "io/gltf/gltf_animation.hpp"
 #include "io/gltf/gltf_document.hpp"
 #include "io/gltf/gltf_primitive.hpp"
+#include "io/gltf/gltf_reader.hpp"
 #include "io/gltf/gltf_scene.hpp"
 
 namespace cobra {
@@ -31,6 +32,21 @@ struct Placed {
 std::string node_name(const tinygltf::Model& m, int node) {
   const std::string& name = m.nodes[size_t(node)].name;
   return name.empty() ? "node " + std::to_string(node) : name;
+}
+
+// Extensions a file may require: those the baking reads, and those of materials and images, which travel verbatim.
+// Anything else changes what the geometry is (meshopt-compressed buffers, GPU instancing): refused, not guessed.
+void check_extensions(const Document& d) {
+  auto supported = [](const std::string& e) {
+    return e == "KHR_mesh_quantization" || e == "KHR_draco_mesh_compression" || e == "KHR_texture_transform" ||
+           e == "KHR_texture_basisu" || e == "EXT_texture_webp" || e == "EXT_texture_avif" || e == "KHR_lights_punctual" ||
+           e.rfind("KHR_materials_", 0) == 0;
+  };
+  for (const std::string& e : d.model.extensionsRequired)
+    if (!supported(e)) bad(d, "requires the extension " + e + ", which cobra cannot bake");
+  for (size_t i = 0; i < d.model.nodes.size(); ++i)
+    if (d.model.nodes[i].extensions.count("EXT_mesh_gpu_instancing"))
+      bad(d, "node " + std::to_string(i) + " uses EXT_mesh_gpu_instancing, which cobra cannot bake");
 }
 
 std::vector<int> chosen_animations(const Document& d, const std::vector<std::string>& asked) {
@@ -124,9 +140,13 @@ void place(const Placed& p, const gltf::NodePose& pose, const std::vector<Eigen:
 bool is_gltf_file(const std::string& path) { return gltf::looks_like_gltf(path); }
 
 Animation read_gltf(const std::string& path, const GltfReadOptions& options) {
+  return gltf::bake(gltf::load_document(path), options);
+}
+
+Animation gltf::bake(const Document& d, const GltfReadOptions& options) {
   if (!(options.frame_rate > 0) || !std::isfinite(options.frame_rate))
     throw Error(ErrorCode::kInvalidArgument, "the glTF sampling rate must be a positive number");
-  const Document d = gltf::load_document(path);
+  check_extensions(d);
   const gltf::Scene scene(d);
   const std::vector<int> animations = chosen_animations(d, options.animations);
   const std::vector<int> nodes = chosen_mesh_nodes(d, scene, options.mesh_nodes);
@@ -206,13 +226,18 @@ Animation read_gltf(const std::string& path, const GltfReadOptions& options) {
     gltf::AnimationClip clip = gltf::read_animation(d, index);
     for (int copy = 2; !names.insert(clip.name).second; ++copy) clip.name += " (" + std::to_string(copy) + ")";
     // (a thousandth of a frame of slack: times stored as float32 land a hair before k / rate)
-    const uint64_t count = uint64_t(std::floor((clip.end - clip.start) * options.frame_rate + 1e-3)) + 1;
-    if (count > (1u << 20)) bad(d, "'" + clip.name + "' lasts " + std::to_string(count) + " frames at this rate");
+    const double span = std::floor((clip.end - clip.start) * options.frame_rate + 1e-3);
+    if (!(span < double(1u << 20))) bad(d, "'" + clip.name + "' lasts more than 2^20 frames at this rate");
+    const uint64_t count = uint64_t(span) + 1;
+    if (a.frames + count > (1u << 20)) bad(d, "its animations last more than 2^20 frames at this rate");
     a.clips.push_back({clip.name, a.frames, uint32_t(count), float(options.frame_rate)});
     a.frames += uint32_t(count);
     clips.push_back(std::move(clip));
   }
   a.sample_rate = 1.0f;
+  if (uint64_t(a.frames) * a.vertices * 3 > options.max_values)
+    bad(d, "baking gives " + std::to_string(a.frames) + " frames of " + std::to_string(a.vertices) +
+               " vertices, more than GltfReadOptions::max_values floats");
   a.positions.resize(size_t(a.frames) * a.vertices * 3);
   for (size_t c = 0; c < clips.size(); ++c)
     for (uint32_t k = 0; k < a.clips[c].frames; ++k) {
