@@ -17,7 +17,7 @@ struct Setting {
   const char* name;
   double target_kg;
 };
-constexpr Setting kSettings[] = {{"default", EncodeOptions().target_kg}, {"kg0.3", 0.3}, {"kg0.05", 0.05}};
+const Setting kSettings[] = {{"default", EncodeOptions().target_kg}, {"kg0.3", 0.3}, {"kg0.05", 0.05}};
 
 const Animation& load(const std::string& name) {
   static std::map<std::string, Animation> cache;

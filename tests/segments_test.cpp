@@ -114,3 +114,29 @@ TEST(Segments, AutomaticChoiceKeepsOnePcaOverAUniformClip) {
 
 }  // namespace
 }  // namespace cobra
+
+namespace cobra {
+namespace {
+
+TEST(Progress, ReportsAShareThatOnlyGrowsToOne) {
+  Animation a = procedural::make_sheet_animation({20, 15, 120});
+  EncodeOptions o;
+  o.segment_frames = 40;
+  std::vector<double> seen;
+  std::vector<std::string> stages;
+  o.progress = [&](double done, const char* stage) {
+    seen.push_back(done);
+    stages.push_back(stage);
+  };
+  const std::vector<uint8_t> with = encode(a, o);
+  ASSERT_GT(seen.size(), 10u);
+  for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_EQ(stages.front(), "scanning");
+  EXPECT_EQ(stages.back(), "encoding");
+  o.progress = nullptr;
+  EXPECT_EQ(encode(a, o), with) << "watching changes nothing";
+}
+
+}  // namespace
+}  // namespace cobra

@@ -37,6 +37,39 @@ TEST_F(Tools, HelpExitsZero) {
   EXPECT_EQ(run(std::string(COBRA_DEC_PATH) + " --help >/dev/null"), 0);
 }
 
+TEST_F(Tools, HelpListsEnumOptionsByName) {
+  const std::string help = dir / "help.txt";
+  ASSERT_EQ(run(std::string(COBRA_ENC_PATH) + " --help > " + help), 0);
+  std::ifstream in(help);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("--basis-coding cobra|float32|float64"), std::string::npos) << text;
+  EXPECT_NE(text.find("--clip-basis auto|shared|separate"), std::string::npos);
+  EXPECT_EQ(text.find("->"), std::string::npos) << "no enum numbers";
+  EXPECT_EQ(run(enc + dir / "in.pc2 --mesh " + dir / "in.obj -o " + dir / "e.cobra --basis-coding FLOAT32"), 0)
+      << "names in any case";
+  EXPECT_EQ(run(enc + dir / "in.pc2 --mesh " + dir / "in.obj -o " + dir / "f.cobra --basis-coding bogus"), 2);
+}
+
+// A progress line (stage, percent, elapsed, estimate) on a terminal only: util-linux's `script` gives the tool one.
+TEST_F(Tools, ShowProgressOnATerminalOnly) {
+  Animation a = procedural::make_sheet_animation({60, 50, 150});
+  write_animation(dir / "big.pc2", a, dir / "big.obj");
+  const std::string encode = std::string(COBRA_ENC_PATH) + " " + dir / "big.pc2 --mesh " + dir / "big.obj -f -o " + dir / "big.cobra";
+  ASSERT_EQ(run("script -qfec '" + encode + "' /dev/null > " + dir / "tty.txt"), 0);
+  std::ifstream tty(dir / "tty.txt");
+  const std::string shown((std::istreambuf_iterator<char>(tty)), std::istreambuf_iterator<char>());
+  EXPECT_NE(shown.find("encoding 150 frames x 3000 vertices: "), std::string::npos) << shown;
+  EXPECT_NE(shown.find("%"), std::string::npos) << shown;
+  ASSERT_EQ(std::system((encode + " 2> " + dir / "pipe.txt").c_str()), 0);
+  std::ifstream pipe(dir / "pipe.txt");
+  const std::string piped((std::istreambuf_iterator<char>(pipe)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(piped.find("%"), std::string::npos) << "no progress when stderr is not a terminal: " << piped;
+  ASSERT_EQ(run("script -qfec '" + encode + " -q' /dev/null > " + dir / "quiet.txt"), 0);
+  std::ifstream quiet(dir / "quiet.txt");
+  const std::string quiet_text((std::istreambuf_iterator<char>(quiet)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(quiet_text.find("%"), std::string::npos) << "-q: " << quiet_text;
+}
+
 TEST_F(Tools, RefusesToOverwriteWithoutForce) {
   const std::string out = dir / "a.cobra";
   ASSERT_EQ(run(enc + dir / "in.pc2" + " --mesh " + dir / "in.obj" + " -o " + out), 0);

@@ -116,8 +116,7 @@ int main(int argc, char** argv) {
         const uint32_t count = std::min(chunk, frames - first);
         decoder.decode_frames(first_frame + first, count, positions.data(), max_bases ? max_bases : UINT32_MAX);
         writer.write(positions.data(), count);
-        progress.stage("decoding " + input + ": frame " + std::to_string(first + count) + " of " +
-                       std::to_string(frames));
+        progress.update("decoding " + input, double(first + count) / frames);
       }
       writer.commit();
     }

@@ -84,27 +84,21 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--basis-step", options.basis_step, "COBRA basis quantisation constant Q (Eq. 19)")
       ->check(CLI::PositiveNumber);
-  std::map<std::string, BasisCoding> codings{{"cobra", BasisCoding::kCobra}, {"float32", BasisCoding::kFloat32},
-                                             {"float64", BasisCoding::kFloat64}};
-  app.add_option("--basis-coding", options.basis_coding,
-                 "cobra (default), or float32/float64: the basis stored raw, as most PCA codecs do")
-      ->transform(CLI::CheckedTransformer(codings, CLI::ignore_case));
-  std::map<std::string, BasisQuantisation> quantisations{
-      {"cobra", BasisQuantisation::kCobra}, {"cobra-exact", BasisQuantisation::kCobraExact},
-      {"uniform", BasisQuantisation::kUniform}, {"inverse-eigenvalue", BasisQuantisation::kInverseEigenvalue}};
-  app.add_option("--basis-quantisation", options.basis_quantisation,
-                 "cobra (default: Eq. 19 through the power law), cobra-exact, uniform (Amjoun) or inverse-eigenvalue "
-                 "(Heu)")
-      ->transform(CLI::CheckedTransformer(quantisations, CLI::ignore_case));
-  std::map<std::string, BasisPrediction> predictions{
-      {"cobra", BasisPrediction::kCobra}, {"cob1", BasisPrediction::kPhysical1}, {"cob2", BasisPrediction::kPhysical2},
-      {"cob3", BasisPrediction::kPhysical3}, {"cob4", BasisPrediction::kPhysical4}, {"lpc1", BasisPrediction::kLpc1},
-      {"lpc2", BasisPrediction::kLpc2}, {"lpc3", BasisPrediction::kLpc3}, {"lpc4", BasisPrediction::kLpc4},
-      {"none", BasisPrediction::kNone}};
-  app.add_option("--basis-prediction", options.basis_prediction,
-                 "cobra (default: per vector the best physical predictor), cob1..cob4 (one physical predictor), "
-                 "lpc1..lpc4, or none")
-      ->transform(CLI::CheckedTransformer(predictions, CLI::ignore_case));
+  add_enum_option(app, "--basis-coding", options.basis_coding,
+                  {{"cobra", BasisCoding::kCobra}, {"float32", BasisCoding::kFloat32}, {"float64", BasisCoding::kFloat64}},
+                  "cobra (default), or float32/float64: the basis stored raw, as most PCA codecs do");
+  add_enum_option(app, "--basis-quantisation", options.basis_quantisation,
+                  {{"cobra", BasisQuantisation::kCobra}, {"cobra-exact", BasisQuantisation::kCobraExact},
+                   {"uniform", BasisQuantisation::kUniform}, {"inverse-eigenvalue", BasisQuantisation::kInverseEigenvalue}},
+                  "cobra (default: Eq. 19 through the power law), cobra-exact, uniform (Amjoun) or inverse-eigenvalue "
+                  "(Heu)");
+  add_enum_option(app, "--basis-prediction", options.basis_prediction,
+                  {{"cobra", BasisPrediction::kCobra}, {"cob1", BasisPrediction::kPhysical1},
+                   {"cob2", BasisPrediction::kPhysical2}, {"cob3", BasisPrediction::kPhysical3},
+                   {"cob4", BasisPrediction::kPhysical4}, {"lpc1", BasisPrediction::kLpc1}, {"lpc2", BasisPrediction::kLpc2},
+                   {"lpc3", BasisPrediction::kLpc3}, {"lpc4", BasisPrediction::kLpc4}, {"none", BasisPrediction::kNone}},
+                  "cobra (default: per vector the best physical predictor), cob1..cob4 (one physical predictor), "
+                  "lpc1..lpc4, or none");
   app.add_option("--segment-frames", options.segment_frames,
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")
@@ -122,11 +116,9 @@ int main(int argc, char** argv) {
   app.add_option("--mesh-node", gltf.mesh_nodes, "glTF: bake only this mesh node (repeatable; default: every one)");
   app.add_option("--animation", gltf.animations,
                  "glTF: bake only this animation, by name or index (repeatable; default: all, each a clip)");
-  std::map<std::string, ClipBasis> clip_bases{
-      {"auto", ClipBasis::kAuto}, {"shared", ClipBasis::kShared}, {"separate", ClipBasis::kSeparate}};
-  app.add_option("--clip-basis", options.clip_basis,
-                 "auto (default: whichever the rate model prefers), shared (one PCA over whole clips) or separate")
-      ->transform(CLI::CheckedTransformer(clip_bases, CLI::ignore_case));
+  add_enum_option(app, "--clip-basis", options.clip_basis,
+                  {{"auto", ClipBasis::kAuto}, {"shared", ClipBasis::kShared}, {"separate", ClipBasis::kSeparate}},
+                  "auto (default: whichever the rate model prefers), shared (one PCA over whole clips) or separate");
   app.add_option("--threads", options.threads, "threads to use (default 0: every core; the stream is the same)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
@@ -148,7 +140,9 @@ int main(int argc, char** argv) {
     double read_seconds = 0;
     auto encoding = [&](uint32_t frames, uint32_t vertices) {
       read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      progress.stage("encoding " + std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices");
+      const std::string what = std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices";
+      progress.stage("encoding " + what);
+      options.progress = [&progress, what](double done, const char* stage) { progress.update(std::string(stage) + " " + what, done); };
     };
     // The clips: from --clips, or with --fps one over every frame, named after the input.
     auto name_clips = [&](Animation& a, uint32_t frames) {

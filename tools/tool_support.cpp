@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <mutex>
 #include <thread>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -91,8 +92,28 @@ void DeferInterrupts::stop_if_interrupted() const {
   if (pending_interrupt() != 0) throw Interrupted{};
 }
 
-Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)) {}
+namespace {
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+Progress::Progress(bool quiet) : active_(!quiet && isatty(STDERR_FILENO)), start_(now_seconds()) {}
 Progress::~Progress() { done(); }
+
+void Progress::update(const std::string& stage_name, double share) {
+  if (!active_) return;
+  const double now = now_seconds(), elapsed = now - start_;
+  if (now - last_ < 0.1 && share < 1) return;
+  last_ = now;
+  char line[160];
+  if (share > 0.02 && elapsed > 0.5)
+    std::snprintf(line, sizeof line, "%s: %3.0f%% (%.1f s, about %.1f s left)", stage_name.c_str(), 100 * share,
+                  elapsed, elapsed * (1 - share) / share);
+  else
+    std::snprintf(line, sizeof line, "%s: %3.0f%% (%.1f s)", stage_name.c_str(), 100 * share, elapsed);
+  stage(line);
+}
 
 void Progress::stage(const std::string& text) {
   if (!active_) return;

@@ -2,8 +2,10 @@
 #pragma once
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,28 @@ void refuse_to_overwrite(const std::string& path, bool force);
 std::vector<uint8_t> read_input_bytes(const std::string& path);
 // "-" writes standard output; otherwise atomically (temporary file beside it, then rename).
 void write_output_bytes(const std::string& path, const std::vector<uint8_t>& bytes);
+
+// An option taking one of the names of `names` (any case), shown in --help as NAME1|NAME2|... in the given order
+// (CLI11 would print the mapping to the enum's numbers).
+template <typename Enum>
+CLI::Option* add_enum_option(CLI::App& app, const std::string& flag, Enum& value,
+                             const std::vector<std::pair<std::string, Enum>>& names, const std::string& help) {
+  std::string shown;
+  for (const auto& [name, e] : names) shown += (shown.empty() ? "" : "|") + name;
+  // The name becomes the enum's number, which CLI11 then stores.
+  CLI::Validator by_name(
+      [names, shown](std::string& input) -> std::string {
+        const std::string given = CLI::detail::to_lower(input);
+        for (const auto& [name, e] : names)
+          if (CLI::detail::to_lower(name) == given) {
+            input = std::to_string(static_cast<int>(e));
+            return "";
+          }
+        return input + " is not one of " + shown;
+      },
+      "");
+  return app.add_option(flag, value, help)->transform(by_name)->type_name(shown);
+}
 
 // A file's name without its folder and extension ("dir/walk.pc2" -> "walk"): the default name of a clip.
 std::string input_stem(const std::string& path);
@@ -40,17 +64,20 @@ class DeferInterrupts {
 };
 struct Interrupted {};
 
-// A status line on stderr, only when stderr is a terminal and not quiet; cleared by done().
+// A status line on stderr, only when stderr is a terminal and not quiet; cleared by done(). With a share done, it
+// shows "stage: 42% (3.1 s, about 4.3 s left)", as zstd does, redrawn at most every tenth of a second.
 class Progress {
  public:
   explicit Progress(bool quiet);
   ~Progress();
   void stage(const std::string& text);
+  void update(const std::string& stage, double done);
   void done();
 
  private:
   bool active_;
   bool shown_ = false;
+  double start_, last_ = -1;
 };
 
 struct UsageError {

@@ -2,6 +2,7 @@
 #pragma once
 #include "cobra/export.hpp"
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -60,6 +61,9 @@ struct EncodeOptions {
   ClipBasis clip_basis = ClipBasis::kAuto;
   // Threads to use (0: every core). The stream is identical for any count.
   int threads = 0;
+  // Called as the work advances, from one thread at a time (not always the caller's): the share done so far
+  // (0..1, never decreasing) and what is being done ("scanning", "analysing", "encoding"). Empty: none.
+  std::function<void(double done, const char* stage)> progress;
 };
 
 // One temporal segment as encoded.

@@ -9,6 +9,7 @@
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
 #include "codec/clip_table.hpp"
+#include "codec/encode_progress.hpp"
 #include "codec/mesh_parts.hpp"
 #include "coders/attributes/attribute_coder.hpp"
 #include "codec/rate_control.hpp"
@@ -87,7 +88,7 @@ struct SourceStatistics {
   double diagonal = 0;
 };
 
-SourceStatistics scan(FrameSource& source) {
+SourceStatistics scan(FrameSource& source, EncodeProgress& progress) {
   const uint32_t V = source.vertices();
   SourceStatistics s;
   BoundingBox box;
@@ -97,6 +98,7 @@ SourceStatistics scan(FrameSource& source) {
     validate_positions(w.data(), first, count, V);
     for (uint32_t f = 0; f < count; ++f) s.spread += frame_centroid_spread(w.data() + size_t(f) * V * 3, V);
     box.extend(w.data(), size_t(count) * V);
+    progress.scanned(first + count);
   }
   s.diagonal = box.diagonal();
   return s;
@@ -120,13 +122,16 @@ struct EncodedSegment {
 
 EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, TrajectoryGram gram,
                               const RateGoal& goal, const RateControlFixed& fixed, const TraversalPlan& plan,
-                              int threads) {
+                              int threads, EncodeProgress& progress) {
   TrajectoryView view(frames, where.frame_count, where.vertices);
   const PcaRequest request = pca_request(goal, fixed, where.frame_count, where.vertices, gram.lower.diagonal().sum());
   SegmentEncoder segment(where, std::move(view), gram, request, plan, threads);
   gram = TrajectoryGram();  // (3F)^2 doubles the search does not need
+  progress.analysed(where.first_frame, where.frame_count);
   EncodedSegment out;
-  out.encoding = rate_control(segment, goal, fixed, &out.stats);
+  out.encoding = rate_control(segment, goal, fixed, &out.stats,
+                              [&](int trials) { progress.trial(where.first_frame, where.frame_count, trials); });
+  progress.finished(where.first_frame, where.frame_count);
   const size_t frame_values = size_t(where.vertices) * 3;
   const uint32_t last = where.frame_count - 1;
   const Eigen::Index bases = out.encoding.model.bases();
@@ -239,7 +244,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   validate_clips(mesh.clips, F);
   validate_static_data(mesh, V);
   const int threads = resolve_thread_count(options.threads);
-  const SourceStatistics statistics = scan(source);
+  EncodeProgress progress(options.progress, F);
+  const SourceStatistics statistics = scan(source, progress);
 
   ByteWriter connectivity_out;
   Connectivity connectivity = encode_connectivity(V, triangles, connectivity_out);
@@ -333,7 +339,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       if (goal.kind == RateGoal::Kind::kBytes) segment_goal.value = payload_bytes * double(p.run.frames) / F;
       SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
                           p.run.frames, V, uint32_t(segments.size() + size_t(s))};
-      encoded[size_t(s)] = encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner);
+      encoded[size_t(s)] =
+          encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner, progress);
     });
     for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
   }

@@ -20,8 +20,9 @@ constexpr double kBasesHeadroom = 2.0;
 
 class Search {
  public:
-  Search(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed, RateControlStats& stats)
-      : segment_(segment), goal_(goal), fixed_(fixed), stats_(stats) {}
+  Search(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed, RateControlStats& stats,
+         const std::function<void(int)>& on_trial)
+      : segment_(segment), goal_(goal), fixed_(fixed), stats_(stats), on_trial_(on_trial) {}
 
   SegmentEncoding run() {
     if (fixed_.bases) {
@@ -96,19 +97,24 @@ class Search {
     SegmentEncoding* winner = best_ ? &*best_ : &*closest_;
     Knobs k = winner->knobs;
     SegmentEncoding e = segment_.encode(k);
-    ++stats_.trials;
+    counted();
     for (int t = 0; best_ && free_steps() && !meets(e) && t < 8; ++t) {
       if (fixed_.coefficient_step == 0) k.coefficient_step *= 0.995;
       if (fixed_.basis_step == 0) k.basis_step *= 0.995;
       e = segment_.encode(k);
-      ++stats_.trials;
+      counted();
     }
     stats_.met = meets(e);
     return e;
   }
 
-  void keep(SegmentEncoding&& e) {
+  void counted() {
     ++stats_.trials;
+    if (on_trial_) on_trial_(stats_.trials);
+  }
+
+  void keep(SegmentEncoding&& e) {
+    counted();
     if (meets(e)) {
       if (!best_ || objective(e) < objective(*best_)) best_ = std::move(e);
     } else if (!closest_ || measure(e) < measure(*closest_)) {
@@ -219,6 +225,7 @@ class Search {
   const RateGoal& goal_;
   const RateControlFixed& fixed_;
   RateControlStats& stats_;
+  const std::function<void(int)>& on_trial_;
   std::map<uint32_t, AtBases> tried_;
   std::optional<SegmentEncoding> best_, closest_;
 };
@@ -251,9 +258,9 @@ PcaRequest pca_request(const RateGoal& goal, const RateControlFixed& fixed, uint
 }
 
 SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
-                             RateControlStats* stats) {
+                             RateControlStats* stats, const std::function<void(int)>& on_trial) {
   RateControlStats local;
-  Search search(segment, goal, fixed, stats ? *stats : local);
+  Search search(segment, goal, fixed, stats ? *stats : local, on_trial);
   return search.run();
 }
 

@@ -9,6 +9,7 @@
 // encodes, each a fraction of the PCA's cost.
 #pragma once
 #include <cstdint>
+#include <functional>
 
 #include "codec/segment_encoder.hpp"
 
@@ -45,7 +46,8 @@ double aimed_squared_error(const RateGoal& goal, uint32_t frames, uint32_t verti
 PcaRequest pca_request(const RateGoal& goal, const RateControlFixed& fixed, uint32_t frames, uint32_t vertices,
                        double energy);
 
+// on_trial (if set) is told the number of trials so far after each one.
 SegmentEncoding rate_control(const SegmentEncoder& segment, const RateGoal& goal, const RateControlFixed& fixed,
-                             RateControlStats* stats);
+                             RateControlStats* stats, const std::function<void(int trials)>& on_trial = {});
 
 }  // namespace cobra
