@@ -56,6 +56,7 @@ set(COBRA_ENCODER_SOURCES
   codec/segment_planner.cpp
   codec/rate_control.cpp
   codec/encoder.cpp
+  codec/stream_join.cpp
   metrics/error_metrics.cpp
   metrics/sted.cpp
   capi/cobra_c_encode.cpp

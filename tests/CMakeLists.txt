@@ -30,12 +30,14 @@ add_executable(cobra_tests
   gltf_bake_test.cpp
   attributes_test.cpp
   gltf_output_test.cpp
+  join_test.cpp
 )
 target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural cobra_bad_streams GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE
   COBRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   COBRA_ENC_PATH="$<TARGET_FILE:cobra_enc>"
-  COBRA_DEC_PATH="$<TARGET_FILE:cobra_dec>")
-add_dependencies(cobra_tests cobra_enc cobra_dec)
+  COBRA_DEC_PATH="$<TARGET_FILE:cobra_dec>"
+  COBRA_CAT_PATH="$<TARGET_FILE:cobra_cat>")
+add_dependencies(cobra_tests cobra_enc cobra_dec cobra_cat)
 cobra_target_warnings(cobra_tests)
 gtest_discover_tests(cobra_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -8,7 +8,7 @@ target_include_directories(cobra_procedural PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cobra_procedural PUBLIC cobra)
 cobra_target_warnings(cobra_procedural)
 
-foreach(tool cobra_enc cobra_dec cobra_eval cobra_example)
+foreach(tool cobra_enc cobra_dec cobra_cat cobra_eval cobra_example)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE cobra cobra_tool_support CLI11::CLI11 nlohmann_json::nlohmann_json)
   cobra_target_warnings(${tool})

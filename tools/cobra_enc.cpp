@@ -119,6 +119,11 @@ int main(int argc, char** argv) {
   add_enum_option(app, "--clip-basis", options.clip_basis,
                   {{"auto", ClipBasis::kAuto}, {"shared", ClipBasis::kShared}, {"separate", ClipBasis::kSeparate}},
                   "auto (default: whichever the rate model prefers), shared (one PCA over whole clips) or separate");
+  std::string frame_range;
+  app.add_option("--frames", frame_range,
+                 "encode frames A to B (A:B, B excluded) only, as a stream of their own for cobra_cat to join; KG stays "
+                 "relative to the whole input (which is scanned for it), so ranges along the encoder's windows join "
+                 "into the whole encode's stream");
   app.add_option("--threads", options.threads, "threads to use (default 0: every core; the stream is the same)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--stats", stats_path, "write encoding statistics as JSON ('-' for standard output)");
@@ -144,30 +149,49 @@ int main(int argc, char** argv) {
       progress.stage("encoding " + what);
       options.progress = [&progress, what](double done, const char* stage) { progress.update(std::string(stage) + " " + what, done); };
     };
-    // The clips: from --clips, or with --fps one over every frame, named after the input.
+    // The clips: from --clips, or with --fps one over every frame, named after the input. With --frames, the range
+    // encode takes the clips' parts within it.
     auto name_clips = [&](Animation& a, uint32_t frames) {
       if (!clips_path.empty()) a.clips = read_clip_file(clips_path);
       else if (fps > 0) a.clips = {Clip{input_stem(input), 0, frames, 0}};
       for (Clip& c : a.clips)
         if (c.frame_rate == 0) c.frame_rate = fps;
     };
+    // --frames A:B: the range, and the whole input's statistics (a scan of every frame).
+    auto take_range = [&](FrameSource& source, Animation& a) {
+      if (frame_range.empty()) return;
+      const size_t colon = frame_range.find(':');
+      char* end = nullptr;
+      const unsigned long first = colon == std::string::npos ? 0 : std::strtoul(frame_range.c_str(), &end, 10);
+      const unsigned long last = colon == std::string::npos ? 0 : std::strtoul(frame_range.c_str() + colon + 1, &end, 10);
+      if (colon == std::string::npos || !(first < last) || last > source.frames() || (end && *end))
+        throw UsageError{"--frames takes A:B with 0 <= A < B <= " + std::to_string(source.frames()) + ", not " + frame_range};
+      options.first_frame = uint32_t(first);
+      options.frame_count = uint32_t(last - first);
+      options.whole = whole_statistics({scan_frames(source)});
+      a.clips = clips_in_range(a.clips, options.first_frame, options.frame_count);
+    };
     if (input != "-" && is_gltf_file(input)) {
       if (fps > 0) gltf.frame_rate = fps;
       if (!clips_path.empty()) throw UsageError{"--clips is for point caches: a glTF's animations are its clips"};
       Animation animation = read_gltf(input, gltf);
       encoding(animation.frames, animation.vertices);
+      if (!frame_range.empty()) throw UsageError{"--frames is for point caches and OBJ sequences"};
       stream = encode(animation, options, &report);
     } else if (format_from_path(input) == AnimationFormat::kObjSequence) {
       Animation animation = read_animation(input, mesh);
       name_clips(animation, animation.frames);
       encoding(animation.frames, animation.vertices);
-      stream = encode(animation, options, &report);
+      const std::unique_ptr<FrameSource> source = animation_frames(animation);
+      take_range(*source, animation);
+      stream = encode(*source, animation, options, &report);
     } else {
       // Point caches stream: the encoder reads a window of frames at a time, never the whole file.
       std::unique_ptr<FrameSource> frames = open_point_cache(input);
       Animation layout = point_cache_mesh(input, mesh, frames->vertices());
       name_clips(layout, frames->frames());
       encoding(frames->frames(), frames->vertices());
+      take_range(*frames, layout);
       stream = encode(*frames, layout, options, &report);
     }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

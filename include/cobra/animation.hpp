@@ -78,4 +78,8 @@ COBRA_EXPORT void validate(const Animation& animation);
 // the clips there are.
 COBRA_EXPORT const Clip& find_clip(const std::vector<Clip>& clips, const std::string& name);
 
+// The parts of the clips within frames [first_frame, first_frame + frames), numbered from first_frame: the clip
+// table of a range encoded on its own (join_streams puts a clip cut between ranges back together).
+COBRA_EXPORT std::vector<Clip> clips_in_range(const std::vector<Clip>& clips, uint32_t first_frame, uint32_t frames);
+
 }  // namespace cobra

@@ -86,6 +86,49 @@ COBRA_API cobra_status cobra_encode(const float* positions, uint32_t frames, uin
                                     const cobra_encode_options* options, uint8_t** stream, size_t* stream_size,
                                     cobra_encode_report* report);
 
+/* ---- encoding on several machines: ranges of frames, joined ---- */
+
+/* The whole animation, as a range's encode must know it (its frame count; the sum, in frame order, of the frames'
+ * centroid spreads from cobra_scan_file; the bounding box of every position). frames = 0: the range is the whole. */
+typedef struct cobra_whole_animation {
+  uint32_t frames;
+  double spread;
+  double box_min[3], box_max[3];
+} cobra_whole_animation;
+
+typedef struct cobra_frame_range {
+  uint32_t first_frame, frames;
+} cobra_frame_range;
+
+/* The windows the encoder cuts an animation into (clips_path, a clip table file, or NULL): encoded apart as ranges
+ * with the whole's statistics and joined, they give the whole encode's stream byte for byte. Fills at most
+ * `capacity` ranges and sets *count to how many there are. */
+COBRA_API cobra_status cobra_encode_windows(uint32_t frames, uint32_t vertices, const char* clips_path,
+                                            cobra_frame_range* windows, size_t capacity, size_t* count);
+/* Frames and vertices of a PC2 or MDD file, from its header. */
+COBRA_API cobra_status cobra_point_cache_info(const char* path, uint32_t* frames, uint32_t* vertices);
+/* Per frame of [first, first + count) of a PC2 or MDD file its centroid spread (count doubles into spreads), and the
+ * range's bounding box (box: min x, y, z, max x, y, z). Reads only those frames. */
+COBRA_API cobra_status cobra_scan_file(const char* path, uint32_t first, uint32_t count, double* spreads, double* box);
+/* The same of `frames` frames in memory (frame-major xyz floats). */
+COBRA_API cobra_status cobra_scan_positions(const float* positions, uint32_t frames, uint32_t vertices,
+                                            double* spreads, double* box);
+/* Encodes frames [first, first + count) (count 0: all) of a PC2 or MDD file, its triangles (and texture coordinates)
+ * from mesh_path, its clips from clips_path (a table of the whole file, or NULL), KG relative to `whole` (NULL: the
+ * range itself). */
+COBRA_API cobra_status cobra_encode_file(const char* path, const char* mesh_path, const char* clips_path,
+                                         uint32_t first, uint32_t count, const cobra_whole_animation* whole,
+                                         const cobra_encode_options* options, uint8_t** stream, size_t* stream_size,
+                                         cobra_encode_report* report);
+/* As cobra_encode, the positions being a range of a longer animation described by `whole` (NULL: none). */
+COBRA_API cobra_status cobra_encode_range(const float* positions, uint32_t frames, uint32_t vertices,
+                                          const uint32_t* triangles, uint32_t triangle_count,
+                                          const cobra_whole_animation* whole, const cobra_encode_options* options,
+                                          uint8_t** stream, size_t* stream_size, cobra_encode_report* report);
+/* Joins `count` streams of one mesh end to end (see cobra/join.hpp); *joined is freed with cobra_free. */
+COBRA_API cobra_status cobra_join(const uint8_t* const* streams, const size_t* sizes, size_t count, uint8_t** joined,
+                                  size_t* joined_size);
+
 /* ---- decoding ---- */
 
 typedef struct cobra_decoder cobra_decoder;

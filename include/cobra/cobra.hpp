@@ -6,6 +6,7 @@
 #include "cobra/error.hpp"
 #include "cobra/gltf.hpp"
 #include "cobra/io.hpp"
+#include "cobra/join.hpp"
 #include "cobra/metrics.hpp"
 #include "cobra/streaming_decoder.hpp"
 #include "cobra/version.hpp"

@@ -1,6 +1,7 @@
 // Encoding an animation into a cobra stream.
 #pragma once
 #include "cobra/export.hpp"
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -39,6 +40,33 @@ enum class ClipBasis {
   kSeparate,  // each clip its own segments
 };
 
+// What KG targets are relative to, for encoding the ranges of one animation apart (on several machines) and joining
+// them (join_streams): scan each range (scan_frames), combine the scans in frame order (whole_statistics), and give
+// the whole to every range's encode (EncodeOptions::whole).
+struct RangeStatistics {
+  uint32_t first_frame = 0;
+  std::vector<double> spreads;  // per frame: the sum of squared distances of its vertices from its centroid
+  double box_min[3] = {INFINITY, INFINITY, INFINITY}, box_max[3] = {-INFINITY, -INFINITY, -INFINITY};
+};
+struct AnimationStatistics {
+  uint32_t frames = 0;  // 0: none given
+  double spread = 0;    // the frames' spreads summed in frame order
+  double box_min[3] = {INFINITY, INFINITY, INFINITY}, box_max[3] = {-INFINITY, -INFINITY, -INFINITY};
+};
+// Frames [first, first + count) of `frames` (count clipped to the end); throws kInvalidArgument for a non-finite
+// position, naming the vertex and frame.
+COBRA_EXPORT RangeStatistics scan_frames(FrameSource& frames, uint32_t first = 0, uint32_t count = UINT32_MAX);
+// Consecutive ranges' scans, in frame order, as the whole animation's; throws kInvalidArgument if they leave a gap.
+COBRA_EXPORT AnimationStatistics whole_statistics(const std::vector<RangeStatistics>& ranges);
+
+struct FrameRange {
+  uint32_t first_frame = 0, frames = 0;
+};
+// The windows the encoder cuts an animation of this size (and clips) into: each is encoded on its own, so encoding
+// each as a range (with the whole's statistics) and joining the streams gives the whole encode's stream.
+COBRA_EXPORT std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices,
+                                                    const std::vector<Clip>& clips = {});
+
 // One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
 // for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
@@ -59,6 +87,11 @@ struct EncodeOptions {
   // eigenvalues. Any other value cuts segments of (about) that many frames.
   uint32_t segment_frames = 0;
   ClipBasis clip_basis = ClipBasis::kAuto;
+  // Only frames [first_frame, first_frame + frame_count) of the input (frame_count 0: to its end), as a stream of
+  // their own; the clips given (Animation::clips) are then the range's. With `whole` the statistics of the whole
+  // animation, KG is relative to it, and a range that is one of encode_windows() comes out as in the whole encode.
+  uint32_t first_frame = 0, frame_count = 0;
+  AnimationStatistics whole;
   // Threads to use (0: every core). The stream is identical for any count.
   int threads = 0;
   // Called as the work advances, from one thread at a time (not always the caller's): the share done so far

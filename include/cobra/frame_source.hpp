@@ -3,6 +3,7 @@
 #pragma once
 #include "cobra/export.hpp"
 #include <cstdint>
+#include <memory>
 
 namespace cobra {
 
@@ -19,5 +20,9 @@ class COBRA_EXPORT FrameSource {
   // Every frame, when they already sit in memory (read in place, no copy); null otherwise.
   virtual const float* resident() const { return nullptr; }
 };
+
+struct Animation;
+// The frames of an animation in memory, read in place (it must outlive the source).
+COBRA_EXPORT std::unique_ptr<FrameSource> animation_frames(const Animation& animation);
 
 }  // namespace cobra

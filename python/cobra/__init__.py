@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["encode", "Decoder", "StreamingDecoder", "Clip", "CobraError", "library_version"]
+__all__ = ["encode", "encode_file", "encode_windows", "scan_file", "scan_frames", "whole_statistics", "point_cache_info", "join",
+           "Decoder", "StreamingDecoder", "Clip", "CobraError", "library_version"]
 
 Clip = namedtuple("Clip", "name first_frame frames frame_rate")
 Clip.__doc__ = "A named run of frames; frame_rate is frames per second, 0 when unknown."
@@ -71,6 +72,15 @@ class _Clip(ctypes.Structure):
                 ("frame_rate", ctypes.c_float)]
 
 
+class _Whole(ctypes.Structure):
+    _fields_ = [("frames", ctypes.c_uint32), ("spread", ctypes.c_double), ("box_min", ctypes.c_double * 3),
+                ("box_max", ctypes.c_double * 3)]
+
+
+class _FrameRange(ctypes.Structure):
+    _fields_ = [("first_frame", ctypes.c_uint32), ("frames", ctypes.c_uint32)]
+
+
 _u8p = ctypes.POINTER(ctypes.c_uint8)
 _f32p = ctypes.POINTER(ctypes.c_float)
 _u32p = ctypes.POINTER(ctypes.c_uint32)
@@ -101,6 +111,22 @@ _lib.cobra_stream_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, c
                                              _f32p, ctypes.c_size_t]
 
 
+_f64p = ctypes.POINTER(ctypes.c_double)
+_lib.cobra_encode_range.argtypes = [_f32p, ctypes.c_uint32, ctypes.c_uint32, _u32p, ctypes.c_uint32,
+                                    ctypes.POINTER(_Whole), ctypes.POINTER(_EncodeOptions), ctypes.POINTER(_u8p),
+                                    ctypes.POINTER(ctypes.c_size_t), ctypes.POINTER(_EncodeReport)]
+_lib.cobra_encode_file.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_uint32, ctypes.c_uint32,
+                                   ctypes.POINTER(_Whole), ctypes.POINTER(_EncodeOptions), ctypes.POINTER(_u8p),
+                                   ctypes.POINTER(ctypes.c_size_t), ctypes.POINTER(_EncodeReport)]
+_lib.cobra_encode_windows.argtypes = [ctypes.c_uint32, ctypes.c_uint32, ctypes.c_char_p, ctypes.POINTER(_FrameRange),
+                                      ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]
+_lib.cobra_point_cache_info.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_uint32), ctypes.POINTER(ctypes.c_uint32)]
+_lib.cobra_scan_file.argtypes = [ctypes.c_char_p, ctypes.c_uint32, ctypes.c_uint32, _f64p, _f64p]
+_lib.cobra_scan_positions.argtypes = [_f32p, ctypes.c_uint32, ctypes.c_uint32, _f64p, _f64p]
+_lib.cobra_join.argtypes = [ctypes.POINTER(_u8p), ctypes.POINTER(ctypes.c_size_t), ctypes.c_size_t,
+                            ctypes.POINTER(_u8p), ctypes.POINTER(ctypes.c_size_t)]
+
+
 def _check(status):
     if status != 0:
         raise CobraError(_lib.cobra_status_name(status).decode(), _lib.cobra_last_error().decode(errors="replace"))
@@ -110,23 +136,30 @@ def library_version():
     return _lib.cobra_version_string().decode()
 
 
-def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0,
-           basis_step=0.0, report=None):
-    """Encodes positions (F, V, 3) over triangles (T, 3) to bytes, at the lowest rate that meets one target: max_error
-    (scene units), bpfv or size (bytes) if given, else kg. bases and the steps fix those knobs. If report is a dict,
-    it receives bytes, bpfv, kg_error, max_error, bases and the steps."""
-    p = np.ascontiguousarray(positions, dtype=np.float32)
-    if p.ndim != 3 or p.shape[2] != 3:
-        raise ValueError(f"positions must have shape (frames, vertices, 3), not {p.shape}")
-    t = np.ascontiguousarray(triangles, dtype=np.uint32).reshape(-1, 3) if len(triangles) else np.zeros((0, 3), np.uint32)
+def _options(kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0, basis_step=0.0):
     options = _EncodeOptions()
     _lib.cobra_encode_options_init(ctypes.byref(options))
     options.target_kg, options.bases = float(kg), int(bases)
     options.target_max_error, options.target_bpfv, options.target_bytes = float(max_error), float(bpfv), int(size)
     options.coefficient_step, options.basis_step = float(coefficient_step), float(basis_step)
+    return options
+
+
+def _whole(whole):
+    """A whole_statistics() dict as the C struct (None: the range is the whole)."""
+    if whole is None:
+        return None
+    w = _Whole()
+    w.frames, w.spread = int(whole["frames"]), float(whole["spread"])
+    for k in range(3):
+        w.box_min[k], w.box_max[k] = float(whole["box"][k]), float(whole["box"][3 + k])
+    return ctypes.byref(w)
+
+
+def _taken(call, report):
+    """Runs a C encode call given the out-parameters; returns the stream's bytes and fills the report dict."""
     out, size, rep = _u8p(), ctypes.c_size_t(), _EncodeReport()
-    _check(_lib.cobra_encode(p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], t.ctypes.data_as(_u32p), t.shape[0],
-                             ctypes.byref(options), ctypes.byref(out), ctypes.byref(size), ctypes.byref(rep)))
+    _check(call(ctypes.byref(out), ctypes.byref(size), ctypes.byref(rep)))
     try:
         data = ctypes.string_at(out, size.value)
     finally:
@@ -134,6 +167,100 @@ def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases
     if report is not None:
         report.update({name: getattr(rep, name) for name, _ in _EncodeReport._fields_})
     return data
+
+
+def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0,
+           basis_step=0.0, report=None, whole=None):
+    """Encodes positions (F, V, 3) over triangles (T, 3) to bytes, at the lowest rate that meets one target: max_error
+    (scene units), bpfv or size (bytes) if given, else kg. bases and the steps fix those knobs. If report is a dict,
+    it receives bytes, bpfv, kg_error, max_error, bases and the steps. whole (from whole_statistics) makes the
+    positions a range of a longer animation, encoded as its whole encode would (see join)."""
+    p = np.ascontiguousarray(positions, dtype=np.float32)
+    if p.ndim != 3 or p.shape[2] != 3:
+        raise ValueError(f"positions must have shape (frames, vertices, 3), not {p.shape}")
+    t = np.ascontiguousarray(triangles, dtype=np.uint32).reshape(-1, 3) if len(triangles) else np.zeros((0, 3), np.uint32)
+    options = _options(kg, max_error, bpfv, size, bases, coefficient_step, basis_step)
+    return _taken(lambda out, n, rep: _lib.cobra_encode_range(
+        p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], t.ctypes.data_as(_u32p), t.shape[0], _whole(whole),
+        ctypes.byref(options), out, n, rep), report)
+
+
+def _path(p):
+    return None if p is None else os.fsencode(os.fspath(p))
+
+
+def encode_file(path, mesh, first=0, count=0, whole=None, clips=None, report=None, **targets):
+    """Encodes frames [first, first + count) (count 0: all) of a PC2 or MDD file, the triangles from the OBJ `mesh`,
+    its clips from a clip table file `clips`; reads only those frames. whole: as in encode(). targets: kg,
+    max_error, bpfv, size, bases, coefficient_step, basis_step."""
+    options = _options(**targets)
+    return _taken(lambda out, n, rep: _lib.cobra_encode_file(
+        _path(path), _path(mesh), _path(clips), int(first), int(count), _whole(whole), ctypes.byref(options), out, n,
+        rep), report)
+
+
+def point_cache_info(path):
+    """(frames, vertices) of a PC2 or MDD file, from its header."""
+    frames, vertices = ctypes.c_uint32(), ctypes.c_uint32()
+    _check(_lib.cobra_point_cache_info(_path(path), ctypes.byref(frames), ctypes.byref(vertices)))
+    return frames.value, vertices.value
+
+
+def encode_windows(frames, vertices, clips=None):
+    """The encoder's windows [(first, count), ...]: encoded apart as ranges with the whole's statistics and joined,
+    they give the whole encode's stream byte for byte."""
+    count = ctypes.c_size_t()
+    _check(_lib.cobra_encode_windows(frames, vertices, _path(clips), None, 0, ctypes.byref(count)))
+    windows = (_FrameRange * max(count.value, 1))()
+    _check(_lib.cobra_encode_windows(frames, vertices, _path(clips), windows, count.value, ctypes.byref(count)))
+    return [(w.first_frame, w.frames) for w in windows[:count.value]]
+
+
+def scan_file(path, first, count):
+    """Statistics of frames [first, first + count) of a PC2 or MDD file (only they are read): a dict with first, the
+    per-frame centroid spreads, and the bounding box (min x, y, z, max x, y, z)."""
+    spreads, box = np.empty(count, dtype=np.float64), np.empty(6, dtype=np.float64)
+    _check(_lib.cobra_scan_file(_path(path), int(first), int(count), spreads.ctypes.data_as(_f64p),
+                                box.ctypes.data_as(_f64p)))
+    return {"first": int(first), "spreads": spreads, "box": box}
+
+
+def scan_frames(positions, first=0):
+    """The same statistics of frames in memory (F, V, 3) that are frames first, first + 1, ... of an animation."""
+    p = np.ascontiguousarray(positions, dtype=np.float32)
+    spreads, box = np.empty(p.shape[0], dtype=np.float64), np.empty(6, dtype=np.float64)
+    _check(_lib.cobra_scan_positions(p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], spreads.ctypes.data_as(_f64p),
+                                     box.ctypes.data_as(_f64p)))
+    return {"first": int(first), "spreads": spreads, "box": box}
+
+
+def whole_statistics(scans):
+    """Consecutive scans (scan_file), in frame order, as the whole animation's: the spreads are summed in frame order,
+    as the encoder sums them, so that every range is encoded as in the whole encode."""
+    frames, spread = 0, 0.0
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for scan in scans:
+        if scan["first"] != frames:
+            raise ValueError(f"a scan starts at frame {scan['first']} where frame {frames} was expected")
+        for x in scan["spreads"].tolist():  # one by one: numpy's sum would add them in another order
+            spread += x
+        frames += len(scan["spreads"])
+        lo, hi = np.minimum(lo, scan["box"][:3]), np.maximum(hi, scan["box"][3:])
+    return {"frames": frames, "spread": spread, "box": np.concatenate([lo, hi])}
+
+
+def join(streams):
+    """Joins streams (bytes) of one mesh end to end: segments renumbered, clip tables merged. Ranges encoded along
+    encode_windows() with the whole's statistics join into the whole encode's stream, byte for byte."""
+    buffers = [np.frombuffer(bytes(s), dtype=np.uint8) for s in streams]
+    pointers = (_u8p * max(len(buffers), 1))(*[b.ctypes.data_as(_u8p) for b in buffers])
+    sizes = (ctypes.c_size_t * max(len(buffers), 1))(*[b.size for b in buffers])
+    out, size = _u8p(), ctypes.c_size_t()
+    _check(_lib.cobra_join(pointers, sizes, len(buffers), ctypes.byref(out), ctypes.byref(size)))
+    try:
+        return ctypes.string_at(out, size.value)
+    finally:
+        _lib.cobra_free(out)
 
 
 class _Opened:

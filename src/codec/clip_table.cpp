@@ -1,5 +1,6 @@
 #include "codec/clip_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -62,6 +63,16 @@ const Clip& find_clip(const std::vector<Clip>& clips, const std::string& name) {
   for (size_t i = 0; i < clips.size(); ++i) known += (i ? ", '" : "'") + clips[i].name + "'";
   throw Error(ErrorCode::kInvalidArgument,
               "no clip '" + name + "'" + (clips.empty() ? " (the stream has no clip table)" : "; the clips are " + known));
+}
+
+std::vector<Clip> clips_in_range(const std::vector<Clip>& clips, uint32_t first_frame, uint32_t frames) {
+  std::vector<Clip> inside;
+  const uint64_t end = uint64_t(first_frame) + frames;
+  for (const Clip& c : clips) {
+    const uint64_t b = std::max<uint64_t>(c.first_frame, first_frame), e = std::min<uint64_t>(uint64_t(c.first_frame) + c.frames, end);
+    if (b < e) inside.push_back({c.name, uint32_t(b - first_frame), uint32_t(e - b), c.frame_rate});
+  }
+  return inside;
 }
 
 }  // namespace cobra

@@ -88,21 +88,49 @@ struct SourceStatistics {
   double diagonal = 0;
 };
 
-SourceStatistics scan(FrameSource& source, EncodeProgress& progress) {
+RangeStatistics scan_range(FrameSource& source, uint32_t first_frame, uint32_t frames, EncodeProgress* progress) {
   const uint32_t V = source.vertices();
-  SourceStatistics s;
+  RangeStatistics s;
+  s.first_frame = first_frame;
+  s.spreads.reserve(frames);
   BoundingBox box;
-  for (uint32_t first = 0; first < source.frames(); first += kScanFrames) {
-    const uint32_t count = std::min(kScanFrames, source.frames() - first);
+  for (uint32_t first = first_frame; first < first_frame + frames; first += kScanFrames) {
+    const uint32_t count = std::min(kScanFrames, first_frame + frames - first);
     FrameWindow w(source, first, count);
     validate_positions(w.data(), first, count, V);
-    for (uint32_t f = 0; f < count; ++f) s.spread += frame_centroid_spread(w.data() + size_t(f) * V * 3, V);
+    for (uint32_t f = 0; f < count; ++f) s.spreads.push_back(frame_centroid_spread(w.data() + size_t(f) * V * 3, V));
     box.extend(w.data(), size_t(count) * V);
-    progress.scanned(first + count);
+    if (progress) progress->scanned(first + count - first_frame);
   }
-  s.diagonal = box.diagonal();
+  std::copy_n(box.lo, 3, s.box_min);
+  std::copy_n(box.hi, 3, s.box_max);
   return s;
 }
+
+SourceStatistics source_statistics(const AnimationStatistics& whole) {
+  BoundingBox box;
+  std::copy_n(whole.box_min, 3, box.lo);
+  std::copy_n(whole.box_max, 3, box.hi);
+  return {whole.spread, box.diagonal()};
+}
+
+// Frames [first, first + count) of another source, as a source of their own.
+class FrameRangeSource final : public FrameSource {
+ public:
+  FrameRangeSource(FrameSource& source, uint32_t first, uint32_t count) : source_(source), first_(first), count_(count) {}
+  uint32_t frames() const override { return count_; }
+  uint32_t vertices() const override { return source_.vertices(); }
+  float start_frame() const override { return source_.start_frame(); }
+  float sample_rate() const override { return source_.sample_rate(); }
+  void read(uint32_t first, uint32_t count, float* out) override { source_.read(first_ + first, count, out); }
+  const float* resident() const override {
+    return source_.resident() ? source_.resident() + size_t(first_) * source_.vertices() * 3 : nullptr;
+  }
+
+ private:
+  FrameSource& source_;
+  uint32_t first_, count_;
+};
 
 // A single vertex, or all vertices of every frame at one point, has no spread: KG is undefined, so aim at a tiny
 // absolute error instead (1e-6 of the bounding box per coordinate).
@@ -208,8 +236,7 @@ std::string static_section_name(const SectionTag& tag) {
 
 }  // namespace
 
-std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, EncodeReport* report) {
-  validate_position_count(a);  // the rest of validate() runs on the frames as they are read
+std::unique_ptr<FrameSource> animation_frames(const Animation& animation) {
   class InMemory final : public FrameSource {
    public:
     explicit InMemory(const Animation& a) : a_(a) {}
@@ -224,8 +251,13 @@ std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, En
 
    private:
     const Animation& a_;
-  } source(a);
-  return encode(source, a, options, report);
+  };
+  return std::make_unique<InMemory>(animation);
+}
+
+std::vector<uint8_t> encode(const Animation& a, const EncodeOptions& options, EncodeReport* report) {
+  validate_position_count(a);  // the rest of validate() runs on the frames as they are read
+  return encode(*animation_frames(a), a, options, report);
 }
 
 std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& triangles, const EncodeOptions& options,
@@ -235,8 +267,48 @@ std::vector<uint8_t> encode(FrameSource& source, const std::vector<Triangle>& tr
   return encode(source, mesh, options, report);
 }
 
+RangeStatistics scan_frames(FrameSource& frames, uint32_t first, uint32_t count) {
+  if (first > frames.frames())
+    throw Error(ErrorCode::kInvalidArgument, "frame " + std::to_string(first) + " of " + std::to_string(frames.frames()));
+  return scan_range(frames, first, std::min<uint32_t>(count, frames.frames() - first), nullptr);
+}
+
+AnimationStatistics whole_statistics(const std::vector<RangeStatistics>& ranges) {
+  AnimationStatistics whole;
+  for (const RangeStatistics& r : ranges) {
+    if (r.first_frame != whole.frames)
+      throw Error(ErrorCode::kInvalidArgument, "a range of statistics starts at frame " + std::to_string(r.first_frame) +
+                                                   " where frame " + std::to_string(whole.frames) + " was expected");
+    for (double spread : r.spreads) whole.spread += spread;  // in frame order, as one scan adds them
+    whole.frames += uint32_t(r.spreads.size());
+    for (int k = 0; k < 3; ++k) {
+      whole.box_min[k] = std::min(whole.box_min[k], r.box_min[k]);
+      whole.box_max[k] = std::max(whole.box_max[k], r.box_max[k]);
+    }
+  }
+  return whole;
+}
+
+std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices, const std::vector<Clip>& clips) {
+  validate_clips(clips, frames);
+  std::vector<FrameRange> out;
+  for (const Window& w : plan_windows(frames, clips, window_frame_limit(vertices)))
+    out.push_back({w.run.first_frame, w.run.frames});
+  return out;
+}
+
 std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
                             EncodeReport* report) {
+  if (options.first_frame || options.frame_count) {
+    const uint64_t end = options.frame_count ? uint64_t(options.first_frame) + options.frame_count : source.frames();
+    if (options.first_frame >= source.frames() || end > source.frames())
+      throw Error(ErrorCode::kInvalidArgument, "frames " + std::to_string(options.first_frame) + ".." +
+                                                   std::to_string(end) + " of " + std::to_string(source.frames()));
+    FrameRangeSource range(source, options.first_frame, uint32_t(end - options.first_frame));
+    EncodeOptions whole_options = options;
+    whole_options.first_frame = whole_options.frame_count = 0;
+    return encode(range, mesh, whole_options, report);
+  }
   check_options(options);
   const uint32_t F = source.frames(), V = source.vertices();
   const std::vector<Triangle>& triangles = mesh.triangles;
@@ -245,7 +317,10 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   validate_static_data(mesh, V);
   const int threads = resolve_thread_count(options.threads);
   EncodeProgress progress(options.progress, F);
-  const SourceStatistics statistics = scan(source, progress);
+  // The frames are scanned (and checked) in any case; KG is relative to the whole animation when it is given.
+  const RangeStatistics own = scan_range(source, 0, F, &progress);
+  const SourceStatistics statistics = source_statistics(options.whole.frames ? options.whole : whole_statistics({own}));
+  const uint32_t whole_frames = options.whole.frames ? options.whole.frames : F;
 
   ByteWriter connectivity_out;
   Connectivity connectivity = encode_connectivity(V, triangles, connectivity_out);
@@ -270,7 +345,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     goal.kind = RateGoal::Kind::kBytes;
     target = "bytes<=" + std::to_string(bytes_target);
   } else {
-    goal = {RateGoal::Kind::kSquaredError, squared_error_for_kg(statistics, F, V, options.target_kg)};
+    goal = {RateGoal::Kind::kSquaredError, squared_error_for_kg(statistics, whole_frames, V, options.target_kg)};
     target = "kg<=" + number(options.target_kg);
   }
 
@@ -319,7 +394,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   for (const Window& planned_window : windows) {
     const FrameRun& window = planned_window.run;
     FrameWindow frames(source, window.first_frame, window.frames);
-    const double window_share = double(window.frames) / F;
+    const double window_share = double(window.frames) / whole_frames;
     const double window_budget = goal.kind == RateGoal::Kind::kSquaredError ? goal.value * window_share
                                  : goal.kind == RateGoal::Kind::kMaxError
                                      ? aimed_squared_error(goal, window.frames, V, 0)
