@@ -8,7 +8,7 @@ install(TARGETS cobra cobra_shared EXPORT cobraTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cobra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS cobra_enc cobra_dec cobra_eval cobra_example RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cobra_enc cobra_dec cobra_cat cobra_eval cobra_example RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 set(COBRA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cobra)
 install(EXPORT cobraTargets NAMESPACE cobra:: DESTINATION ${COBRA_CMAKE_DIR})
