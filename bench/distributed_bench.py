@@ -19,13 +19,6 @@ import cobra  # noqa: E402
 import cobra.distributed as cd  # noqa: E402
 from dask.distributed import Client, LocalCluster  # noqa: E402
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--frames", type=int, default=4000)
-parser.add_argument("--kg", type=float, default=0.1)
-parser.add_argument("--out")
-args = parser.parse_args()
-data = Path(os.environ.get("COBRA_DATA", here.parent.parent / "shared" / "data"))
-source = data / "pdance" / "pdance"
 lines = []
 
 
@@ -34,41 +27,55 @@ def say(line=""):
     lines.append(line)
 
 
-raw = np.fromfile(f"{source}.pc2", dtype="<f4", offset=32)
-header = np.fromfile(f"{source}.pc2", dtype="<i4", count=8)
-vertices = int(header[4])
-frames = raw.reshape(-1, vertices, 3)
-looped = np.concatenate([frames, frames[::-1]])
-looped = np.concatenate([looped] * (args.frames // len(looped) + 1))[:args.frames]
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--frames", type=int, default=4000)
+    parser.add_argument("--kg", type=float, default=0.1)
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    data = Path(os.environ.get("COBRA_DATA", here.parent.parent / "shared" / "data"))
+    source = data / "pdance" / "pdance"
 
-with tempfile.TemporaryDirectory() as work:
-    pc2 = Path(work) / "long.pc2"
-    head = b"POINTCACHE2\0" + np.array([1, vertices], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
-    pc2.write_bytes(head + np.array([len(looped)], "<i4").tobytes() + looped.astype("<f4").tobytes())
-    mesh = f"{source}.obj"
-    windows = cobra.encode_windows(len(looped), vertices)
-    say("# Encoding one long cache on a Dask cluster")
-    say()
-    say(f"Made by `bench/distributed_bench.py` on {time.strftime('%Y-%m-%d')}: pdance ({vertices:,} vertices) looped "
-        f"to {len(looped):,} frames, KG {args.kg}, {len(windows)} windows; this machine's {os.cpu_count()} cores.")
-    say()
-    say("| run | seconds | stream bytes | same bytes as one process |")
-    say("|---|---|---|---|")
-    start = time.perf_counter()
-    reference = cobra.encode_file(pc2, mesh, kg=args.kg)
-    say(f"| one process (cobra.encode_file, every core) | {time.perf_counter() - start:.1f} | {len(reference):,} | - |")
-    for workers in (1, 2):
-        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-                Client(cluster) as client:
-            start = time.perf_counter()
-            stream = cd.encode(str(pc2), client, mesh=mesh, kg=args.kg)
-            seconds = time.perf_counter() - start
-        say(f"| cobra.distributed.encode, {workers} worker{'s' if workers > 1 else ''} | {seconds:.1f} | {len(stream):,} | "
-            f"{'yes' if stream == reference else 'NO'} |")
-    say()
-    say("Per window the scheduler sends a worker two small tasks: a scan (the path, the first frame and the count; it "
-        "returns the window's per-frame spreads, 8 bytes a frame, and a bounding box) and an encode (the same, the "
-        "targets and the whole's statistics, about 60 bytes; it returns the window's stream). The frames themselves "
-        "never cross the network: each worker reads its window of the file.")
-if args.out:
-    Path(args.out).write_text("\n".join(lines) + "\n")
+    raw = np.fromfile(f"{source}.pc2", dtype="<f4", offset=32)
+    header = np.fromfile(f"{source}.pc2", dtype="<i4", count=8)
+    vertices = int(header[4])
+    frames = raw.reshape(-1, vertices, 3)
+    looped = np.concatenate([frames, frames[::-1]])
+    looped = np.concatenate([looped] * (args.frames // len(looped) + 1))[:args.frames]
+
+    with tempfile.TemporaryDirectory() as work:
+        pc2 = Path(work) / "long.pc2"
+        head = b"POINTCACHE2\0" + np.array([1, vertices], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
+        pc2.write_bytes(head + np.array([len(looped)], "<i4").tobytes() + looped.astype("<f4").tobytes())
+        mesh = f"{source}.obj"
+        windows = cobra.encode_windows(len(looped), vertices)
+        say("# Encoding one long cache on a Dask cluster")
+        say()
+        say(f"Made by `bench/distributed_bench.py` on {time.strftime('%Y-%m-%d')}: pdance ({vertices:,} vertices) looped "
+            f"to {len(looped):,} frames, KG {args.kg}, {len(windows)} windows; this machine's {os.cpu_count()} cores.")
+        say()
+        say("| run | seconds | stream bytes | same bytes as one process |")
+        say("|---|---|---|---|")
+        start = time.perf_counter()
+        reference = cobra.encode_file(pc2, mesh, kg=args.kg)
+        say(f"| one process (cobra.encode_file, every core) | {time.perf_counter() - start:.1f} | {len(reference):,} | - |")
+        for workers in (1, 2):
+            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                    Client(cluster) as client:
+                start = time.perf_counter()
+                stream = cd.encode(str(pc2), client, mesh=mesh, kg=args.kg)
+                seconds = time.perf_counter() - start
+            say(f"| cobra.distributed.encode, {workers} worker{'s' if workers > 1 else ''} | {seconds:.1f} | {len(stream):,} | "
+                f"{'yes' if stream == reference else 'NO'} |")
+        say()
+        say("Per window the scheduler sends a worker two small tasks: a scan (the path, the first frame and the count; it "
+            "returns the window's per-frame spreads, 8 bytes a frame, and a bounding box) and an encode (the same, the "
+            "targets and the whole's statistics, about 60 bytes; it returns the window's stream). The frames themselves "
+            "never cross the network: each worker reads its window of the file.")
+    if args.out:
+        Path(args.out).write_text("\n".join(lines) + "\n")
+
+
+# Dask's worker processes import this file again: only the parent runs the benchmark.
+if __name__ == "__main__":
+    main()

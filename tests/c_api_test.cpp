@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <thread>
 
@@ -66,6 +67,37 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 0, threaded.data(), threaded.size()), COBRA_OK);
   EXPECT_EQ(threaded, all);
   cobra_decoder_close(d);
+}
+
+// Options from a caller built against an older cobra.h (no threads field) still work; the thread count never changes
+// the stream; a struct that was never initialised is refused.
+TEST(CApi, OptionsKeepOlderCallersAndThreadsDoNotChangeTheStream) {
+  CStream reference;
+  auto encode_with = [&](const cobra_encode_options& options, std::vector<uint8_t>* bytes) {
+    uint8_t* data = nullptr;
+    size_t size = 0;
+    const Animation& a = reference.animation;
+    cobra_status status = cobra_encode(a.positions.data(), a.frames, a.vertices, a.triangles.front().data(),
+                                       uint32_t(a.triangles.size()), &options, &data, &size, nullptr);
+    if (data) bytes->assign(data, data + size);
+    cobra_free(data);
+    return status;
+  };
+  cobra_encode_options options;
+  cobra_encode_options_init(&options);
+  options.target_kg = 0.2;
+  std::vector<uint8_t> bytes;
+  for (uint32_t threads : {1u, 2u, 3u}) {
+    options.threads = threads;
+    ASSERT_EQ(encode_with(options, &bytes), COBRA_OK) << cobra_last_error();
+    EXPECT_EQ(bytes, std::vector<uint8_t>(reference.data, reference.data + reference.size)) << threads << " threads";
+  }
+  options.struct_size = offsetof(cobra_encode_options, threads);
+  options.threads = 0xdeadbeef;  // beyond an older caller's struct: must not be read
+  ASSERT_EQ(encode_with(options, &bytes), COBRA_OK) << cobra_last_error();
+  EXPECT_EQ(bytes, std::vector<uint8_t>(reference.data, reference.data + reference.size));
+  options.struct_size = 8;
+  EXPECT_EQ(encode_with(options, &bytes), COBRA_ERROR_INVALID_ARGUMENT);
 }
 
 TEST(CApi, MaxErrorAndSizeTargets) {

@@ -64,6 +64,7 @@ typedef struct cobra_encode_options {
   uint32_t bases;          /* N_B, 0 = chosen by the encoder */
   double coefficient_step; /* scene units, 0 = chosen */
   double basis_step;       /* COBRA's Q, 0 = chosen */
+  uint32_t threads;        /* threads the encoder may use, 0 = one per core (a later field: older callers get 0) */
 } cobra_encode_options;
 
 COBRA_API void cobra_encode_options_init(cobra_encode_options* options);

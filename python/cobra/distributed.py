@@ -14,6 +14,10 @@ the stream of one machine's encode. Each task reads its own frame range of the f
 the workers must see the file at the same path (a shared file system); nothing but paths, numbers and the encoded
 streams crosses the network. For frames in memory the window's frames are sent to its worker instead.
 
+Each task encodes with one thread (`threads=1`): a Dask worker runs as many tasks at once as it has threads, so a
+worker started with `--nthreads N` keeps N cores busy. Give `threads=` to let each task use more (for instance with
+fewer windows than cores).
+
 Dask retries a task whose worker dies (up to its `allowed-failures`, 3 by default); every task is deterministic, so a
 retried window gives the same bytes.
 """
@@ -47,15 +51,16 @@ def _default_mesh(path):
     return str(Path(path).with_suffix(".obj"))
 
 
-def encode(source, client, mesh=None, triangles=None, clips=None, **targets):
+def encode(source, client, mesh=None, triangles=None, clips=None, threads=1, **targets):
     """Encodes `source` on the cluster of `client` and returns the stream (bytes), identical to cobra.encode_file
     (or cobra.encode) on one machine.
 
     source: a PC2 or MDD path (the triangles from the OBJ `mesh`, default beside it; clips from a clip table file
     `clips`), or frames in memory (F, V, 3) with `triangles` (T, 3). targets: kg, max_error, bases, coefficient_step,
-    basis_step (size and bpfv targets are shared between windows differently: not offered here)."""
+    basis_step (size and bpfv targets are shared between windows differently: not offered here). threads: per task."""
     if "size" in targets or "bpfv" in targets:
         raise ValueError("cobra.distributed.encode takes error targets (kg, max_error) or fixed knobs, not sizes")
+    targets = dict(targets, threads=threads)
     if isinstance(source, (str, Path)):
         path = str(source)
         mesh = str(mesh) if mesh is not None else _default_mesh(path)
@@ -97,11 +102,14 @@ def _encode_whole_file(path, mesh, targets):
     return cobra.encode_file(path, mesh, **targets)
 
 
-def encode_many(paths, client, meshes=None, **targets):
+def encode_many(paths, client, meshes=None, threads=1, **targets):
     """Encodes each PC2 or MDD file of `paths` on the cluster, a task a file, and yields a Result for each as it
     finishes (not in order). A file that fails (unreadable, malformed) gives a Result with its error; the others go
-    on. meshes: a dict from path to its OBJ, or a function of the path (default: the OBJ beside it)."""
+    on. meshes: a dict from path to its OBJ, or a function of the path (default: the OBJ beside it). threads: per
+    task."""
     from dask.distributed import as_completed
+
+    targets = dict(targets, threads=threads)
 
     def mesh_of(path):
         if meshes is None:

@@ -1,5 +1,6 @@
 // The C ABI's encoder: cobra_encode and its range and file variants over cobra::encode, and the pieces of encoding
 // on several machines (windows, scans, joins).
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
@@ -19,7 +20,8 @@ namespace {
 cobra::EncodeOptions options_of(const cobra_encode_options* options) {
   cobra::EncodeOptions o;
   if (!options) return o;
-  if (options->struct_size < sizeof(cobra_encode_options))
+  // Fields after basis_step came later: a caller built against an older cobra.h has a smaller struct.
+  if (options->struct_size < offsetof(cobra_encode_options, threads))
     throw cobra::Error(cobra::ErrorCode::kInvalidArgument, "options were not set up by cobra_encode_options_init");
   o.target_kg = options->target_kg;
   o.target_max_error = options->target_max_error;
@@ -28,6 +30,8 @@ cobra::EncodeOptions options_of(const cobra_encode_options* options) {
   o.bases = options->bases;
   o.coefficient_step = options->coefficient_step;
   o.basis_step = options->basis_step;
+  if (options->struct_size >= offsetof(cobra_encode_options, threads) + sizeof options->threads)
+    o.threads = static_cast<int>(options->threads);
   return o;
 }
 
@@ -98,6 +102,7 @@ void cobra_encode_options_init(cobra_encode_options* options) {
   options->bases = defaults.bases;
   options->coefficient_step = defaults.coefficient_step;
   options->basis_step = defaults.basis_step;
+  options->threads = static_cast<uint32_t>(defaults.threads);
 }
 
 cobra_status cobra_encode(const float* positions, uint32_t frames, uint32_t vertices, const uint32_t* triangles,
