@@ -22,3 +22,4 @@ cobra_bench(cobra_scaling_bench SOURCES scaling_bench.cpp LIBS cobra cobra_proce
 cobra_bench(cobra_study SOURCES study.cpp LIBS cobra_internal)
 # Decode speed of given stream files on one thread: the native side of web/bench/web_bench.js.
 cobra_bench(cobra_stream_decode_bench SOURCES stream_decode_bench.cpp LIBS cobra benchmark::benchmark)
+cobra_bench(cobra_coefficient_study SOURCES coefficient_study.cpp LIBS cobra_internal Eigen3::Eigen)

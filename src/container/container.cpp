@@ -38,9 +38,11 @@ void check_container_prefix(const uint8_t* data, size_t size) {
   ByteReader in(data + kMagic.size(), size - kMagic.size(), "container");
   uint32_t version = in.get_u32();
   if (version != kFormatVersion)
-    throw Error(ErrorCode::kUnsupportedVersion, "format version " + std::to_string(version) +
-                                                    " (this decoder reads version " + std::to_string(kFormatVersion) +
-                                                    ")");
+    throw Error(ErrorCode::kUnsupportedVersion,
+                "stream is format version " + std::to_string(version) + "; this decoder reads version " +
+                    std::to_string(kFormatVersion) +
+                    (version < kFormatVersion ? " (an older stream: decode it with the cobra that wrote it, or re-encode)"
+                                              : " (a newer stream: update cobra)"));
 }
 
 SectionHeader parse_section_header(const uint8_t* bytes) {

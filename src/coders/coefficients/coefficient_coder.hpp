@@ -1,11 +1,18 @@
-// PCA coefficients: quantised with one step to integers, predicted over the traversal plan in the integer domain,
-// each residual coded in the stream of its context (residual_context.hpp: how large the residuals around it were).
-// On chickenCrossing at KG 0.3 six context streams pooled over all basis indices take 9% less than one stream per
-// basis index: the per-index tables cost more than the index tells, the neighbourhood tells more.
+// PCA coefficients: quantised with one step to integers (N_B x V), each basis index predicted vertex by vertex over
+// the traversal plan in the integer domain by the predictor the encoder chose for it, and the residuals range coded
+// with adaptive contexts (residual_model.hpp).
 //
-// Stream (after the caller's f64 step): kResidualContexts residual streams, N_B * V symbols in all, read basis index
-// by basis index in traversal order.
+// Predictors (per basis index): weights fitted on the indices already coded (neighbour_fit.hpp; not for index 0),
+// the plan's (parallelogram mean, else neighbour mean), or zero. Low indices are smooth over the mesh and fitted
+// weights predict them best; high ones are nearly noise, where any prediction adds the neighbours' noise and zero is
+// best. The encoder picks, per index, the one whose residuals are smallest (sum of log2(1 + |r|)).
+//
+// Stream (after the caller's f64 step): varint lane count L, then per lane a varint byte count and its range-coded
+// bytes. Lane l holds basis indices [l N_B / L, (l + 1) N_B / L), each as its predictor (two decisions) and its V
+// residuals in traversal order; every lane starts with fresh contexts and without a previous index, so lanes decode
+// independently (side by side on several threads).
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,13 +22,30 @@
 namespace cobra {
 
 constexpr int64_t kMaxCoefficientIndex = int64_t(1) << 30;
+// Predictions are clamped within +-(2^30 - 1), so residuals of values within +-2^30 fit in int32.
+inline int64_t clamp_prediction(int64_t p) {
+  constexpr int64_t kLimit = kMaxCoefficientIndex - 1;
+  return p > kLimit ? kLimit : p < -kLimit ? -kLimit : p;
+}
+// A lane per this many coefficients (at most kMaxLanes, at most one per basis index): long enough that fresh
+// contexts cost nothing measurable.
+constexpr uint64_t kLaneCoefficients = uint64_t(1) << 18;
+constexpr uint32_t kMaxLanes = 64;
+
+enum class CoefficientPredictor : uint8_t { kFitted = 0, kPlan = 1, kZero = 2 };
+
+inline uint32_t coefficient_lanes(uint32_t bases, uint32_t vertices) {
+  const uint64_t by_size = (uint64_t(bases) * vertices + kLaneCoefficients - 1) / kLaneCoefficients;
+  const uint64_t lanes = std::min<uint64_t>(std::min<uint64_t>(by_size, kMaxLanes), bases);
+  return uint32_t(lanes > 0 ? lanes : 1);
+}
 
 // quantised: N_B x V, basis-major (quantised[i * V + v]): the traversal of one basis index reads and writes one
 // contiguous row (V x 4 bytes, in L2), not one value per cache line.
-// Residuals are computed on up to `threads` threads; the bytes do not depend on the count.
+// Work is shared over up to `threads` threads; the bytes do not depend on the count.
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                          ByteWriter& out, int threads = 1);
 std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
-                                         uint32_t vertices);
+                                         uint32_t vertices, int threads = 1);
 
 }  // namespace cobra

@@ -1,0 +1,158 @@
+// Adaptive binary range coding, LZMA's coder (32-bit range, carry through a cached byte) with a probability that
+// adapts at two rates at once: each decision costs -log2 p of the probability its context has learnt. Written here
+// rather than taken from a library: Draco's adaptive bit coder keeps one stream per context and 8-bit probabilities,
+// and the LZMA SDK and xz do not export theirs.
+//
+// A coder codes decisions, each with an AdaptiveBit (the context), and raw bits ("bypass": probability 1/2). The
+// decoder reads past the end of its bytes as zeros and remembers that it did: a stream the encoder made never makes
+// it, so callers refuse one that did (overran()) once they have decoded what they expect. Nothing here can read out
+// of bounds or loop on garbage.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace cobra {
+
+// Probability that the next decision is 0, learnt by two estimators (fast: 1/16 of the error per decision, slow:
+// 1/128) whose mean is used: quick to follow a change, precise when the statistics hold. Both stay within
+// [15, 65520] of 65536, so the 15-bit mean never reaches 0 or 1.
+class AdaptiveBit {
+ public:
+  uint32_t p0() const { return (uint32_t(fast_) + slow_) >> 2; }  // of 2^15
+  void update(int bit) {
+    if (bit) {
+      fast_ = uint16_t(fast_ - (fast_ >> kFastShift));
+      slow_ = uint16_t(slow_ - (slow_ >> kSlowShift));
+    } else {
+      fast_ = uint16_t(fast_ + ((65535 - fast_) >> kFastShift));
+      slow_ = uint16_t(slow_ + ((65535 - slow_) >> kSlowShift));
+    }
+  }
+
+ private:
+  static constexpr int kFastShift = 4, kSlowShift = 7;
+  uint16_t fast_ = 32768, slow_ = 32768;
+};
+
+constexpr int kProbabilityBits = 15;
+constexpr uint32_t kRangeTop = 1u << 24;
+
+class RangeEncoder {
+ public:
+  // Returns `bit`, so that one template codes both ways (see RangeDecoder::code).
+  int code(AdaptiveBit& context, int bit) {
+    const uint32_t bound = (range_ >> kProbabilityBits) * context.p0();
+    if (bit) {
+      low_ += bound;
+      range_ -= bound;
+    } else {
+      range_ = bound;
+    }
+    context.update(bit);
+    while (range_ < kRangeTop) {
+      range_ <<= 8;
+      shift_low();
+    }
+    return bit;
+  }
+  // The low `count` bits of `value`, most significant first, at probability 1/2 each (count <= 32).
+  uint32_t bypass(uint32_t value, int count) {
+    for (int k = count - 1; k >= 0; --k) {
+      range_ >>= 1;
+      if ((value >> k) & 1) low_ += range_;
+      while (range_ < kRangeTop) {
+        range_ <<= 8;
+        shift_low();
+      }
+    }
+    return value;
+  }
+  // Ends the stream: the decoder needs these bytes to decode the last decisions.
+  std::vector<uint8_t> finish() {
+    for (int i = 0; i < 5; ++i) shift_low();
+    return std::move(bytes_);
+  }
+  // Bytes so far plus those finish() will add: what the decisions coded so far cost.
+  size_t size() const { return bytes_.size() + size_t(pending_) + 4; }
+
+ private:
+  void shift_low() {
+    if (uint32_t(low_) < 0xFF000000u || (low_ >> 32) != 0) {
+      const uint8_t carry = uint8_t(low_ >> 32);
+      uint8_t byte = cache_;
+      do {
+        bytes_.push_back(uint8_t(byte + carry));
+        byte = 0xFF;
+      } while (--pending_ != 0);
+      cache_ = uint8_t(low_ >> 24);
+    }
+    ++pending_;
+    low_ = (low_ & 0x00FFFFFFu) << 8;
+  }
+
+  uint64_t low_ = 0;
+  uint32_t range_ = 0xFFFFFFFFu;
+  uint8_t cache_ = 0;
+  uint64_t pending_ = 1;  // bytes held back: the cache and the 0xFF bytes after it, which a carry may still change
+  std::vector<uint8_t> bytes_;
+};
+
+class RangeDecoder {
+ public:
+  RangeDecoder(const uint8_t* data, size_t size) : data_(data), end_(data + size) {
+    for (int i = 0; i < 5; ++i) code_ = (code_ << 8) | next_byte();
+  }
+  // Decodes a decision in `context`; `bit` (what an encoder would code) is ignored.
+  int code(AdaptiveBit& context, int /*bit*/ = 0) {
+    const uint32_t bound = (range_ >> kProbabilityBits) * context.p0();
+    int bit;
+    if (code_ < bound) {
+      range_ = bound;
+      bit = 0;
+    } else {
+      code_ -= bound;
+      range_ -= bound;
+      bit = 1;
+    }
+    context.update(bit);
+    while (range_ < kRangeTop) {
+      range_ <<= 8;
+      code_ = (code_ << 8) | next_byte();
+    }
+    return bit;
+  }
+  uint32_t bypass(uint32_t /*value*/, int count) {
+    uint32_t value = 0;
+    for (int k = 0; k < count; ++k) {
+      range_ >>= 1;
+      const uint32_t bit = code_ >= range_;
+      code_ -= range_ & (0u - bit);
+      value = (value << 1) | bit;
+      while (range_ < kRangeTop) {
+        range_ <<= 8;
+        code_ = (code_ << 8) | next_byte();
+      }
+    }
+    return value;
+  }
+  // True if decoding needed bytes past the end: the stream is not one the encoder made (or was cut short).
+  bool overran() const { return overran_; }
+
+ private:
+  uint32_t next_byte() {
+    if (data_ == end_) {
+      overran_ = true;
+      return 0;
+    }
+    return *data_++;
+  }
+
+  const uint8_t* data_;
+  const uint8_t* end_;
+  uint32_t range_ = 0xFFFFFFFFu;
+  uint32_t code_ = 0;
+  bool overran_ = false;
+};
+
+}  // namespace cobra
