@@ -179,6 +179,7 @@ struct FitConfig {
   double refit_ratio = 0;    // refit only when i >= last refit * ratio (0: every row)
   uint32_t fit_rows = UINT32_MAX;
   bool scaled = true;
+  int scale_mode = 0;  // 0: 1/RMS of values, 1: 1/RMS of the row's residuals, 2: 0 rounded to 2^(k/4)
 };
 
 // Least-squares neighbour weights per vertex fitted on the rows already coded (each row scaled to unit RMS),
@@ -211,6 +212,13 @@ std::vector<std::vector<int32_t>> fitted_residual_rows(const TraversalPlan& plan
     if (refit) {
       for (; used < available; ++used) {
         const int32_t* rj = q + size_t(used) * V;
+        if (cfg.scale_mode == 1) {
+          double ss = 0;
+          for (int32_t r : out[used]) ss += double(r) * r;
+          scale[used] = ss > 0 ? 1 / std::sqrt(ss / V) : 0;
+        }
+        if (cfg.scale_mode == 2 && scale[used] > 0)
+          scale[used] = std::exp2(std::round(std::log2(scale[used]) * 4) / 4);
         for (size_t s = 0; s < n; ++s) {
           const auto& N = nb[s];
           Eigen::VectorXf x(Eigen::Index(N.size()));
@@ -337,10 +345,11 @@ void fitted_study(const Parsed& p) {
     FitConfig cfg;
   };
   std::vector<Variant> variants = {
-      {"f-3e-4", true, 8, {3e-4, 0, 8}},
-      {"f-1e-3", true, 8, {1e-3, 0, 8}},
-      {"f-3e-3", true, 8, {3e-3, 0, 8}},
+      {"values", true, 8, {3e-4, 0, 8}},
+      {"residuals", true, 8, {3e-4, 0, 8, 0, UINT32_MAX, true, 1}},
+      {"quarter", true, 8, {3e-4, 0, 8, 0, UINT32_MAX, true, 2}},
   };
+
 
 
   auto proxy = [](const std::vector<int32_t>& t) {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include "cobra/error.hpp"
 
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
@@ -87,6 +89,40 @@ TEST(CoefficientCoder, IntegerRoundTripOnAMessyMesh) {
   ByteReader in(bytes.data(), bytes.size(), "COEF");
   EXPECT_EQ(decode_coefficients(in, plan, bases, a.vertices), q);
   EXPECT_TRUE(in.at_end());
+}
+
+// Enough indices and vertices for several lanes and many fit blocks: the lanes and the blocks' wavefront decoded on
+// 1, 2 or 3 threads give the same integers, and a damaged lane is refused (not hung on) on any of them.
+TEST(CoefficientCoder, LanesAndWavefrontAgreeOnAnyThreadCount) {
+  procedural::SheetOptions o;
+  o.columns = 130, o.rows = 100, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
+  Animation a = procedural::make_sheet_animation(o);
+  TraversalPlan plan = plan_traversal(connectivity_of(a));
+  const uint32_t bases = 24;
+  ASSERT_GE(coefficient_lanes(bases, a.vertices), 3u);
+  std::vector<int32_t> q(size_t(a.vertices) * bases);
+  for (uint32_t v = 0; v < a.vertices; ++v)
+    for (uint32_t i = 0; i < bases; ++i) {
+      const float* p = a.vertex(0, v);
+      q[size_t(i) * a.vertices + v] = int32_t(std::lround(300 * std::sin(p[0] * (i + 1) + p[1] * i))) + int32_t(v % 3);
+    }
+  ByteWriter out;
+  encode_coefficients(plan, q, bases, out);
+  std::vector<uint8_t> bytes = out.take();
+  for (int threads : {1, 2, 3}) {
+    ByteReader in(bytes.data(), bytes.size(), "COEF");
+    EXPECT_EQ(decode_coefficients(in, plan, bases, a.vertices, threads), q) << threads << " threads";
+  }
+  std::vector<uint8_t> damaged = bytes;
+  for (size_t at = bytes.size() / 5; at < bytes.size(); at += bytes.size() / 5) damaged[at] ^= 0x5a;
+  for (int threads : {1, 2, 3}) {
+    ByteReader in(damaged.data(), damaged.size(), "COEF");
+    try {
+      EXPECT_NE(decode_coefficients(in, plan, bases, a.vertices, threads), q) << threads << " threads";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kCorrupt) << e.what();
+    }
+  }
 }
 
 }  // namespace

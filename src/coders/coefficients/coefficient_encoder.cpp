@@ -6,13 +6,12 @@
 #include "common/parallel.hpp"
 
 namespace cobra {
-
 namespace {
 
 // What a residual sequence will roughly cost: the predictor choice's criterion.
-double residual_cost(const std::vector<int32_t>& residuals) {
+double residual_cost(const int32_t* residuals, size_t count) {
   double bits = 0;
-  for (int32_t r : residuals) bits += std::log2(1.0 + std::fabs(double(r)));
+  for (size_t k = 0; k < count; ++k) bits += std::log2(1.0 + std::fabs(double(residuals[k])));
   return bits;
 }
 
@@ -20,40 +19,57 @@ double residual_cost(const std::vector<int32_t>& residuals) {
 
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                          ByteWriter& out, int threads) {
-  const size_t steps = plan.order.size();
-  // Per basis index, in order (the fitted weights of index i need indices 0..i-1): each predictor's residuals in
-  // traversal order, the cheapest kept.
+  const size_t steps = plan.order.size(), stride = bases;
+  // Step-major values (neighbour_fit.hpp), the sentinel step's zeros last, and each index's fit scale.
+  std::vector<int32_t> values((steps + 1) * stride, 0);
+  parallel_for(int64_t(bases), threads, [&](int64_t i) {
+    const int32_t* row = quantised.data() + size_t(i) * steps;
+    for (size_t s = 0; s < steps; ++s) values[s * stride + size_t(i)] = row[plan.order[s]];
+  });
+  std::vector<int> exponents(bases);
+  for (uint32_t i = 0; i < bases; ++i) exponents[i] = fit_scale_exponent(values.data() + i, steps, stride);
+
+  // Every index's residuals under the fitted weights (index 0 has none), block by block side by side.
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
-  NeighbourFit fit(plan, neighbourhoods);
+  std::vector<int32_t> fitted(steps * bases);
+  parallel_for(int64_t(neighbourhoods.blocks()), threads, [&](int64_t b) {
+    BlockFit fit(neighbourhoods, size_t(b));
+    for (uint32_t i = 1; i < bases; ++i) {
+      fit.add_index(values.data(), stride, i - 1, fit_scale(exponents[i - 1]));
+      fit.solve();
+      for (size_t l = 0; l < fit.steps(); ++l) {
+        const size_t s = fit.first_step() + l;
+        fitted[size_t(i) * steps + s] =
+            int32_t(values[s * stride + i] - clamp_prediction(fit.predict(l, values.data(), stride, i)));
+      }
+    }
+  });
+
+  // Per index the cheapest of the fitted, the plan's and no prediction.
+  const TraversalPlan step_plan = plan_in_steps(plan);
   std::vector<int32_t> residuals(steps * bases);
   std::vector<CoefficientPredictor> predictors(bases);
-  std::vector<int32_t> candidate[3];
-  for (std::vector<int32_t>& c : candidate) c.resize(steps);
-  const int64_t pieces = int64_t((steps + 4095) / 4096);
-  for (uint32_t i = 0; i < bases; ++i) {
-    const int32_t* row = quantised.data() + size_t(i) * steps;
-    const bool fitted = fit.fitted();
-    parallel_for(pieces, threads, [&](int64_t piece) {
-      const size_t end = std::min(steps, size_t(piece + 1) * 4096);
-      for (size_t s = size_t(piece) * 4096; s < end; ++s) {
-        const int64_t value = row[plan.order[s]];
-        candidate[0][s] = fitted ? int32_t(value - clamp_prediction(fit.predict(s, row))) : 0;
-        candidate[1][s] = int32_t(value - clamp_prediction(predict_step(plan, s, row, 1)));
-        candidate[2][s] = int32_t(value);
-      }
-    });
+  parallel_for(int64_t(bases), threads, [&](int64_t index) {
+    const uint32_t i = uint32_t(index);
+    std::vector<int32_t> plan_residuals(steps), zero_residuals(steps);
+    for (size_t s = 0; s < steps; ++s) {
+      const int64_t value = values[s * stride + i];
+      plan_residuals[s] = int32_t(value - clamp_prediction(predict_step(step_plan, s, values.data() + i, stride)));
+      zero_residuals[s] = int32_t(value);
+    }
+    const int32_t* candidates[3] = {fitted.data() + size_t(i) * steps, plan_residuals.data(), zero_residuals.data()};
     double best = INFINITY;
-    for (int p = fitted ? 0 : 1; p < 3; ++p) {
-      const double cost = residual_cost(candidate[p]);
+    for (int p = i > 0 ? 0 : 1; p < 3; ++p) {
+      const double cost = residual_cost(candidates[p], steps);
       if (cost < best) {
         best = cost;
         predictors[i] = CoefficientPredictor(p);
       }
     }
-    std::copy(candidate[int(predictors[i])].begin(), candidate[int(predictors[i])].end(),
+    std::copy(candidates[int(predictors[i])], candidates[int(predictors[i])] + steps,
               residuals.begin() + ptrdiff_t(size_t(i) * steps));
-    if (i + 1 < bases) fit.add_index(row, threads);
-  }
+  });
+  fitted = std::vector<int32_t>();
 
   const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
   std::vector<std::vector<uint8_t>> lane_bytes(lanes);
@@ -62,7 +78,7 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
     CoefficientLane<RangeEncoder> lane(coder, plan);
     const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
     for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
-      lane.code_predictor(predictors[i]);
+      lane.code_index_header(predictors[i], exponents[i]);
       lane.code_residuals(residuals.data() + size_t(i) * steps);
     }
     lane_bytes[size_t(l)] = coder.finish();

@@ -1,10 +1,12 @@
 // One lane of the coefficient stream (coefficient_coder.hpp), coded by the same template both ways: with a
 // RangeEncoder it writes the predictors and residuals given, with a RangeDecoder it reads them.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/coefficients/neighbour_fit.hpp"
 #include "coders/coefficients/residual_model.hpp"
 
 namespace cobra {
@@ -20,10 +22,18 @@ class CoefficientLane {
   CoefficientLane(Coder& coder, const TraversalPlan& plan)
       : coder_(coder), plan_(plan), magnitudes_(plan.order.size()), previous_(plan.order.size()) {}
 
-  CoefficientPredictor code_predictor(CoefficientPredictor p) {
-    if (!coder_.code(predictor_bits_[0], p != CoefficientPredictor::kFitted)) return CoefficientPredictor::kFitted;
-    return coder_.code(predictor_bits_[1], p == CoefficientPredictor::kZero) ? CoefficientPredictor::kZero
-                                                                               : CoefficientPredictor::kPlan;
+  // An index's predictor and fit scale exponent (neighbour_fit.hpp; as a difference from the lane's previous one).
+  void code_index_header(CoefficientPredictor& predictor, int& scale_exponent) {
+    if (!coder_.code(predictor_bits_[0], predictor != CoefficientPredictor::kFitted)) {
+      predictor = CoefficientPredictor::kFitted;
+    } else {
+      predictor = coder_.code(predictor_bits_[1], predictor == CoefficientPredictor::kZero) ? CoefficientPredictor::kZero
+                                                                                           : CoefficientPredictor::kPlan;
+    }
+    const int64_t change = code_residual(coder_, exponent_contexts_, int64_t(scale_exponent) - last_exponent_);
+    const int64_t e = last_exponent_ + change;
+    scale_exponent = int(e > kMaxScaleExponent ? kMaxScaleExponent : e < -kMaxScaleExponent ? -kMaxScaleExponent : e);
+    last_exponent_ = scale_exponent;
   }
 
   // One basis index's residuals in traversal order: read from `residuals` by an encoder, written by a decoder.
@@ -31,7 +41,7 @@ class CoefficientLane {
     const uint32_t* previous = has_previous_ ? previous_.data() : nullptr;
     for (size_t s = 0; s < plan_.order.size(); ++s) {
       const int c = activity_class(plan_, s, magnitudes_.data(), previous);
-      const int64_t r = code_residual(coder_, contexts_, c, residuals[s]);
+      const int64_t r = code_residual(coder_, contexts_[size_t(c)], residuals[s]);
       residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r);  // only a decoder's garbage reaches 2^31
       magnitudes_[plan_.order[s]] = uint32_t(r < 0 ? -r : r);
     }
@@ -42,8 +52,10 @@ class CoefficientLane {
  private:
   Coder& coder_;
   const TraversalPlan& plan_;
-  ResidualContexts contexts_;
+  std::array<ResidualContexts, kActivityClasses> contexts_;
+  ResidualContexts exponent_contexts_;
   AdaptiveBit predictor_bits_[2];
+  int last_exponent_ = 0;
   std::vector<uint32_t> magnitudes_, previous_;  // |residual| per input vertex, this index and the previous
   bool has_previous_ = false;
 };

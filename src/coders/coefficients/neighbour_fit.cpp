@@ -4,72 +4,83 @@
 #include <cmath>
 
 #include "common/multiversion.hpp"
-#include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
 
-constexpr int kGramEntries = kFitNeighbours * (kFitNeighbours + 1) / 2;
-// Ridge towards the mean weights, against indices scaled to unit RMS: 3e-4 coded the literature sets smallest of
-// 1e-5..1e-2 (within 0.5% of double precision in float).
+// Ridge towards the mean weights, against indices scaled to about unit RMS: 3e-4 coded the literature sets smallest
+// of 1e-5..1e-2 (within 0.5% of double precision in float).
 constexpr float kRidge = 3e-4f;
-constexpr int kBlocksPerPiece = 64;  // blocks per piece of parallel work
+constexpr int kGramEntries = kFitNeighbours * (kFitNeighbours + 1) / 2;
 
 constexpr int lower(int i, int j) { return i * (i + 1) / 2 + j; }  // j <= i
 
-// One block: adds the index (x: neighbours, y: the vertex, already scaled, zero where padded) to the normal
-// equations, then solves them by LDL^T, lane by lane side by side, and rounds the weights.
 COBRA_MULTIVERSIONED
-void accumulate_and_solve(float* gram, float* right, const float (&x)[kFitNeighbours][kFitLanes],
-                          const float (&y)[kFitLanes], float (&w)[kFitNeighbours][kFitLanes]) {
+void accumulate(float (&gram)[kGramEntries][kFitLanes], float (&right)[kFitNeighbours][kFitLanes],
+                const float (&x)[kFitNeighbours][kFitLanes], const float (&y)[kFitLanes]) {
+#pragma GCC unroll 8
   for (int i = 0; i < kFitNeighbours; ++i) {
-    for (int j = 0; j <= i; ++j) {
-      float* g = gram + lower(i, j) * kFitLanes;
-      for (int l = 0; l < kFitLanes; ++l) g[l] += x[i][l] * x[j][l];
-    }
-    float* r = right + i * kFitLanes;
-    for (int l = 0; l < kFitLanes; ++l) r[l] += x[i][l] * y[l];
+#pragma GCC unroll 8
+    for (int j = 0; j <= i; ++j)
+      for (int l = 0; l < kFitLanes; ++l) gram[lower(i, j)][l] += x[i][l] * x[j][l];
+    for (int l = 0; l < kFitLanes; ++l) right[i][l] += x[i][l] * y[l];
   }
-  // A = L D L^T with unit lower L; LD holds L * D (column by column) to spare multiplications.
-  float L[kGramEntries][kFitLanes], LD[kGramEntries][kFitLanes], D[kFitNeighbours][kFitLanes];
+}
+
+// Solves gram w = right by LDL^T, lane by lane side by side, and rounds the weights. Fully unrolled: the loop
+// bounds are constants, and index arithmetic was most of the instructions.
+COBRA_MULTIVERSIONED
+void solve_lanes(const float (&gram)[kGramEntries][kFitLanes], const float (&right)[kFitNeighbours][kFitLanes],
+                 int32_t (&weights)[kFitNeighbours][kFitLanes]) {
+  // Unit lower L; LD holds L * D (column by column) to spare multiplications, R = 1 / D (one division a pivot).
+  float L[kGramEntries][kFitLanes], LD[kGramEntries][kFitLanes], R[kFitNeighbours][kFitLanes];
+#pragma GCC unroll 8
   for (int j = 0; j < kFitNeighbours; ++j) {
     float d[kFitLanes];
-    for (int l = 0; l < kFitLanes; ++l) d[l] = gram[lower(j, j) * kFitLanes + l];
+    for (int l = 0; l < kFitLanes; ++l) d[l] = gram[lower(j, j)][l];
+#pragma GCC unroll 8
     for (int k = 0; k < j; ++k)
       for (int l = 0; l < kFitLanes; ++l) d[l] -= L[lower(j, k)][l] * LD[lower(j, k)][l];
     // The pivots are at least the ridge in exact arithmetic; rounding must not make them smaller.
-    for (int l = 0; l < kFitLanes; ++l) D[j][l] = d[l] >= kRidge ? d[l] : kRidge;
+    for (int l = 0; l < kFitLanes; ++l) R[j][l] = 1.0f / (d[l] >= kRidge ? d[l] : kRidge);
+#pragma GCC unroll 8
     for (int i = j + 1; i < kFitNeighbours; ++i) {
       float t[kFitLanes];
-      for (int l = 0; l < kFitLanes; ++l) t[l] = gram[lower(i, j) * kFitLanes + l];
+      for (int l = 0; l < kFitLanes; ++l) t[l] = gram[lower(i, j)][l];
+#pragma GCC unroll 8
       for (int k = 0; k < j; ++k)
         for (int l = 0; l < kFitLanes; ++l) t[l] -= L[lower(i, k)][l] * LD[lower(j, k)][l];
       for (int l = 0; l < kFitLanes; ++l) {
         LD[lower(i, j)][l] = t[l];
-        L[lower(i, j)][l] = t[l] / D[j][l];
+        L[lower(i, j)][l] = t[l] * R[j][l];
       }
     }
   }
   float z[kFitNeighbours][kFitLanes];
+#pragma GCC unroll 8
   for (int i = 0; i < kFitNeighbours; ++i) {
-    for (int l = 0; l < kFitLanes; ++l) z[i][l] = right[i * kFitLanes + l];
+    for (int l = 0; l < kFitLanes; ++l) z[i][l] = right[i][l];
+#pragma GCC unroll 8
     for (int k = 0; k < i; ++k)
       for (int l = 0; l < kFitLanes; ++l) z[i][l] -= L[lower(i, k)][l] * z[k][l];
   }
+  float w[kFitNeighbours][kFitLanes];
+#pragma GCC unroll 8
   for (int i = kFitNeighbours - 1; i >= 0; --i) {
-    for (int l = 0; l < kFitLanes; ++l) w[i][l] = z[i][l] / D[i][l];
+    for (int l = 0; l < kFitLanes; ++l) w[i][l] = z[i][l] * R[i][l];
+#pragma GCC unroll 8
     for (int k = i + 1; k < kFitNeighbours; ++k)
       for (int l = 0; l < kFitLanes; ++l) w[i][l] -= L[lower(k, i)][l] * w[k][l];
   }
-}
-
-// w in units of 2^-kWeightFractionBits, rounded half away from zero, within +-2^15 (NaN, which a pathological
-// input could make, becomes the lower bound).
-int32_t rounded_weight(float w) {
-  float t = w * float(1 << kWeightFractionBits);
-  if (!(t > -32767.0f)) t = -32767.0f;
-  if (!(t < 32767.0f)) t = 32767.0f;
-  return int32_t(t + (t >= 0 ? 0.5f : -0.5f));
+  // In units of 2^-kWeightFractionBits, rounded half away from zero, within +-2^15 (NaN, which a pathological
+  // input could make, becomes the lower bound).
+  for (int a = 0; a < kFitNeighbours; ++a)
+    for (int l = 0; l < kFitLanes; ++l) {
+      float t = w[a][l] * float(1 << kWeightFractionBits);
+      t = t > -32767.0f ? t : -32767.0f;
+      t = t < 32767.0f ? t : 32767.0f;
+      weights[a][l] = int32_t(t + (t >= 0 ? 0.5f : -0.5f));
+    }
 }
 
 }  // namespace
@@ -77,69 +88,75 @@ int32_t rounded_weight(float w) {
 FitNeighbourhoods fit_neighbourhoods(const TraversalPlan& plan) {
   FitNeighbourhoods n;
   n.steps = uint32_t(plan.order.size());
-  n.vertex.resize(size_t(n.steps) * kFitNeighbours);
+  std::vector<uint32_t> step_of(plan.order.size());
+  for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = uint32_t(s);
+  n.step.resize(size_t(n.steps) * kFitNeighbours);
   n.count.resize(n.steps);
   for (size_t s = 0; s < n.steps; ++s) {
-    uint32_t* out = n.vertex.data() + s * kFitNeighbours;
+    uint32_t* out = n.step.data() + s * kFitNeighbours;
     int k = 0;
     for (uint32_t r = plan.ref_begin[s]; r < plan.ref_begin[s + 1] && k < kFitNeighbours; ++r) {
-      const uint32_t u = plan.refs[r];
+      const uint32_t u = step_of[plan.refs[r]];
       if (std::find(out, out + k, u) == out + k) out[k++] = u;
     }
     n.count[s] = uint8_t(k);
-    for (int a = k; a < kFitNeighbours; ++a) out[a] = plan.order[s];
+    for (int a = k; a < kFitNeighbours; ++a) out[a] = n.steps;
   }
   return n;
 }
 
-NeighbourFit::NeighbourFit(const TraversalPlan& plan, const FitNeighbourhoods& neighbourhoods)
-    : plan_(plan), neighbourhoods_(neighbourhoods) {
-  blocks_ = (size_t(neighbourhoods.steps) + kFitLanes - 1) / kFitLanes;
-  gram_.assign(blocks_ * kGramEntries * kFitLanes, 0.0f);
-  right_.assign(blocks_ * kFitNeighbours * kFitLanes, 0.0f);
-  weights_.assign(size_t(neighbourhoods.steps) * kFitNeighbours, 0);
-  for (size_t b = 0; b < blocks_; ++b)
-    for (int l = 0; l < kFitLanes; ++l) {
-      const size_t s = b * kFitLanes + size_t(l);
-      for (int i = 0; i < kFitNeighbours; ++i) gram_[(b * kGramEntries + size_t(lower(i, i))) * kFitLanes + l] = kRidge;
-      const int k = s < neighbourhoods.steps ? neighbourhoods.count[s] : 0;
-      for (int a = 0; a < k; ++a) right_[(b * kFitNeighbours + size_t(a)) * kFitLanes + l] = kRidge / float(k);
-    }
+TraversalPlan plan_in_steps(const TraversalPlan& plan) {
+  std::vector<uint32_t> step_of(plan.order.size());
+  for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = uint32_t(s);
+  TraversalPlan p = plan;
+  for (uint32_t& r : p.refs) r = step_of[r];
+  for (size_t s = 0; s < p.order.size(); ++s) p.order[s] = uint32_t(s);
+  return p;
 }
 
-void NeighbourFit::fit_block(size_t block, const int32_t* values, float scale) {
-  float x[kFitNeighbours][kFitLanes], y[kFitLanes], w[kFitNeighbours][kFitLanes];
-  for (int l = 0; l < kFitLanes; ++l) {
-    const size_t s = block * kFitLanes + size_t(l);
-    const bool real = s < neighbourhoods_.steps;
-    const int k = real ? neighbourhoods_.count[s] : 0;
-    const uint32_t* v = neighbourhoods_.vertex.data() + (real ? s : 0) * kFitNeighbours;
-    for (int a = 0; a < kFitNeighbours; ++a) x[a][l] = a < k ? float(values[v[a]]) * scale : 0.0f;
-    y[l] = real ? float(values[plan_.order[s]]) * scale : 0.0f;
-  }
-  accumulate_and_solve(gram_.data() + block * kGramEntries * kFitLanes, right_.data() + block * kFitNeighbours * kFitLanes,
-                       x, y, w);
-  for (int l = 0; l < kFitLanes; ++l) {
-    const size_t s = block * kFitLanes + size_t(l);
-    if (s >= neighbourhoods_.steps) break;
-    int32_t* out = weights_.data() + s * kFitNeighbours;
-    const int k = neighbourhoods_.count[s];
-    for (int a = 0; a < kFitNeighbours; ++a) out[a] = a < k ? rounded_weight(w[a][l]) : 0;
-  }
-}
-
-void NeighbourFit::add_index(const int32_t* values, int threads) {
-  // Unit RMS over the index's values (a sum in one fixed order); an all-zero index adds nothing.
-  const uint32_t vertices = uint32_t(plan_.order.size());
+int fit_scale_exponent(const int32_t* values, size_t count, size_t stride) {
   double squares = 0;
-  for (uint32_t v = 0; v < vertices; ++v) squares += double(values[v]) * double(values[v]);
-  const float scale = squares > 0 ? float(1.0 / std::sqrt(squares / vertices)) : 0.0f;
-  const int64_t pieces = int64_t((blocks_ + kBlocksPerPiece - 1) / kBlocksPerPiece);
-  parallel_for(pieces, threads, [&](int64_t piece) {
-    const size_t end = std::min(blocks_, size_t(piece + 1) * kBlocksPerPiece);
-    for (size_t b = size_t(piece) * kBlocksPerPiece; b < end; ++b) fit_block(b, values, scale);
-  });
-  ++indices_;
+  for (size_t k = 0; k < count; ++k) squares += double(values[k * stride]) * double(values[k * stride]);
+  if (squares == 0) return 0;
+  const double e = std::round(2.0 * std::log2(squares / double(count)));  // 4 log2 RMS
+  return int(std::max(-double(kMaxScaleExponent), std::min(double(kMaxScaleExponent), e)));
+}
+
+float fit_scale(int exponent) {
+  static const float kQuarterPowers[4] = {1.0f, 0.840896415f, 0.707106781f, 0.594603558f};  // 2^(-k/4)
+  const int whole = exponent >= 0 ? exponent / 4 : -((-exponent + 3) / 4);  // floor(e / 4)
+  return std::ldexp(kQuarterPowers[exponent - 4 * whole], -whole);
+}
+
+BlockFit::BlockFit(const FitNeighbourhoods& neighbourhoods, size_t block)
+    : neighbourhoods_(neighbourhoods), first_(block * kFitLanes),
+      count_(std::min<size_t>(kFitLanes, neighbourhoods.steps - block * kFitLanes)) {
+  for (auto& entry : gram_) std::fill(std::begin(entry), std::end(entry), 0.0f);
+  for (auto& entry : right_) std::fill(std::begin(entry), std::end(entry), 0.0f);
+  for (size_t l = 0; l < kFitLanes; ++l) {
+    for (int i = 0; i < kFitNeighbours; ++i) gram_[lower(i, i)][l] = kRidge;
+    const int k = l < count_ ? neighbourhoods.count[first_ + l] : 0;
+    for (int a = 0; a < k; ++a) right_[a][l] = kRidge / float(k);
+  }
+  for (auto& entry : weights_) std::fill(std::begin(entry), std::end(entry), 0);
+}
+
+void BlockFit::add_index(const int32_t* values, size_t stride, uint32_t i, float scale) {
+  float x[kFitNeighbours][kFitLanes], y[kFitLanes];
+  const uint32_t sentinel = neighbourhoods_.steps;
+  for (size_t l = 0; l < kFitLanes; ++l) {
+    const bool real = l < count_;
+    const uint32_t* n = neighbourhoods_.step.data() + (first_ + (real ? l : 0)) * kFitNeighbours;
+    for (int a = 0; a < kFitNeighbours; ++a) x[a][l] = float(values[(real ? n[a] : sentinel) * stride + i]) * scale;
+    y[l] = float(values[(real ? first_ + l : sentinel) * stride + i]) * scale;
+  }
+  accumulate(gram_, right_, x, y);
+}
+
+void BlockFit::solve() {
+  // Padding gets weight 0 by itself: its row and column of the normal matrix are the ridge alone and its
+  // right-hand side 0, so every operation on it gives exactly 0.
+  solve_lanes(gram_, right_, weights_);
 }
 
 }  // namespace cobra

@@ -28,33 +28,32 @@ constexpr int kLengthContexts = 20;  // bit lengths from 20 on share the last co
 inline int activity_class(const TraversalPlan& plan, size_t s, const uint32_t* magnitudes, const uint32_t* previous) {
   static constexpr uint32_t kBounds[kActivityClasses - 1] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48};
   const uint32_t* r = plan.refs.data() + plan.ref_begin[s];
-  const size_t n = plan.ref_begin[s + 1] - plan.ref_begin[s];
+  const uint32_t n = plan.ref_begin[s + 1] - plan.ref_begin[s];
   uint64_t sum = 0;
-  for (size_t i = 0; i < n; ++i) sum += magnitudes[r[i]];
-  uint64_t activity = n ? (3 * sum + n / 2) / n : 0;
-  if (previous) activity += previous[plan.order[s]];
+  for (uint32_t i = 0; i < n; ++i) sum += magnitudes[r[i]];
+  const uint64_t before = previous ? previous[plan.order[s]] : 0;
+  // activity = floor((3 sum + floor(n / 2)) / n) + before >= bound  <=>  3 sum + floor(n / 2) + n before >= n bound
+  // (all integers): no division on the way.
+  const uint64_t scaled = n ? 3 * sum + n / 2 + uint64_t(n) * before : before;
+  const uint64_t unit = n ? n : 1;
   int c = 0;
-  while (c < kActivityClasses - 1 && activity >= kBounds[c]) ++c;
+  while (c < kActivityClasses - 1 && scaled >= unit * kBounds[c]) ++c;
   return c;
 }
 
-// The adaptive contexts of one run of residuals (a lane; see coefficient_coder.hpp).
+// The adaptive contexts of one class of residuals.
 struct ResidualContexts {
-  struct Class {
-    AdaptiveBit nonzero, above_one;
-    std::array<AdaptiveBit, kLengthContexts> length, below_leading;
-  };
-  std::array<Class, kActivityClasses> classes;
+  AdaptiveBit nonzero, above_one;
+  std::array<AdaptiveBit, kLengthContexts> length, below_leading;
 };
 
 // Largest residual magnitude (a prediction and a value both within +-2^30).
 constexpr uint32_t kMaxResidualMagnitude = 1u << 31;
 
-// Codes `residual` (ignored by a decoder) in class `c`; returns it (the decoded one for a decoder). A decoder fed
+// Codes `residual` (ignored by a decoder) in contexts `k`; returns it (the decoded one for a decoder). A decoder fed
 // garbage gets some value of magnitude at most kMaxResidualMagnitude.
 template <class Coder>
-int64_t code_residual(Coder& coder, ResidualContexts& contexts, int c, int64_t residual) {
-  ResidualContexts::Class& k = contexts.classes[size_t(c)];
+int64_t code_residual(Coder& coder, ResidualContexts& k, int64_t residual) {
   const uint32_t magnitude = uint32_t(residual < 0 ? -residual : residual);
   if (!coder.code(k.nonzero, magnitude != 0)) return 0;
   const bool negative = coder.bypass(residual < 0, 1);

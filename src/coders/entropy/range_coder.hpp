@@ -20,14 +20,11 @@ namespace cobra {
 class AdaptiveBit {
  public:
   uint32_t p0() const { return (uint32_t(fast_) + slow_) >> 2; }  // of 2^15
+  // Written without branches on the bit (which is hard to predict): both outcomes computed, one kept.
   void update(int bit) {
-    if (bit) {
-      fast_ = uint16_t(fast_ - (fast_ >> kFastShift));
-      slow_ = uint16_t(slow_ - (slow_ >> kSlowShift));
-    } else {
-      fast_ = uint16_t(fast_ + ((65535 - fast_) >> kFastShift));
-      slow_ = uint16_t(slow_ + ((65535 - slow_) >> kSlowShift));
-    }
+    const uint32_t fast = fast_, slow = slow_;
+    fast_ = uint16_t(bit ? fast - (fast >> kFastShift) : fast + ((65535 - fast) >> kFastShift));
+    slow_ = uint16_t(bit ? slow - (slow >> kSlowShift) : slow + ((65535 - slow) >> kSlowShift));
   }
 
  private:
@@ -106,15 +103,9 @@ class RangeDecoder {
   // Decodes a decision in `context`; `bit` (what an encoder would code) is ignored.
   int code(AdaptiveBit& context, int /*bit*/ = 0) {
     const uint32_t bound = (range_ >> kProbabilityBits) * context.p0();
-    int bit;
-    if (code_ < bound) {
-      range_ = bound;
-      bit = 0;
-    } else {
-      code_ -= bound;
-      range_ -= bound;
-      bit = 1;
-    }
+    const int bit = code_ >= bound;
+    code_ -= bit ? bound : 0;
+    range_ = bit ? range_ - bound : bound;
     context.update(bit);
     while (range_ < kRangeTop) {
       range_ <<= 8;
