@@ -67,6 +67,12 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   ASSERT_EQ(cobra_decoder_frames(d, 0, info.frames, 0, threaded.data(), threaded.size()), COBRA_OK);
   EXPECT_EQ(threaded, all);
   cobra_decoder_close(d);
+  cobra_decoder* opened_on_two = nullptr;
+  ASSERT_EQ(cobra_decoder_open_threads(s.data, s.size, 2, &opened_on_two), COBRA_OK);
+  std::fill(threaded.begin(), threaded.end(), 0.0f);
+  ASSERT_EQ(cobra_decoder_frames(opened_on_two, 0, info.frames, 0, threaded.data(), threaded.size()), COBRA_OK);
+  EXPECT_EQ(threaded, all) << "opened on two threads";
+  cobra_decoder_close(opened_on_two);
 }
 
 // Options from a caller built against an older cobra.h (no threads field) still work; the thread count never changes

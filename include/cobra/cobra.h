@@ -141,6 +141,10 @@ typedef struct cobra_stream_info {
 
 /* Opens and verifies a stream (copied: the caller's buffer may be freed afterwards). */
 COBRA_API cobra_status cobra_decoder_open(const uint8_t* data, size_t size, cobra_decoder** decoder);
+/* The same, decoding the coefficient lanes on `threads` threads (0 = every core), which then stay set for the frame
+ * calls as cobra_decoder_set_threads; the decoded frames do not depend on them. */
+COBRA_API cobra_status cobra_decoder_open_threads(const uint8_t* data, size_t size, int threads,
+                                                  cobra_decoder** decoder);
 COBRA_API cobra_status cobra_decoder_open_file(const char* path, cobra_decoder** decoder);
 COBRA_API void cobra_decoder_close(cobra_decoder* decoder);
 COBRA_API cobra_status cobra_decoder_info(const cobra_decoder* decoder, cobra_stream_info* info);

@@ -23,9 +23,11 @@ struct DecodeLimits {
 // All const member functions may run concurrently on one Decoder (e.g. several threads decoding different frames).
 class COBRA_EXPORT Decoder {
  public:
-  // Parses and verifies the whole stream (checksums, structure); throws cobra::Error (kCorrupt, kLimit, ...) if bad.
-  explicit Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits = DecodeLimits());
-  Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits());
+  // Parses and verifies the whole stream (checksums, structure) and decodes every segment's model; throws
+  // cobra::Error (kCorrupt, kLimit, ...) if bad. `threads` decode the coefficient lanes side by side (0 = every
+  // core) and stay set for decode_frame(s), as set_threads; the decoded model does not depend on them.
+  explicit Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits = DecodeLimits(), int threads = 1);
+  Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits = DecodeLimits(), int threads = 1);
   ~Decoder();
   Decoder(Decoder&&) noexcept;
   Decoder& operator=(Decoder&&) noexcept;

@@ -77,7 +77,8 @@ class COBRA_EXPORT StreamingDecoder {
   // segment is loaded.
   Decoder::Segment segment(uint32_t index);
 
-  // Threads for the reconstruction (default 1, 0 = every core; the floats do not depend on it).
+  // Threads for loading a segment (its coefficient lanes) and for the reconstruction (default 1, 0 = every core; the
+  // floats do not depend on it).
   void set_threads(int threads);
   // Bytes held now (the connectivity, the section index and the segment held); for memory budgets and tests.
   size_t resident_bytes() const;

@@ -94,6 +94,7 @@ _lib.cobra_encode.argtypes = [_f32p, ctypes.c_uint32, ctypes.c_uint32, _u32p, ct
                               ctypes.POINTER(_EncodeOptions), ctypes.POINTER(_u8p), ctypes.POINTER(ctypes.c_size_t),
                               ctypes.POINTER(_EncodeReport)]
 _lib.cobra_decoder_open.argtypes = [_u8p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p)]
+_lib.cobra_decoder_open_threads.argtypes = [_u8p, ctypes.c_size_t, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p)]
 _lib.cobra_decoder_close.argtypes = [ctypes.c_void_p]
 _lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)]
 _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
@@ -347,12 +348,14 @@ _STREAM_DECODER_CALLS = _Calls("cobra_stream_decoder")
 
 
 class Decoder(_Opened):
-    """A stream in memory (bytes), opened and verified whole."""
+    """A stream in memory (bytes), opened and verified whole. threads: how many decode it and its frames (0 = one
+    per core); the frames do not depend on it."""
 
-    def __init__(self, data):
+    def __init__(self, data, threads=1):
         buffer = np.frombuffer(bytes(data), dtype=np.uint8)
         handle = ctypes.c_void_p()
-        _check(_lib.cobra_decoder_open(buffer.ctypes.data_as(_u8p), buffer.size, ctypes.byref(handle)))
+        _check(_lib.cobra_decoder_open_threads(buffer.ctypes.data_as(_u8p), buffer.size, int(threads),
+                                               ctypes.byref(handle)))
         self._start(handle, _DECODER_CALLS)
 
 

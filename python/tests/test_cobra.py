@@ -35,6 +35,7 @@ def test_round_trip_meets_the_target():
     assert decoded.shape == positions.shape and decoded.dtype == np.float32
     assert kg(positions.astype(np.float64), decoded.astype(np.float64)) <= 0.1
     assert report["kg_error"] <= 0.1
+    assert np.array_equal(cobra.Decoder(data, threads=2).frames(0, len(d)), decoded)
 
 
 def test_max_error_and_size_targets():

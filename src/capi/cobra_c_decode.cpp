@@ -134,10 +134,14 @@ cobra_status find_clip_index(Handle* decoder, const char* name, uint32_t* index)
 extern "C" {
 
 cobra_status cobra_decoder_open(const uint8_t* data, size_t size, cobra_decoder** decoder) {
+  return cobra_decoder_open_threads(data, size, 1, decoder);
+}
+
+cobra_status cobra_decoder_open_threads(const uint8_t* data, size_t size, int threads, cobra_decoder** decoder) {
   return guarded([&] {
     if (cobra_status s = need(decoder && (data || size == 0), "data and decoder are required")) return s;
     *decoder = nullptr;
-    *decoder = new cobra_decoder{cobra::Decoder(data, size)};
+    *decoder = new cobra_decoder{cobra::Decoder(data, size, cobra::DecodeLimits(), threads)};
     return COBRA_OK;
   });
 }

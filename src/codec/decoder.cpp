@@ -47,10 +47,12 @@ const Section& head_section(const std::vector<Section>& sections) {
 
 }  // namespace
 
-Decoder::Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits)
-    : Decoder(stream.data(), stream.size(), limits) {}
+Decoder::Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits, int threads)
+    : Decoder(stream.data(), stream.size(), limits, threads) {}
 
-Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) : state_(std::make_unique<State>()) {
+Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, int threads)
+    : state_(std::make_unique<State>()) {
+  set_threads(threads);
   const std::vector<Section> sections = read_sections(data, size);
   for (const Section& s : sections) check_tag_known(s.tag);
   StreamPrelude prelude = decode_prelude(section_reader(head_section(sections)),
@@ -70,7 +72,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits) :
   for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
     st.segments.push_back(decode_segment(section_reader(sections[map.basis(i)]),
                                          section_reader(sections[map.coefficients(i)]), i, prelude, limits,
-                                         DecodedExtent::kAllFrames));
+                                         DecodedExtent::kAllFrames, st.threads));
     st.bases = std::max(st.bases, uint32_t(st.segments.back().bases()));
   }
   st.float_copies.resize(st.segments.size());

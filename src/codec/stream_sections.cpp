@@ -71,7 +71,8 @@ void SegmentSectionMap::check_complete() const {
 }
 
 SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
-                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent) {
+                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
+                            int threads) {
   const StreamHeader& h = prelude.header;
   const SegmentRange range = h.segments[index];
   if (read_segment_index(basis_in, h) != index || read_segment_index(coefficient_in, h) != index)
@@ -88,7 +89,7 @@ SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint
   if (coefficient_in.get_count(bases, "basis count") != bases) coefficient_in.fail("coefficient and basis counts differ");
   const double step = coefficient_in.get_f64();
   if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
-  std::vector<int32_t> q = decode_coefficients(coefficient_in, prelude.plan, bases, h.vertices);
+  std::vector<int32_t> q = decode_coefficients(coefficient_in, prelude.plan, bases, h.vertices, threads);
   coefficient_in.expect_end();
   return make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), h.vertices, step);
 }

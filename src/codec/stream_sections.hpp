@@ -61,9 +61,11 @@ class SegmentSectionMap {
 };
 
 // Segment `index` from the payloads of its two sections. Cost O(3F_s N_B + N_B V); with DecodedExtent::kOneSegment,
-// a model above limits.max_output_values floats is refused before it is allocated.
+// a model above limits.max_output_values floats is refused before it is allocated. The coefficient lanes are decoded
+// on up to `threads` threads.
 SegmentModel decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
-                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent);
+                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
+                            int threads);
 
 // The public view of a decoded segment: pointers into the model, the coefficients as floats.
 Decoder::Segment segment_view(const SegmentModel& model, const float* float_coefficients);

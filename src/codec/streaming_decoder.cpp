@@ -134,7 +134,7 @@ void StreamingDecoder::State::load(uint32_t index) {
   const std::vector<uint8_t> basis = complete_section({}, basis_at);
   const std::vector<uint8_t> coefficients = complete_section({}, coefficients_at);
   held = decode_segment(payload_reader(basis, basis_at), payload_reader(coefficients, coefficients_at), index,
-                        prelude, limits, DecodedExtent::kOneSegment);
+                        prelude, limits, DecodedExtent::kOneSegment, threads);
   held_index = index;
 }
 
