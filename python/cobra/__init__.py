@@ -21,6 +21,8 @@ __all__ = ["encode", "encode_file", "encode_windows", "scan_file", "scan_frames"
 
 Clip = namedtuple("Clip", "name first_frame frames frame_rate")
 Clip.__doc__ = "A named run of frames; frame_rate is frames per second, 0 when unknown."
+Segment = namedtuple("Segment", "first_frame frames bases")
+Segment.__doc__ = "A temporal segment: its frames share one PCA model of `bases` basis vectors."
 
 
 class CobraError(Exception):
@@ -72,6 +74,11 @@ class _Clip(ctypes.Structure):
                 ("frame_rate", ctypes.c_float)]
 
 
+class _Segment(ctypes.Structure):
+    _fields_ = [("first_frame", ctypes.c_uint32), ("frames", ctypes.c_uint32), ("bases", ctypes.c_uint32),
+                ("basis", ctypes.c_void_p), ("means", ctypes.c_void_p), ("coefficients", ctypes.c_void_p)]
+
+
 class _Whole(ctypes.Structure):
     _fields_ = [("frames", ctypes.c_uint32), ("spread", ctypes.c_double), ("box_min", ctypes.c_double * 3),
                 ("box_max", ctypes.c_double * 3)]
@@ -100,6 +107,7 @@ _lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)
 _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
+_lib.cobra_decoder_segment.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Segment)]
 for _prefix in ("cobra_decoder", "cobra_stream_decoder"):
     getattr(_lib, f"{_prefix}_clip_count").argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint32)]
     getattr(_lib, f"{_prefix}_clip").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Clip)]
@@ -301,11 +309,16 @@ class _Opened:
         _check(self._calls.triangles(self._handle, t.ctypes.data_as(_u32p), t.size))
         return t
 
-    def frames(self, first, last, bases=0):
-        """Frames [first, last) as an array (last - first, V, 3); bases > 0 uses only that many basis vectors."""
+    def frames(self, first, last, bases=0, out=None):
+        """Frames [first, last) as an array (last - first, V, 3); bases > 0 uses only that many basis vectors. out:
+        a C-contiguous float32 array of that shape to fill instead of a new one."""
         if not 0 <= first <= last <= self.frame_count:
             raise IndexError(f"frames {first}..{last} of {self.frame_count}")
-        out = np.empty((last - first, self.vertex_count, 3), dtype=np.float32)
+        shape = (last - first, self.vertex_count, 3)
+        if out is None:
+            out = np.empty(shape, dtype=np.float32)
+        elif out.shape != shape or out.dtype != np.float32 or not out.flags.c_contiguous:
+            raise ValueError(f"out must be a C-contiguous float32 array of shape {shape}")
         _check(self._calls.frames(self._handle, first, last - first, int(bases), out.ctypes.data_as(_f32p), out.size))
         return out
 
@@ -357,6 +370,16 @@ class Decoder(_Opened):
         _check(_lib.cobra_decoder_open_threads(buffer.ctypes.data_as(_u8p), buffer.size, int(threads),
                                                ctypes.byref(handle)))
         self._start(handle, _DECODER_CALLS)
+
+    @property
+    def segments(self):
+        """The temporal segments, a list of Segment."""
+        out = []
+        for i in range(self.segment_count):
+            s = _Segment()
+            _check(_lib.cobra_decoder_segment(self._handle, i, ctypes.byref(s)))
+            out.append(Segment(s.first_frame, s.frames, s.bases))
+        return out
 
 
 class StreamingDecoder(_Opened):

@@ -36,6 +36,11 @@ def test_round_trip_meets_the_target():
     assert kg(positions.astype(np.float64), decoded.astype(np.float64)) <= 0.1
     assert report["kg_error"] <= 0.1
     assert np.array_equal(cobra.Decoder(data, threads=2).frames(0, len(d)), decoded)
+    out = np.zeros_like(decoded)
+    assert d.frames(0, len(d), out=out) is out and np.array_equal(out, decoded)
+    with pytest.raises(ValueError):
+        d.frames(0, len(d), out=np.zeros((1, 1, 3), dtype=np.float32))
+    assert [tuple(s) for s in d.segments] == [(0, len(d), d.bases)]
 
 
 def test_max_error_and_size_targets():
