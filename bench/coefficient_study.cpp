@@ -400,7 +400,7 @@ int main(int argc, char** argv) {
       {"adapt12h-mix-pred", 12, true, 1, true, true, false},
       {"adapt12h-mix-fit", 12, true, 1, true, true, true},
   };
-  std::printf("%-20s %5s %4s %9s %9s %9s", "set", "KG", "N_B", "total", "coefB", "ent6");
+  std::printf("%-20s %5s %4s %9s %9s", "set", "KG", "N_B", "total", "coefB");
   for (const Scheme& s : schemes) std::printf(" %9s", s.name);
   std::printf("\n");
   for (const std::string& name : bench::data_set_names()) {
@@ -414,8 +414,7 @@ int main(int argc, char** argv) {
       Parsed p = parse(stream);
       size_t coef_bytes = p.section_bytes["COEF"];
       auto nb = coded_neighbours(p.plan);
-      std::printf("%-20s %5.2f %4u %9zu %9zu %9.0f", name.c_str(), kg, report.bases, stream.size(), coef_bytes,
-                  0.0);
+      std::printf("%-20s %5.2f %4u %9zu %9zu", name.c_str(), kg, report.bases, stream.size(), coef_bytes);
       for (const Scheme& s : schemes) {
         double bits = s.mixing ? scheme_bits<Cost2, Bit2>(p, s, nb) : scheme_bits<CostCounter, Bit>(p, s, nb);
         std::printf(" %9.0f", bits / 8);
