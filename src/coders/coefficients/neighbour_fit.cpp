@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/multiversion.hpp"
 
@@ -14,6 +15,19 @@ constexpr float kRidge = 3e-4f;
 constexpr int kGramEntries = kFitNeighbours * (kFitNeighbours + 1) / 2;
 
 constexpr int lower(int i, int j) { return i * (i + 1) / 2 + j; }  // j <= i
+
+// take ? a : b on the bits, so that loops over lanes vectorise: GCC keeps a float ?: as a compare and branch per
+// lane (IEEE exceptions), which took most of solve_lanes' time.
+inline float select(bool take, float a, float b) {
+  uint32_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  const uint32_t mask = 0u - uint32_t(take);
+  const uint32_t bits = (ia & mask) | (ib & ~mask);
+  float out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
 
 COBRA_MULTIVERSIONED
 void accumulate(float (&gram)[kGramEntries][kFitLanes], float (&right)[kFitNeighbours][kFitLanes],
@@ -42,7 +56,7 @@ void solve_lanes(const float (&gram)[kGramEntries][kFitLanes], const float (&rig
     for (int k = 0; k < j; ++k)
       for (int l = 0; l < kFitLanes; ++l) d[l] -= L[lower(j, k)][l] * LD[lower(j, k)][l];
     // The pivots are at least the ridge in exact arithmetic; rounding must not make them smaller.
-    for (int l = 0; l < kFitLanes; ++l) R[j][l] = 1.0f / (d[l] >= kRidge ? d[l] : kRidge);
+    for (int l = 0; l < kFitLanes; ++l) R[j][l] = 1.0f / select(d[l] >= kRidge, d[l], kRidge);
 #pragma GCC unroll 8
     for (int i = j + 1; i < kFitNeighbours; ++i) {
       float t[kFitLanes];
@@ -77,9 +91,9 @@ void solve_lanes(const float (&gram)[kGramEntries][kFitLanes], const float (&rig
   for (int a = 0; a < kFitNeighbours; ++a)
     for (int l = 0; l < kFitLanes; ++l) {
       float t = w[a][l] * float(1 << kWeightFractionBits);
-      t = t > -32767.0f ? t : -32767.0f;
-      t = t < 32767.0f ? t : 32767.0f;
-      weights[a][l] = int32_t(t + (t >= 0 ? 0.5f : -0.5f));
+      t = select(t > -32767.0f, t, -32767.0f);
+      t = select(t < 32767.0f, t, 32767.0f);
+      weights[a][l] = int32_t(t + select(t >= 0, 0.5f, -0.5f));
     }
 }
 

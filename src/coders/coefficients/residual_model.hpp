@@ -36,8 +36,8 @@ inline int activity_class(const TraversalPlan& plan, size_t s, const uint32_t* m
   // (all integers): no division on the way.
   const uint64_t scaled = n ? 3 * sum + n / 2 + uint64_t(n) * before : before;
   const uint64_t unit = n ? n : 1;
-  int c = 0;
-  while (c < kActivityClasses - 1 && scaled >= unit * kBounds[c]) ++c;
+  int c = 0;  // counted without branches: the class changes from step to step unpredictably
+  for (int k = 0; k < kActivityClasses - 1; ++k) c += int(scaled >= unit * kBounds[k]);
   return c;
 }
 
