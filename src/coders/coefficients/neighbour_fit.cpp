@@ -6,6 +6,14 @@
 
 #include "common/multiversion.hpp"
 
+// Loops over the neighbours fully unrolled natively (index arithmetic was most of the instructions); not in
+// WebAssembly, where unrolling made the module 4% larger and opened streams no faster. It changes no result.
+#if defined(__EMSCRIPTEN__)
+#define COBRA_UNROLL
+#else
+#define COBRA_UNROLL _Pragma("GCC unroll 8")
+#endif
+
 namespace cobra {
 namespace {
 
@@ -32,36 +40,35 @@ inline float select(bool take, float a, float b) {
 COBRA_MULTIVERSIONED
 void accumulate(float (&gram)[kGramEntries][kFitLanes], float (&right)[kFitNeighbours][kFitLanes],
                 const float (&x)[kFitNeighbours][kFitLanes], const float (&y)[kFitLanes]) {
-#pragma GCC unroll 8
+COBRA_UNROLL
   for (int i = 0; i < kFitNeighbours; ++i) {
-#pragma GCC unroll 8
+COBRA_UNROLL
     for (int j = 0; j <= i; ++j)
       for (int l = 0; l < kFitLanes; ++l) gram[lower(i, j)][l] += x[i][l] * x[j][l];
     for (int l = 0; l < kFitLanes; ++l) right[i][l] += x[i][l] * y[l];
   }
 }
 
-// Solves gram w = right by LDL^T, lane by lane side by side, and rounds the weights. Fully unrolled: the loop
-// bounds are constants, and index arithmetic was most of the instructions.
+// Solves gram w = right by LDL^T, lane by lane side by side, and rounds the weights.
 COBRA_MULTIVERSIONED
 void solve_lanes(const float (&gram)[kGramEntries][kFitLanes], const float (&right)[kFitNeighbours][kFitLanes],
                  int32_t (&weights)[kFitNeighbours][kFitLanes]) {
   // Unit lower L; LD holds L * D (column by column) to spare multiplications, R = 1 / D (one division a pivot).
   float L[kGramEntries][kFitLanes], LD[kGramEntries][kFitLanes], R[kFitNeighbours][kFitLanes];
-#pragma GCC unroll 8
+COBRA_UNROLL
   for (int j = 0; j < kFitNeighbours; ++j) {
     float d[kFitLanes];
     for (int l = 0; l < kFitLanes; ++l) d[l] = gram[lower(j, j)][l];
-#pragma GCC unroll 8
+COBRA_UNROLL
     for (int k = 0; k < j; ++k)
       for (int l = 0; l < kFitLanes; ++l) d[l] -= L[lower(j, k)][l] * LD[lower(j, k)][l];
     // The pivots are at least the ridge in exact arithmetic; rounding must not make them smaller.
     for (int l = 0; l < kFitLanes; ++l) R[j][l] = 1.0f / select(d[l] >= kRidge, d[l], kRidge);
-#pragma GCC unroll 8
+COBRA_UNROLL
     for (int i = j + 1; i < kFitNeighbours; ++i) {
       float t[kFitLanes];
       for (int l = 0; l < kFitLanes; ++l) t[l] = gram[lower(i, j)][l];
-#pragma GCC unroll 8
+COBRA_UNROLL
       for (int k = 0; k < j; ++k)
         for (int l = 0; l < kFitLanes; ++l) t[l] -= L[lower(i, k)][l] * LD[lower(j, k)][l];
       for (int l = 0; l < kFitLanes; ++l) {
@@ -71,18 +78,18 @@ void solve_lanes(const float (&gram)[kGramEntries][kFitLanes], const float (&rig
     }
   }
   float z[kFitNeighbours][kFitLanes];
-#pragma GCC unroll 8
+COBRA_UNROLL
   for (int i = 0; i < kFitNeighbours; ++i) {
     for (int l = 0; l < kFitLanes; ++l) z[i][l] = right[i][l];
-#pragma GCC unroll 8
+COBRA_UNROLL
     for (int k = 0; k < i; ++k)
       for (int l = 0; l < kFitLanes; ++l) z[i][l] -= L[lower(i, k)][l] * z[k][l];
   }
   float w[kFitNeighbours][kFitLanes];
-#pragma GCC unroll 8
+COBRA_UNROLL
   for (int i = kFitNeighbours - 1; i >= 0; --i) {
     for (int l = 0; l < kFitLanes; ++l) w[i][l] = z[i][l] * R[i][l];
-#pragma GCC unroll 8
+COBRA_UNROLL
     for (int k = i + 1; k < kFitNeighbours; ++k)
       for (int l = 0; l < kFitLanes; ++l) w[i][l] -= L[lower(k, i)][l] * w[k][l];
   }
