@@ -1,5 +1,5 @@
-// Decode speed of given stream files on one thread: opening (verification and entropy decoding), every frame, and one
-// frame at a time. The native side of the WebAssembly comparison (web/bench/web_bench.js runs both on the same files).
+// Decode speed of given stream files on one thread: opening (verification and entropy decoding; also on two threads),
+// every frame, and one frame at a time. The native side of the WebAssembly comparison (web/bench/web_bench.js runs both on the same files).
 // Run: COBRA_STREAMS=a.cobra,b.cobra build/bench/cobra_stream_decode_bench --benchmark_format=json
 #include <benchmark/benchmark.h>
 
@@ -30,6 +30,13 @@ void register_stream(const std::string& path) {
     }
     counters(state, *decoder, stream->size());
   })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("open_2_threads/" + path).c_str(), [=](benchmark::State& state) {
+    for (auto _ : state) {
+      Decoder d(*stream, DecodeLimits(), 2);
+      benchmark::DoNotOptimize(&d);
+    }
+    counters(state, *decoder, stream->size());
+  })->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark(("all_frames/" + path).c_str(), [=](benchmark::State& state) {
     std::vector<float> out(size_t(decoder->frames()) * decoder->vertices() * 3);
     for (auto _ : state) {
