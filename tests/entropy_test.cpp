@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <random>
 
 #include "coders/entropy/symbol_coder.hpp"
@@ -39,6 +40,16 @@ TEST(SymbolCoder, CloseToZeroOrderEntropy) {
   EXPECT_EQ(round_trip(r, &bytes), r);
   double ideal = zero_order_entropy_bits(r) / 8;
   EXPECT_LT(double(bytes), ideal * 1.01 + 64);
+}
+
+TEST(SymbolCoder, ZeroOrderEntropyByHandOverNarrowAndWideSpans) {
+  EXPECT_EQ(zero_order_entropy_bits({}), 0.0);
+  EXPECT_EQ(zero_order_entropy_bits({7, 7, 7}), 0.0);
+  EXPECT_DOUBLE_EQ(zero_order_entropy_bits({1, 1, 2, 2}), 4.0);
+  // 1/2, 1/4, 1/4: 1.5 bits a value, whether the values span a few units (counted in an array) or most of int32
+  // (counted by sorting).
+  EXPECT_DOUBLE_EQ(zero_order_entropy_bits({-3, 5, -3, 9}), 6.0);
+  EXPECT_DOUBLE_EQ(zero_order_entropy_bits({-3, INT32_MAX, -3, INT32_MIN}), 6.0);
 }
 
 TEST(SymbolCoder, RefusesCountsAboveTheCallersBound) {

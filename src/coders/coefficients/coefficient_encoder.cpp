@@ -8,10 +8,30 @@
 namespace cobra {
 namespace {
 
+// log2(1 + m) for the small magnitudes most residuals have, the very values std::log2 gives (every trial encode
+// of the rate control weighs three candidates per coefficient: the calls were 3% of an encode).
+class SmallLog2 {
+ public:
+  SmallLog2() {
+    for (size_t m = 0; m < kSize; ++m) table_[m] = std::log2(1.0 + double(m));
+  }
+  double operator()(uint32_t magnitude) const {
+    return magnitude < kSize ? table_[magnitude] : std::log2(1.0 + double(magnitude));
+  }
+
+ private:
+  static constexpr size_t kSize = 4096;
+  double table_[kSize];
+};
+
 // What a residual sequence will roughly cost: the predictor choice's criterion.
 double residual_cost(const int32_t* residuals, size_t count) {
+  static const SmallLog2 log2_of_one_plus;
   double bits = 0;
-  for (size_t k = 0; k < count; ++k) bits += std::log2(1.0 + std::fabs(double(residuals[k])));
+  for (size_t k = 0; k < count; ++k) {
+    const int64_t r = residuals[k];
+    bits += log2_of_one_plus(uint32_t(r < 0 ? -r : r));
+  }
   return bits;
 }
 

@@ -6,8 +6,8 @@
 #include <draco/core/encoder_buffer.h>
 #include <draco/compression/config/compression_shared.h>
 
+#include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "common/zigzag.hpp"
 
@@ -80,10 +80,29 @@ std::vector<int32_t> decode_residuals(ByteReader& in, uint64_t max_count) {
 }
 
 double zero_order_entropy_bits(const std::vector<int32_t>& residuals) {
-  std::unordered_map<int32_t, uint32_t> histogram;
-  for (int32_t r : residuals) ++histogram[r];
-  double n = double(residuals.size()), bits = 0;
-  for (const auto& [value, count] : histogram) bits -= count * std::log2(count / n);
+  // Counted in order of value, so the sum is the same with every standard library (a hash map's order is not):
+  // in an array when the values span little (the usual case, and faster than hashing), else by sorting a copy.
+  if (residuals.empty()) return 0;
+  const auto [low, high] = std::minmax_element(residuals.begin(), residuals.end());
+  const double n = double(residuals.size());
+  double bits = 0;
+  const auto add = [&](double count) { bits -= count * std::log2(count / n); };
+  const int64_t span = int64_t(*high) - int64_t(*low) + 1;
+  if (span <= int64_t(1) << 16) {
+    std::vector<uint32_t> counts(size_t(span), 0);
+    for (int32_t r : residuals) ++counts[size_t(int64_t(r) - *low)];
+    for (uint32_t c : counts)
+      if (c) add(double(c));
+    return bits;
+  }
+  std::vector<int32_t> sorted = residuals;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t first = 0; first < sorted.size();) {
+    size_t end = first + 1;
+    while (end < sorted.size() && sorted[end] == sorted[first]) ++end;
+    add(double(end - first));
+    first = end;
+  }
   return bits;
 }
 
