@@ -22,7 +22,8 @@ inline int resolve_thread_count(int requested) {
 }
 
 // Runs fn(i) for i in [0, count) on up to `threads` threads. An exception in any piece is rethrown here once all
-// have stopped (the lowest-numbered piece's, so the error does not depend on the schedule either).
+// have stopped (the lowest-numbered piece's, so the error does not depend on the schedule either). Pieces start in
+// increasing order (one at a time to whichever thread is free), which lets a piece wait for an earlier one.
 template <class Fn>
 void parallel_for(int64_t count, int threads, Fn&& fn) {
   if (count <= 0) return;

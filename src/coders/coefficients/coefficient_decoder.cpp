@@ -67,7 +67,8 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
     in.fail("basis index 0 has no coded indices to fit weights on");
 
   // Values, step-major (the sentinel step's zeros last), block by block through every index; on several threads a
-  // wavefront: block b trails block b - 1 by an index.
+  // wavefront: block b trails block b - 1 by an index. parallel_for hands blocks out in increasing order, so a block
+  // only ever waits for one that a thread is already running.
   const TraversalPlan step_plan = plan_in_steps(plan);
   std::vector<int32_t> values((steps + 1) * stride, 0);
   const size_t blocks = neighbourhoods.blocks();

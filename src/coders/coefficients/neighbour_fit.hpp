@@ -47,7 +47,7 @@ int fit_scale_exponent(const int32_t* values, size_t count, size_t stride);
 // 2^(-e/4) in float, exactly the same everywhere.
 float fit_scale(int exponent);
 
-// The normal equations of one block of steps, index by index. Memory: ~6 KB.
+// The normal equations of one block of steps, index by index. Memory: ~4 KB.
 class BlockFit {
  public:
   BlockFit(const FitNeighbourhoods& neighbourhoods, size_t block);
