@@ -6,6 +6,7 @@
 #  3. the demo's default stream, web/demo/example.cobra: the procedural example encoded by the native tools (build/,
 #     built first if missing).
 set -eu
+script=$(cd "$(dirname "$0")" && pwd)/$(basename "$0")  # before the cd: $0 may be relative
 cd "$(dirname "$0")/.."
 top=$(pwd)
 # Debian's emscripten runs its JavaScript passes with the machine's node, which must find Debian's node modules.
@@ -14,7 +15,7 @@ command -v emcmake >/dev/null || { echo "build-wasm: emscripten is not installed
 deps=$top/build-wasm/deps
 
 # The dependencies are rebuilt when this recipe (the lines between the markers) changes.
-recipe=$(sed -n '/^# deps-recipe-begin/,/^# deps-recipe-end/p' "$0" | md5sum | cut -d' ' -f1)
+recipe=$(sed -n '/^# deps-recipe-begin/,/^# deps-recipe-end/p' "$script" | md5sum | cut -d' ' -f1)
 if [ "$(cat "$deps/prefix/.complete" 2>/dev/null)" != "$recipe" ]; then
 # deps-recipe-begin
   draco=$(ls -d "$deps"/src/draco-*/ 2>/dev/null | head -n 1)
