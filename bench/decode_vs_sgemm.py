@@ -22,15 +22,6 @@ import numpy as np
 import cobra
 
 
-def read_pc2(path):
-    header = np.fromfile(path, dtype=np.uint8, count=32)
-    if bytes(header[:12]) != b"POINTCACHE2\0":
-        raise SystemExit(f"{path}: not a PC2 file")
-    points, frames = int(header[16:20].view("<i4")[0]), int(header[28:32].view("<i4")[0])
-    data = np.fromfile(path, dtype="<f4", offset=32, count=frames * points * 3)
-    return data.reshape(frames, points, 3)
-
-
 def read_obj_triangles(path):
     triangles = []
     with open(path) as f:
@@ -43,7 +34,7 @@ def read_obj_triangles(path):
 
 def shared_clip(data, name):
     base = Path(data) / name / name
-    return read_pc2(f"{base}.pc2"), read_obj_triangles(f"{base}.obj")
+    return cobra.read_pc2(f"{base}.pc2"), read_obj_triangles(f"{base}.obj")
 
 
 def tiled_clip(data, name, frames, copies):

@@ -36,17 +36,14 @@ def main():
     data = Path(os.environ.get("COBRA_DATA", here.parent.parent / "shared" / "data"))
     source = data / "pdance" / "pdance"
 
-    raw = np.fromfile(f"{source}.pc2", dtype="<f4", offset=32)
-    header = np.fromfile(f"{source}.pc2", dtype="<i4", count=8)
-    vertices = int(header[4])
-    frames = raw.reshape(-1, vertices, 3)
+    frames = cobra.read_pc2(f"{source}.pc2")
+    vertices = frames.shape[1]
     looped = np.concatenate([frames, frames[::-1]])
     looped = np.concatenate([looped] * (args.frames // len(looped) + 1))[:args.frames]
 
     with tempfile.TemporaryDirectory() as work:
         pc2 = Path(work) / "long.pc2"
-        head = b"POINTCACHE2\0" + np.array([1, vertices], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
-        pc2.write_bytes(head + np.array([len(looped)], "<i4").tobytes() + looped.astype("<f4").tobytes())
+        cobra.write_pc2(pc2, looped)
         mesh = f"{source}.obj"
         windows = cobra.encode_windows(len(looped), vertices)
         say("# Encoding one long cache on a Dask cluster")

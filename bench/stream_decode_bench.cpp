@@ -23,20 +23,19 @@ void register_stream(const std::string& path) {
   auto stream = std::make_shared<std::vector<uint8_t>>(read_file_bytes(path));
   auto decoder = std::make_shared<Decoder>(*stream);
   decoder->set_threads(1);
-  benchmark::RegisterBenchmark(("open/" + path).c_str(), [=](benchmark::State& state) {
-    for (auto _ : state) {
-      Decoder d(*stream);
-      benchmark::DoNotOptimize(&d);
-    }
-    counters(state, *decoder, stream->size());
-  })->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark(("open_2_threads/" + path).c_str(), [=](benchmark::State& state) {
-    for (auto _ : state) {
-      Decoder d(*stream, DecodeLimits(), 2);
-      benchmark::DoNotOptimize(&d);
-    }
-    counters(state, *decoder, stream->size());
-  })->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (int threads : {1, 2}) {
+    const std::string name = threads == 1 ? "open/" : "open_2_threads/";
+    auto* open = benchmark::RegisterBenchmark((name + path).c_str(), [=](benchmark::State& state) {
+      for (auto _ : state) {
+        Decoder d(*stream, DecodeLimits(), threads);
+        benchmark::DoNotOptimize(&d);
+      }
+      counters(state, *decoder, stream->size());
+    });
+    open->Unit(benchmark::kMillisecond);
+    // Wall time on two threads (the second thread's work counts); one thread keeps its plain name for web_bench.js.
+    if (threads > 1) open->UseRealTime();
+  }
   benchmark::RegisterBenchmark(("all_frames/" + path).c_str(), [=](benchmark::State& state) {
     std::vector<float> out(size_t(decoder->frames()) * decoder->vertices() * 3);
     for (auto _ : state) {

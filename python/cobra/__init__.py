@@ -5,6 +5,7 @@
     d = cobra.Decoder(data)
     len(d), d.vertex_count, d.triangles, d.frame(0), d.frames(10, 20), d.frame(5, bases=4)
     d.clips, d.clip("walk")                             # the clip table; one clip's frames
+    cobra.write_pc2("a.pc2", positions), cobra.read_pc2("a.pc2")   # point caches as numpy arrays
 
 Errors raised by the library arrive as cobra.CobraError with the library's message and status name.
 """
@@ -16,8 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from cobra.point_cache import read_pc2, write_pc2
+
 __all__ = ["encode", "encode_file", "encode_windows", "scan_file", "scan_frames", "whole_statistics", "point_cache_info", "join",
-           "Decoder", "StreamingDecoder", "Clip", "CobraError", "library_version"]
+           "Decoder", "StreamingDecoder", "Clip", "Segment", "CobraError", "library_version", "read_pc2", "write_pc2"]
 
 Clip = namedtuple("Clip", "name first_frame frames frame_rate")
 Clip.__doc__ = "A named run of frames; frame_rate is frames per second, 0 when unknown."

@@ -2,21 +2,14 @@ import numpy as np
 import pytest
 
 import cobra
+from sheets import grid, wave
 
 
 def sheet(frames=20, columns=12, rows=9):
-    x, y = np.meshgrid(np.linspace(0, 1, columns), np.linspace(0, 1, rows))
+    x, y, triangles = grid(columns, rows)
     t = np.arange(frames)[:, None] * 0.15
-    px = x.ravel()[None, :] + 0.2 * np.sin(t)
-    py = y.ravel()[None, :] + 0.1 * t
-    pz = 0.15 * np.sin(6 * x.ravel()[None, :] + 2 * t) * np.cos(4 * y.ravel()[None, :] - t)
-    positions = np.stack([px, py, pz], axis=-1).astype(np.float32)
-    tris = []
-    for r in range(rows - 1):
-        for c in range(columns - 1):
-            v = r * columns + c
-            tris += [(v, v + 1, v + columns), (v + 1, v + columns + 1, v + columns)]
-    return positions, np.array(tris, dtype=np.uint32)
+    positions = np.stack([x + 0.2 * np.sin(t), y + 0.1 * t, wave(x, y, t)], axis=-1).astype(np.float32)
+    return positions, triangles
 
 
 def kg(a, b):
@@ -142,3 +135,16 @@ def test_clips_are_listed_and_decoded_by_name(tmp_path):
         with pytest.raises(cobra.CobraError, match="'walk', 'run'"):
             d.clip("jump")
     assert cobra.Decoder(cobra.encode(positions, triangles)).clips == []
+
+
+def test_point_caches_round_trip_and_bad_ones_are_refused(tmp_path):
+    positions, triangles = sheet()
+    cobra.write_pc2(tmp_path / "sheet.pc2", positions)
+    assert np.array_equal(cobra.read_pc2(tmp_path / "sheet.pc2"), positions)
+    assert cobra.point_cache_info(tmp_path / "sheet.pc2") == positions.shape[:2]
+    (tmp_path / "short.pc2").write_bytes((tmp_path / "sheet.pc2").read_bytes()[:-4])
+    with pytest.raises(ValueError, match="shorter"):
+        cobra.read_pc2(tmp_path / "short.pc2")
+    (tmp_path / "not.pc2").write_bytes(b"x" * 40)
+    with pytest.raises(ValueError, match="not a PC2"):
+        cobra.read_pc2(tmp_path / "not.pc2")

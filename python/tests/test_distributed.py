@@ -9,30 +9,17 @@ import numpy as np
 import pytest
 
 import cobra
+from sheets import grid, wave
 
 distributed = pytest.importorskip("dask.distributed")
 import cobra.distributed as cd  # noqa: E402
 
 
 def sheet(frames, columns=10, rows=8, phase=0.0):
-    x, y = np.meshgrid(np.linspace(0, 1, columns), np.linspace(0, 1, rows))
+    x, y, triangles = grid(columns, rows)
     t = np.arange(frames)[:, None] * 0.05 + phase
-    px = x.ravel()[None, :] + 0.2 * np.sin(t)
-    py = y.ravel()[None, :] + 0.1 * np.sin(0.3 * t)
-    pz = 0.15 * np.sin(6 * x.ravel()[None, :] + 2 * t) * np.cos(4 * y.ravel()[None, :] - t)
-    positions = np.stack([px, py, pz], axis=-1).astype(np.float32)
-    tris = []
-    for r in range(rows - 1):
-        for c in range(columns - 1):
-            v = r * columns + c
-            tris += [(v, v + 1, v + columns), (v + 1, v + columns + 1, v + columns)]
-    return positions, np.array(tris, dtype=np.uint32)
-
-
-def write_pc2(path, positions):
-    f, v, _ = positions.shape
-    header = b"POINTCACHE2\0" + np.array([1, v], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
-    path.write_bytes(header + np.array([f], "<i4").tobytes() + positions.astype("<f4").tobytes())
+    positions = np.stack([x + 0.2 * np.sin(t), y + 0.1 * np.sin(0.3 * t), wave(x, y, t)], axis=-1).astype(np.float32)
+    return positions, triangles
 
 
 def write_obj(path, positions, triangles):
@@ -52,7 +39,7 @@ def client():
 def long_cache(tmp_path_factory):
     folder = tmp_path_factory.mktemp("cache")
     positions, triangles = sheet(2300)  # three windows of the encoder
-    write_pc2(folder / "long.pc2", positions)
+    cobra.write_pc2(folder / "long.pc2", positions)
     write_obj(folder / "long.obj", positions, triangles)
     return folder / "long.pc2", folder / "long.obj", positions, triangles
 
@@ -99,7 +86,7 @@ def test_encode_many_reports_a_bad_file_and_encodes_the_others(client, tmp_path)
     for i in range(4):
         positions, triangles = sheet(40 + 10 * i, phase=i)
         path = tmp_path / f"clip{i}.pc2"
-        write_pc2(path, positions)
+        cobra.write_pc2(path, positions)
         write_obj(tmp_path / f"clip{i}.obj", positions, triangles)
         paths.append(path)
     (tmp_path / "broken.pc2").write_bytes(b"POINTCACHE2\0not really")

@@ -104,13 +104,19 @@ COBRA_UNROLL
     }
 }
 
+// The traversal step at which each input vertex is coded.
+std::vector<uint32_t> steps_of_vertices(const TraversalPlan& plan) {
+  std::vector<uint32_t> step_of(plan.order.size());
+  for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = uint32_t(s);
+  return step_of;
+}
+
 }  // namespace
 
 FitNeighbourhoods fit_neighbourhoods(const TraversalPlan& plan) {
   FitNeighbourhoods n;
   n.steps = uint32_t(plan.order.size());
-  std::vector<uint32_t> step_of(plan.order.size());
-  for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = uint32_t(s);
+  const std::vector<uint32_t> step_of = steps_of_vertices(plan);
   n.step.resize(size_t(n.steps) * kFitNeighbours);
   n.count.resize(n.steps);
   for (size_t s = 0; s < n.steps; ++s) {
@@ -127,8 +133,7 @@ FitNeighbourhoods fit_neighbourhoods(const TraversalPlan& plan) {
 }
 
 TraversalPlan plan_in_steps(const TraversalPlan& plan) {
-  std::vector<uint32_t> step_of(plan.order.size());
-  for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = uint32_t(s);
+  const std::vector<uint32_t> step_of = steps_of_vertices(plan);
   TraversalPlan p = plan;
   for (uint32_t& r : p.refs) r = step_of[r];
   for (size_t s = 0; s < p.order.size(); ++s) p.order[s] = uint32_t(s);
