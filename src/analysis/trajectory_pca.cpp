@@ -84,21 +84,21 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
     g.lower = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
     return g;
   }
-  // Tiles of the output in parallel, each summed over the vertex tiles in order: deterministic, and X is built
-  // piecewise (rows of a tile only), never whole.
+  // Vertex tiles in order, each tile's columns of X built once (X is never held whole); the output's lower tiles
+  // in parallel, each summed over the vertex tiles in order: deterministic for any thread count.
   g.lower = Eigen::MatrixXd::Zero(x.rows(), x.rows());
-  for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
-    auto tile = g.lower.block(r, c, rows, cols);
-    for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
-      const Eigen::Index width = std::min(kColumnTile, x.cols() - v);
-      const Eigen::MatrixXd left = x.block(r, rows, v, width);
+  for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
+    const Eigen::MatrixXd columns = x.columns(v, std::min(kColumnTile, x.cols() - v));
+    for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
+      auto tile = g.lower.block(r, c, rows, cols);
+      const auto left = columns.middleRows(r, rows);
       if (r == c) {
         tile.noalias() += left * left.transpose();
       } else {
-        tile.noalias() += left * x.block(c, cols, v, width).transpose();
+        tile.noalias() += left * columns.middleRows(c, cols).transpose();
       }
-    }
-  });
+    });
+  }
   return g;
 }
 

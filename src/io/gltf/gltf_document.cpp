@@ -6,6 +6,7 @@
 #include "io/gltf/gltf_document.hpp"
 
 #include <cstring>
+#include <fstream>
 
 #include "cobra/error.hpp"
 #include "cobra/io.hpp"
@@ -40,14 +41,13 @@ nlohmann::json document_json(const std::vector<uint8_t>& bytes, const std::strin
 }  // namespace
 
 bool looks_like_gltf(const std::string& path) {
-  std::vector<uint8_t> bytes;
-  try {
-    bytes = read_file_bytes(path);
-  } catch (const Error&) {
-    return false;
-  }
-  if (bytes.size() >= 4 && std::memcmp(bytes.data(), kBinaryMagic, 4) == 0) return true;
-  const std::string text(bytes.begin(), bytes.begin() + long(std::min<size_t>(bytes.size(), 4096)));
+  // Only the head: the question is asked of every input, point caches of gigabytes included.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string text(4096, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(in.gcount()));
+  if (text.size() >= 4 && std::memcmp(text.data(), kBinaryMagic, 4) == 0) return true;
   const size_t first = text.find_first_not_of(" \t\r\n");
   return first != std::string::npos && text[first] == '{' && text.find("\"asset\"") != std::string::npos;
 }
