@@ -74,9 +74,11 @@ TEST(TrajectoryPca, GramOfARunIsCutFromItsWindow) {
   TrajectoryView window(a.positions.data(), a.frames, a.vertices);
   TrajectoryGram whole = trajectory_gram(window, 1);
   TrajectoryView run(a.vertex(7, 0), 12, a.vertices);
-  Eigen::MatrixXd own = trajectory_gram(run, 1).lower.triangularView<Eigen::Lower>();
-  Eigen::MatrixXd cut = sub_gram(whole.lower, 30, 7, 12);
+  Eigen::MatrixXd own = trajectory_gram(run, 1).matrix;
+  Eigen::MatrixXd cut = sub_gram(whole.matrix, 30, 7, 12);
   EXPECT_LT((own - cut).norm(), 1e-9 * own.norm());
+  EXPECT_TRUE(own == own.transpose()) << "the eigensolvers read both triangles";
+  EXPECT_TRUE(cut == cut.transpose());
 }
 
 TEST(TrajectoryPca, SameBitsForAnyThreadCount) {
@@ -99,7 +101,7 @@ TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
   TrajectoryView x(a.positions.data(), a.frames, a.vertices);
   ASSERT_GT(x.rows(), kFullSolveSize);
   TrajectoryGram gram = trajectory_gram(x, 2);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> full(gram.lower.selfadjointView<Eigen::Lower>());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> full(gram.matrix);
   const Eigen::VectorXd all = full.eigenvalues().reverse();
   const Eigen::MatrixXd centred = centred_matrix(x);
   for (Eigen::Index n : {3, 8, 16}) {
@@ -112,6 +114,8 @@ TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
     EXPECT_NEAR(partial_error, full_error, 0.01 * full_error + 1e-9 * pca.energy) << "N_B " << n;
     EXPECT_GT(full_error, 1e-7 * pca.energy) << "the test needs a residual to compare";
     EXPECT_NEAR(pca.tail(n), full_error, 0.01 * full_error + 1e-9 * pca.energy);
+    // Lanczos's products are split over threads in fixed blocks: the same vectors on one thread.
+    EXPECT_TRUE(trajectory_pca(x, gram, request, 1).basis == pca.basis) << "N_B " << n;
   }
 }
 

@@ -41,4 +41,8 @@ Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads) {
   return out;
 }
 
+void mirror_lower_triangle(Eigen::MatrixXd& m) {
+  for (Eigen::Index c = 1; c < m.cols(); ++c) m.col(c).head(c) = m.row(c).head(c).transpose();
+}
+
 }  // namespace cobra

@@ -35,4 +35,7 @@ Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int 
 // The lower triangle of x * x^T (upper left unspecified), tiled over blocks of rows.
 Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads);
 
+// Copies the strict lower triangle of a square matrix onto its upper one.
+void mirror_lower_triangle(Eigen::MatrixXd& m);
+
 }  // namespace cobra

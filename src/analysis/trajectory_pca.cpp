@@ -2,12 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
-#include <Spectra/MatOp/DenseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 
 #include "analysis/blocked_products.hpp"
+#include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
@@ -17,17 +17,41 @@ struct Eigenpairs {
   Eigen::MatrixXd vectors;  // matching columns
 };
 
-Eigenpairs full_solve(const Eigen::MatrixXd& lower) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(lower.selfadjointView<Eigen::Lower>());
+Eigenpairs full_solve(const Eigen::MatrixXd& gram) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
   // Eigen sorts ascending; the basis wants the largest first.
   return {solver.eigenvalues().reverse().cwiseMax(0.0), solver.eigenvectors().rowwise().reverse()};
 }
 
+// y = G x for Spectra's Lanczos, in fixed blocks of rows on up to `threads` threads: Lanczos spends its time here,
+// and Spectra's own product is serial. G is symmetric, so a block of rows is a block of columns transposed, read
+// contiguously; each block is one product whoever runs it, so the vectors are the same for any thread count.
+class SymmetricProduct {
+ public:
+  using Scalar = double;
+  SymmetricProduct(const Eigen::MatrixXd& gram, int threads) : gram_(gram), threads_(threads) {}
+  Eigen::Index rows() const { return gram_.rows(); }
+  Eigen::Index cols() const { return gram_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, gram_.cols());
+    Eigen::Map<Eigen::VectorXd> y(y_out, gram_.rows());
+    const Eigen::Index n = gram_.rows();
+    parallel_for((n + kRowTile - 1) / kRowTile, threads_, [&](int64_t b) {
+      const Eigen::Index first = Eigen::Index(b) * kRowTile, count = std::min(kRowTile, n - first);
+      y.segment(first, count).noalias() = gram_.middleCols(first, count).transpose() * x;
+    });
+  }
+
+ private:
+  const Eigen::MatrixXd& gram_;
+  int threads_;
+};
+
 // The k leading pairs; empty if Lanczos did not converge (the caller then solves fully).
-Eigenpairs partial_solve(const Eigen::MatrixXd& lower, Eigen::Index k) {
-  Spectra::DenseSymMatProd<double, Eigen::Lower> op(lower);
-  const Eigen::Index n = lower.rows();
-  Spectra::SymEigsSolver<Spectra::DenseSymMatProd<double, Eigen::Lower>> solver(op, k, std::min(n, 2 * k + 1));
+Eigenpairs partial_solve(const Eigen::MatrixXd& gram, Eigen::Index k, int threads) {
+  SymmetricProduct op(gram, threads);
+  const Eigen::Index n = gram.rows();
+  Spectra::SymEigsSolver<SymmetricProduct> solver(op, k, std::min(n, 2 * k + 1));
   solver.init();  // fixed seed: the same vectors on every run
   solver.compute(Spectra::SortRule::LargestAlge, 1000, 1e-10, Spectra::SortRule::LargestAlge);
   if (solver.info() != Spectra::CompInfo::Successful) return {};
@@ -81,16 +105,17 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
   TrajectoryGram g;
   g.of_rows = x.rows() <= x.cols();
   if (!g.of_rows) {  // few vertices: X is small enough to hold
-    g.lower = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
+    g.matrix = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
+    mirror_lower_triangle(g.matrix);
     return g;
   }
   // Vertex tiles in order, each tile's columns of X built once (X is never held whole); the output's lower tiles
   // in parallel, each summed over the vertex tiles in order: deterministic for any thread count.
-  g.lower = Eigen::MatrixXd::Zero(x.rows(), x.rows());
+  g.matrix = Eigen::MatrixXd::Zero(x.rows(), x.rows());
   for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
     const Eigen::MatrixXd columns = x.columns(v, std::min(kColumnTile, x.cols() - v));
     for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
-      auto tile = g.lower.block(r, c, rows, cols);
+      auto tile = g.matrix.block(r, c, rows, cols);
       const auto left = columns.middleRows(r, rows);
       if (r == c) {
         tile.noalias() += left * left.transpose();
@@ -99,6 +124,7 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
       }
     });
   }
+  mirror_lower_triangle(g.matrix);
   return g;
 }
 
@@ -108,17 +134,16 @@ Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window, uint32_t window_frames, 
     for (int b = 0; b < 3; ++b)
       out.block(a * frames, b * frames, frames, frames) =
           window.block(a * window_frames + first, b * window_frames + first, frames, frames);
-  // Keep only a lower triangle's worth of meaning: blocks above the diagonal came from the unspecified half.
-  return out.triangularView<Eigen::Lower>();
+  return out;
 }
 
-Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& lower, Eigen::Index count) {
-  const Eigen::Index n = lower.rows();
+Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& gram, Eigen::Index count, int threads) {
+  const Eigen::Index n = gram.rows();
   if (n > kFullSolveSize && count < n / 2) {
-    Eigenpairs pairs = partial_solve(lower, std::max<Eigen::Index>(count, 1));
+    Eigenpairs pairs = partial_solve(gram, std::max<Eigen::Index>(count, 1), threads);
     if (pairs.values.size()) return pairs.values;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(lower.selfadjointView<Eigen::Lower>(), Eigen::EigenvaluesOnly);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram, Eigen::EigenvaluesOnly);
   return solver.eigenvalues().reverse().cwiseMax(0.0);
 }
 
@@ -129,17 +154,17 @@ double TrajectoryPca::tail(Eigen::Index n) const {
 
 TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram, const PcaRequest& request,
                              int threads) {
-  const Eigen::Index n = gram.lower.rows();
+  const Eigen::Index n = gram.matrix.rows();
   const Eigen::Index rank_bound = std::min(x.rows(), x.cols());
   TrajectoryPca pca;
-  pca.energy = gram.lower.diagonal().sum();
+  pca.energy = gram.matrix.diagonal().sum();
 
   Eigenpairs pairs;
   Eigen::Index keep = -1;
   if (n > kFullSolveSize) {
     Eigen::Index k = std::min(kFirstPartialCount, n / 2);
     while (true) {
-      pairs = partial_solve(gram.lower, k);
+      pairs = partial_solve(gram.matrix, k, threads);
       if (pairs.values.size() == 0) break;  // no convergence: fall back to the full solve
       keep = wanted_count(pairs.values, pca.energy, request, rank_bound);
       if (keep >= 0 && keep <= k) break;
@@ -152,7 +177,7 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
     }
   }
   if (pairs.values.size() == 0) {
-    pairs = full_solve(gram.lower);
+    pairs = full_solve(gram.matrix);
     keep = wanted_count(pairs.values, pca.energy, request, rank_bound);
   }
   keep = std::clamp<Eigen::Index>(keep, 0, std::min<Eigen::Index>(pairs.vectors.cols(), rank_bound));

@@ -30,17 +30,18 @@ class TrajectoryView {
 // a^T X, tiled over X's columns (deterministic for any thread count).
 Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads);
 
-// The smaller Gram matrix of the centred trajectories, lower triangle: X X^T (3F x 3F, the autocorrelation), or
-// X^T X (V x V) when V < 3F. Both share the non-zero eigenvalues. Cost O(min(3F, V)^2 * max(3F, V)).
+// The smaller Gram matrix of the centred trajectories: X X^T (3F x 3F, the autocorrelation), or X^T X (V x V) when
+// V < 3F. Both share the non-zero eigenvalues. Cost O(min(3F, V)^2 * max(3F, V)) for the lower triangle, which is
+// then mirrored: the eigensolvers read rows as contiguous columns.
 struct TrajectoryGram {
-  Eigen::MatrixXd lower;
-  bool of_rows = true;  // X X^T
+  Eigen::MatrixXd matrix;  // symmetric, both triangles filled
+  bool of_rows = true;     // X X^T
 };
 TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads);
 
 // The Gram matrix of a run of frames [first, first + frames) inside the window `window_frames` long whose row Gram
 // this is: its rows are {axis * window_frames + f}. Centring is per row, so this is exactly that run's own Gram.
-Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window_lower, uint32_t window_frames, uint32_t first, uint32_t frames);
+Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window, uint32_t window_frames, uint32_t first, uint32_t frames);
 
 
 struct TrajectoryPca {
@@ -62,8 +63,9 @@ struct PcaRequest {
 // doubled until the request holds. Through X^T X the vectors are mapped back by u = X w and re-orthonormalised.
 constexpr Eigen::Index kFullSolveSize = 900;
 constexpr Eigen::Index kFirstPartialCount = 48;  // Lanczos starts with this many vectors, doubling as needed
-// The leading eigenvalues of a lower Gram, decreasing: at least `count` of them (every one for a small Gram).
-Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& lower, Eigen::Index count);
+// The leading eigenvalues of a Gram, decreasing: at least `count` of them (every one for a small Gram). Lanczos's
+// products run on up to `threads` threads, with the same result for any count.
+Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& gram, Eigen::Index count, int threads);
 
 TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram, const PcaRequest& request,
                              int threads);

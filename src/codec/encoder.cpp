@@ -152,7 +152,7 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
                               const RateGoal& goal, const RateControlFixed& fixed, const TraversalPlan& plan,
                               int threads, EncodeProgress& progress) {
   TrajectoryView view(frames, where.frame_count, where.vertices);
-  const PcaRequest request = pca_request(goal, fixed, where.frame_count, where.vertices, gram.lower.diagonal().sum());
+  const PcaRequest request = pca_request(goal, fixed, where.frame_count, where.vertices, gram.matrix.diagonal().sum());
   SegmentEncoder segment(where, std::move(view), gram, request, plan, threads);
   gram = TrajectoryGram();  // (3F)^2 doubles the search does not need
   progress.analysed(where.first_frame, where.frame_count);

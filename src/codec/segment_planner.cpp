@@ -24,22 +24,22 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
       c.grams.push_back(std::move(*window_gram));
       window_gram.reset();
     } else if (window_gram && window_gram->of_rows) {
-      c.grams.push_back({sub_gram(window_gram->lower, frames, r.first_frame, r.frames), true});
+      c.grams.push_back({sub_gram(window_gram->matrix, frames, r.first_frame, r.frames), true});
     } else {
       TrajectoryView view(window + size_t(r.first_frame) * vertices * 3, r.frames, vertices);
       c.grams.push_back(trajectory_gram(view, threads));
     }
-    c.models.push_back({c.grams.back().lower.diagonal().sum(), std::min<Eigen::Index>(3 * Eigen::Index(r.frames), vertices)});
+    c.models.push_back({c.grams.back().matrix.diagonal().sum(), std::min<Eigen::Index>(3 * Eigen::Index(r.frames), vertices)});
   }
   c.eigenvalues.resize(c.runs.size());
   return c;
 }
 
-SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget) {
+SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int threads) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
     Eigen::VectorXd& cached = c.eigenvalues[run];
     if (cached.size() == 0 || count > cached.size())
-      cached = leading_gram_eigenvalues(c.grams[run].lower, std::max(count, kFirstPartialCount));
+      cached = leading_gram_eigenvalues(c.grams[run].matrix, std::max(count, kFirstPartialCount), threads);
     return cached;
   };
   return model_segmentation(c.runs, c.models, fetch, vertices, budget);
@@ -126,7 +126,7 @@ std::vector<PlannedSegment> plan_segments(const float* window, const Window& whe
     }
     Candidate c = make_candidate(std::move(runs), window, frames, vertices, window_gram, threads);
     if (c.runs.size() == 1) return planned(c, nullptr, budget);
-    SegmentationModel model = model_of(c, vertices, budget);
+    SegmentationModel model = model_of(c, vertices, budget, threads);
     return planned(c, &model, budget);
   }
   // Candidates from the most segments to one PCA over the window (which takes the window's Gram: last); a tie goes
@@ -146,7 +146,7 @@ std::vector<PlannedSegment> plan_segments(const float* window, const Window& whe
   for (auto runs = candidates.rbegin(); runs != candidates.rend(); ++runs) {
     Candidate c = make_candidate(*runs, window, frames, vertices, window_gram, threads);
     if (sharing == ClipSharing::kShared) return planned(c, nullptr, budget);
-    SegmentationModel model = model_of(c, vertices, budget);
+    SegmentationModel model = model_of(c, vertices, budget, threads);
     if (!best_model || model.bits <= best_model->bits) {
       best = std::move(c);
       best_model = std::move(model);
