@@ -39,14 +39,17 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
   Eigen::MatrixXd normal = gram;
   // A basis vector quantised to all zeros makes B^T B singular; a tiny ridge keeps the solve defined.
   normal.diagonal().array() += 1e-12 * std::max(normal.trace(), 1e-300);
+  // The solve folded into the projection once per trial, (B^T B)^-1 B^T U (N x K): per tile one product instead of a
+  // product and two triangular solves.
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+  const Eigen::MatrixXd to_solution = ldlt.solve(projected_basis);
+  const Eigen::VectorXd solution_shift = ldlt.solve(mean_shift);
   std::vector<int32_t> quantised(size_t(v_count) * size_t(n));
   std::vector<double> tile_terms(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
   for_column_tiles(v_count, threads, [&](Eigen::Index first, Eigen::Index width) {
-    Eigen::MatrixXd rhs(n, width);
-    rhs.noalias() = projected_basis * pca_coefficients.middleCols(first, width);
-    rhs.colwise() += mean_shift;
-    const Eigen::MatrixXd solution = ldlt.solve(rhs);
+    Eigen::MatrixXd solution(n, width);
+    solution.noalias() = to_solution * pca_coefficients.middleCols(first, width);
+    solution.colwise() += solution_shift;
     Eigen::MatrixXd dequantised(n, width);
     for (Eigen::Index v = 0; v < width; ++v)
       for (Eigen::Index i = 0; i < n; ++i) {
@@ -57,9 +60,11 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
         dequantised(i, v) = q * step;
       }
     if (modelled_error) {
-      const Eigen::MatrixXd gc = gram * dequantised;
-      tile_terms[size_t(first / kColumnTile)] =
-          -2 * (dequantised.array() * rhs.array()).sum() + (dequantised.array() * gc.array()).sum();
+      // B^T X' is (B^T B) C, so -2 <C^, B^T X'> + <C^, B^T B C^> = <C^, B^T B (C^ - 2 C)> (the ridge is below the
+      // rounding of the sums).
+      solution = dequantised - 2 * solution;
+      const Eigen::MatrixXd g_times = gram * solution;
+      tile_terms[size_t(first / kColumnTile)] = (dequantised.array() * g_times.array()).sum();
     }
   });
   if (modelled_error)
