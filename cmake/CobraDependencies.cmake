@@ -10,3 +10,16 @@ find_package(Spectra REQUIRED)             # partial eigen-solves of long segmen
 find_package(OpenMP REQUIRED)              # threads (deterministic tiles, see src/common/parallel.hpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# The encoder's large products (the Gram, projections, trial solves; src/analysis/dense_product.cpp). Debian's
+# OpenMP build of OpenBLAS picks kernels for the CPU at run time; it must be that build (see dense_product.cpp).
+option(COBRA_WITH_OPENBLAS "Run the encoder's dense products on OpenBLAS (libopenblas-openmp-dev)" ON)
+if(COBRA_WITH_OPENBLAS)
+  set(openblas_hints /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp)
+  find_library(COBRA_OPENBLAS_LIBRARY openblas HINTS ${openblas_hints} NO_DEFAULT_PATH)
+  find_path(COBRA_OPENBLAS_INCLUDE_DIR cblas.h HINTS /usr/include/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp
+            NO_DEFAULT_PATH)
+  if(NOT COBRA_OPENBLAS_LIBRARY OR NOT COBRA_OPENBLAS_INCLUDE_DIR)
+    message(FATAL_ERROR "OpenBLAS (OpenMP build) not found: install libopenblas-openmp-dev, or configure with "
+                        "-DCOBRA_WITH_OPENBLAS=OFF to use Eigen's products (4-5x slower encodes on AVX2 machines)")
+  endif()
+endif()

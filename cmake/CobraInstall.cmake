@@ -18,5 +18,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cobraConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cobraConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cobraConfigVersion.cmake
   DESTINATION ${COBRA_CMAKE_DIR})
 
+set(COBRA_OPENBLAS_LINK "")
+if(COBRA_OPENBLAS_LIBRARY)
+  get_filename_component(openblas_dir ${COBRA_OPENBLAS_LIBRARY} DIRECTORY)
+  set(COBRA_OPENBLAS_LINK "-L${openblas_dir} -lopenblas")
+endif()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/cobra.pc.in ${CMAKE_CURRENT_BINARY_DIR}/cobra.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cobra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

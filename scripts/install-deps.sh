@@ -18,6 +18,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libopenmesh-dev libdraco-dev \
   libxxhash-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev libspectra-dev libomp-14-dev \
+  libopenblas-openmp-dev \
   clang libclang-rt-14-dev \
   emscripten chromium \
   python3 python3-numpy >/dev/null

@@ -46,6 +46,7 @@ set(COBRA_ENCODER_SOURCES
   io/obj_sequence.cpp
   io/point_cache.cpp
   io/point_cache_source.cpp
+  analysis/dense_product.cpp
   analysis/blocked_products.cpp
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp
@@ -89,6 +90,10 @@ target_include_directories(cobra_objects
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cobra_objects PRIVATE Eigen3::Eigen Spectra::Spectra OpenMeshCore draco::draco_static
                       PkgConfig::XXHASH OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+if(COBRA_OPENBLAS_LIBRARY)
+  target_include_directories(cobra_objects SYSTEM PRIVATE ${COBRA_OPENBLAS_INCLUDE_DIR})
+  target_compile_definitions(cobra_objects PRIVATE COBRA_HAVE_OPENBLAS)
+endif()
 # Eigen must not thread its own products: its blocking then depends on the thread count, and so would our bits.
 target_compile_definitions(cobra_objects PRIVATE EIGEN_DONT_PARALLELIZE)
 # Hidden by default: only COBRA_EXPORT (C++) and COBRA_API (C) symbols are visible outside the shared library.
@@ -101,13 +106,14 @@ add_library(cobra STATIC $<TARGET_OBJECTS:cobra_objects>)
 add_library(cobra::cobra ALIAS cobra)
 target_include_directories(cobra PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(cobra PUBLIC OpenMeshCore draco::draco_static OpenMP::OpenMP_CXX
-                      $<BUILD_INTERFACE:PkgConfig::XXHASH> $<INSTALL_INTERFACE:xxhash>)
+                      $<BUILD_INTERFACE:PkgConfig::XXHASH> $<INSTALL_INTERFACE:xxhash> ${COBRA_OPENBLAS_LIBRARY})
 
 # The shared library: the C ABI and the C++ API; a version script hides every other symbol (Draco and xxHash are
 # linked in statically).
 add_library(cobra_shared SHARED $<TARGET_OBJECTS:cobra_objects>)
 target_include_directories(cobra_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH OpenMP::OpenMP_CXX)
+target_link_libraries(cobra_shared PRIVATE OpenMeshCore draco::draco_static PkgConfig::XXHASH OpenMP::OpenMP_CXX
+                      ${COBRA_OPENBLAS_LIBRARY})
 target_link_options(cobra_shared PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map")
 if(NOT COBRA_SANITIZE AND NOT COBRA_BUILD_FUZZERS)  # sanitizer runtimes are only linked into executables
   target_link_options(cobra_shared PRIVATE -Wl,--no-undefined)

@@ -12,6 +12,7 @@ cobra_target_warnings(cobra_write_bad_streams)
 add_executable(cobra_tests
   io_test.cpp
   pca_test.cpp
+  dense_product_test.cpp
   basis_coder_test.cpp
   entropy_test.cpp
   connectivity_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "analysis/dense_product.hpp"
 #include "common/parallel.hpp"
 
 namespace cobra {
@@ -15,7 +16,7 @@ Eigen::Index tiles(Eigen::Index size, Eigen::Index tile) { return (size + tile -
 Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads) {
   Eigen::MatrixXd out(a.rows(), b.cols());
   for_column_tiles(b.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
-    out.middleCols(first, width).noalias() = a * b.middleCols(first, width);
+    multiply(a, Op::kPlain, b.middleCols(first, width), Op::kPlain, out.middleCols(first, width));
   });
   return out;
 }
@@ -36,7 +37,7 @@ void for_lower_tiles(Eigen::Index n, int threads,
 Eigen::MatrixXd lower_row_gram(const Eigen::MatrixXd& x, int threads) {
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.rows(), x.rows());
   for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
-    out.block(r, c, rows, cols).noalias() = x.middleRows(r, rows) * x.middleRows(c, cols).transpose();
+    multiply(x.middleRows(r, rows), Op::kPlain, x.middleRows(c, cols), Op::kTransposed, out.block(r, c, rows, cols));
   });
   return out;
 }

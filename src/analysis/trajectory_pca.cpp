@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "analysis/blocked_products.hpp"
+#include "analysis/dense_product.hpp"
 #include "common/parallel.hpp"
 
 namespace cobra {
@@ -38,7 +39,7 @@ class SymmetricProduct {
     const Eigen::Index n = gram_.rows();
     parallel_for((n + kRowTile - 1) / kRowTile, threads_, [&](int64_t b) {
       const Eigen::Index first = Eigen::Index(b) * kRowTile, count = std::min(kRowTile, n - first);
-      y.segment(first, count).noalias() = gram_.middleCols(first, count).transpose() * x;
+      multiply(gram_.middleCols(first, count), Op::kTransposed, x, y.segment(first, count));
     });
   }
 
@@ -96,7 +97,7 @@ Eigen::MatrixXd TrajectoryView::block(Eigen::Index first_row, Eigen::Index rows,
 Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads) {
   Eigen::MatrixXd out(a.cols(), x.cols());
   for_column_tiles(x.cols(), threads, [&](Eigen::Index first, Eigen::Index width) {
-    out.middleCols(first, width).noalias() = a.transpose() * x.columns(first, width);
+    multiply(a, Op::kTransposed, x.columns(first, width), Op::kPlain, out.middleCols(first, width));
   });
   return out;
 }
@@ -115,13 +116,8 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
   for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
     const Eigen::MatrixXd columns = x.columns(v, std::min(kColumnTile, x.cols() - v));
     for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
-      auto tile = g.matrix.block(r, c, rows, cols);
-      const auto left = columns.middleRows(r, rows);
-      if (r == c) {
-        tile.noalias() += left * left.transpose();
-      } else {
-        tile.noalias() += left * columns.middleRows(c, cols).transpose();
-      }
+      multiply(columns.middleRows(r, rows), Op::kPlain, columns.middleRows(c, cols), Op::kTransposed,
+               g.matrix.block(r, c, rows, cols), 1.0);
     });
   }
   mirror_lower_triangle(g.matrix);
@@ -161,8 +157,14 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
 
   Eigenpairs pairs;
   Eigen::Index keep = -1;
-  if (n > kFullSolveSize) {
-    Eigen::Index k = std::min(kFirstPartialCount, n / 2);
+  Eigen::Index k = std::min(kFirstPartialCount, n / 2);
+  if (gram.leading_eigenvalues.size()) {
+    // Eigenvalues found before (the segment planner's) tell how many vectors are wanted, or that more than those
+    // are: each Lanczos run costs more than the one before, so skip the doublings they rule out.
+    const Eigen::Index known = wanted_count(gram.leading_eigenvalues, pca.energy, request, rank_bound);
+    k = known >= 0 ? std::max<Eigen::Index>(known, 1) : 2 * gram.leading_eigenvalues.size();
+  }
+  if (n > kFullSolveSize && k < n / 2) {
     while (true) {
       pairs = partial_solve(gram.matrix, k, threads);
       if (pairs.values.size() == 0) break;  // no convergence: fall back to the full solve

@@ -36,6 +36,7 @@ Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryVie
 struct TrajectoryGram {
   Eigen::MatrixXd matrix;  // symmetric, both triangles filled
   bool of_rows = true;     // X X^T
+  Eigen::VectorXd leading_eigenvalues;  // decreasing, as many as were computed so far (none yet: empty)
 };
 TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analysis/blocked_products.hpp"
+#include "analysis/dense_product.hpp"
 #include "cobra/error.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "common/byte_stream.hpp"
@@ -48,7 +49,7 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
   std::vector<double> tile_terms(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
   for_column_tiles(v_count, threads, [&](Eigen::Index first, Eigen::Index width) {
     Eigen::MatrixXd solution(n, width);
-    solution.noalias() = to_solution * pca_coefficients.middleCols(first, width);
+    multiply(to_solution, Op::kPlain, pca_coefficients.middleCols(first, width), Op::kPlain, solution);
     solution.colwise() += solution_shift;
     Eigen::MatrixXd dequantised(n, width);
     for (Eigen::Index v = 0; v < width; ++v)
@@ -63,7 +64,8 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
       // B^T X' is (B^T B) C, so -2 <C^, B^T X'> + <C^, B^T B C^> = <C^, B^T B (C^ - 2 C)> (the ridge is below the
       // rounding of the sums).
       solution = dequantised - 2 * solution;
-      const Eigen::MatrixXd g_times = gram * solution;
+      Eigen::MatrixXd g_times(n, width);
+      multiply(gram, Op::kPlain, solution, Op::kPlain, g_times);
       tile_terms[size_t(first / kColumnTile)] = (dequantised.array() * g_times.array()).sum();
     }
   });

@@ -11,7 +11,6 @@ struct Candidate {
   std::vector<FrameRun> runs;
   std::vector<TrajectoryGram> grams;
   std::vector<RunModel> models;
-  std::vector<Eigen::VectorXd> eigenvalues;  // cache, grown on demand
 };
 
 // A run covering the whole window takes the window's Gram itself (moved out: make that candidate last).
@@ -24,20 +23,19 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
       c.grams.push_back(std::move(*window_gram));
       window_gram.reset();
     } else if (window_gram && window_gram->of_rows) {
-      c.grams.push_back({sub_gram(window_gram->matrix, frames, r.first_frame, r.frames), true});
+      c.grams.push_back({sub_gram(window_gram->matrix, frames, r.first_frame, r.frames), true, {}});
     } else {
       TrajectoryView view(window + size_t(r.first_frame) * vertices * 3, r.frames, vertices);
       c.grams.push_back(trajectory_gram(view, threads));
     }
     c.models.push_back({c.grams.back().matrix.diagonal().sum(), std::min<Eigen::Index>(3 * Eigen::Index(r.frames), vertices)});
   }
-  c.eigenvalues.resize(c.runs.size());
   return c;
 }
 
 SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int threads) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
-    Eigen::VectorXd& cached = c.eigenvalues[run];
+    Eigen::VectorXd& cached = c.grams[run].leading_eigenvalues;  // grown on demand; the PCA reuses them
     if (cached.size() == 0 || count > cached.size())
       cached = leading_gram_eigenvalues(c.grams[run].matrix, std::max(count, kFirstPartialCount), threads);
     return cached;

@@ -1,0 +1,23 @@
+// One dense product c = op(a) op(b) + beta c, on the calling thread. With OpenBLAS (an OpenMP build, as Debian's
+// libopenblas-openmp-dev) it runs the kernels for the CPU at hand, which on AVX2 and AVX-512 machines are 4-5x
+// Eigen's products compiled for baseline x86-64; otherwise Eigen's. It never threads itself: callers cut their work
+// into fixed tiles (blocked_products.hpp), and a tile must come out the same whichever thread computes it.
+#pragma once
+#include <Eigen/Dense>
+
+namespace cobra {
+
+enum class Op { kPlain, kTransposed };
+
+// c must already have op(a)'s rows and op(b)'s columns; with beta = 0 its contents are ignored.
+void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXd>& b, Op op_b,
+              Eigen::Ref<Eigen::MatrixXd> c, double beta = 0.0);
+
+// y = op(a) x, the same way.
+void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,
+              Eigen::Ref<Eigen::VectorXd> y);
+
+// Which implementation multiply() uses in this process ("OpenBLAS" or "Eigen"), for reports.
+const char* dense_product_backend();
+
+}  // namespace cobra
