@@ -22,15 +22,16 @@ Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int 
 }
 
 void for_lower_tiles(Eigen::Index n, int threads,
-                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn) {
-  const Eigen::Index blocks = tiles(n, kRowTile);
+                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn,
+                     Eigen::Index tile) {
+  const Eigen::Index blocks = tiles(n, tile);
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;  // (row block, column block), column <= row
   for (Eigen::Index i = 0; i < blocks; ++i)
     for (Eigen::Index j = 0; j <= i; ++j) pairs.emplace_back(i, j);
   parallel_for(int64_t(pairs.size()), threads, [&](int64_t p) {
     const auto [i, j] = pairs[size_t(p)];
-    const Eigen::Index r = i * kRowTile, c = j * kRowTile;
-    fn(r, std::min(kRowTile, n - r), c, std::min(kRowTile, n - c));
+    const Eigen::Index r = i * tile, c = j * tile;
+    fn(r, std::min(tile, n - r), c, std::min(tile, n - c));
   });
 }
 

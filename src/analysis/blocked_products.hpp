@@ -25,9 +25,10 @@ void for_column_tiles(Eigen::Index columns, int threads, Fn&& fn) {
 constexpr Eigen::Index kRowTile = 192;
 
 // fn(first_row, rows, first_col, cols) for every tile on or below the diagonal of an n x n matrix cut in
-// kRowTile squares, on up to `threads` threads.
+// `tile` squares, on up to `threads` threads.
 void for_lower_tiles(Eigen::Index n, int threads,
-                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn);
+                     const std::function<void(Eigen::Index, Eigen::Index, Eigen::Index, Eigen::Index)>& fn,
+                     Eigen::Index tile = kRowTile);
 
 // a * b, tiled over b's columns.
 Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int threads);

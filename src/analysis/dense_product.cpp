@@ -70,6 +70,21 @@ void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::
   if (op_a == Op::kTransposed && op_b == Op::kTransposed) eigen_multiply(a.transpose(), b.transpose(), c, beta);
 }
 
+void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
+  if (c.rows() != a.rows() || c.cols() != a.rows()) throw std::invalid_argument("add_lower_row_gram: the shapes do not match");
+  if (a.rows() == 0 || a.cols() == 0) return;
+#ifdef COBRA_HAVE_OPENBLAS
+  if (openblas_usable()) {
+    on_one_thread([&] {
+      cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, int(a.rows()), int(a.cols()), 1.0, a.data(),
+                  int(a.outerStride()), 1.0, c.data(), int(c.outerStride()));
+    });
+    return;
+  }
+#endif
+  c.selfadjointView<Eigen::Lower>().rankUpdate(a);
+}
+
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,
               Eigen::Ref<Eigen::VectorXd> y) {
   const Eigen::Index m = op_a == Op::kPlain ? a.rows() : a.cols(), k = op_a == Op::kPlain ? a.cols() : a.rows();

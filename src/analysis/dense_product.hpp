@@ -13,6 +13,9 @@ enum class Op { kPlain, kTransposed };
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXd>& b, Op op_b,
               Eigen::Ref<Eigen::MatrixXd> c, double beta = 0.0);
 
+// The lower triangle of c += a a^T (the strict upper triangle is left as it was), the same way: half a product's work.
+void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c);
+
 // y = op(a) x, the same way.
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,
               Eigen::Ref<Eigen::VectorXd> y);

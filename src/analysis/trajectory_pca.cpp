@@ -13,6 +13,11 @@
 namespace cobra {
 namespace {
 
+// Output tiles of the Gram: larger than kRowTile, as BLAS runs small products below its speed (42 against 58 GFMA/s
+// on 2 threads at 3F = 3000 with 192 and 384).
+constexpr Eigen::Index kGramTile = 384;
+constexpr Eigen::Index kFillColumns = 128;  // X's columns are built in pieces this wide, side by side
+
 struct Eigenpairs {
   Eigen::VectorXd values;   // decreasing
   Eigen::MatrixXd vectors;  // matching columns
@@ -85,13 +90,23 @@ TrajectoryView::TrajectoryView(const float* frames, uint32_t frame_count, uint32
 Eigen::MatrixXd TrajectoryView::block(Eigen::Index first_row, Eigen::Index rows, Eigen::Index first_col,
                                       Eigen::Index cols) const {
   Eigen::MatrixXd out(rows, cols);
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const Eigen::Index row = first_row + r, axis = row / frames_, frame = row % frames_;
-    const float* p = data_ + (size_t(frame) * vertices_ + size_t(first_col)) * 3 + axis;
-    const double mean = means_(row);
-    for (Eigen::Index c = 0; c < cols; ++c) out(r, c) = double(p[3 * c]) - mean;
-  }
+  fill(first_row, first_col, out);
   return out;
+}
+
+void TrajectoryView::fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXd> out) const {
+  // A transpose (a row of X is strided in the frames): a few vertices at a time, so the columns being written stay
+  // in cache while every row passes.
+  constexpr Eigen::Index kVertices = 16;
+  for (Eigen::Index c0 = 0; c0 < out.cols(); c0 += kVertices) {
+    const Eigen::Index width = std::min(kVertices, out.cols() - c0);
+    for (Eigen::Index r = 0; r < out.rows(); ++r) {
+      const Eigen::Index row = first_row + r, axis = row / frames_, frame = row % frames_;
+      const float* p = data_ + (size_t(frame) * vertices_ + size_t(first_col + c0)) * 3 + axis;
+      const double mean = means_(row);
+      for (Eigen::Index c = 0; c < width; ++c) out(r, c0 + c) = double(p[3 * c]) - mean;
+    }
+  }
 }
 
 Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads) {
@@ -113,12 +128,25 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
   // Vertex tiles in order, each tile's columns of X built once (X is never held whole); the output's lower tiles
   // in parallel, each summed over the vertex tiles in order: deterministic for any thread count.
   g.matrix = Eigen::MatrixXd::Zero(x.rows(), x.rows());
+  Eigen::MatrixXd columns(x.rows(), kColumnTile);
   for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
-    const Eigen::MatrixXd columns = x.columns(v, std::min(kColumnTile, x.cols() - v));
-    for_lower_tiles(x.rows(), threads, [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
-      multiply(columns.middleRows(r, rows), Op::kPlain, columns.middleRows(c, cols), Op::kTransposed,
-               g.matrix.block(r, c, rows, cols), 1.0);
+    const Eigen::Index width = std::min(kColumnTile, x.cols() - v);
+    parallel_for(int64_t((width + kFillColumns - 1) / kFillColumns), threads, [&](int64_t part) {
+      const Eigen::Index first = Eigen::Index(part) * kFillColumns;
+      x.fill(0, v + first, columns.middleCols(first, std::min(kFillColumns, width - first)));
     });
+    const auto tile_columns = columns.leftCols(width);
+    for_lower_tiles(
+        x.rows(), threads,
+        [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
+          if (r == c) {
+            add_lower_row_gram(tile_columns.middleRows(r, rows), g.matrix.block(r, r, rows, rows));
+          } else {
+            multiply(tile_columns.middleRows(r, rows), Op::kPlain, tile_columns.middleRows(c, cols), Op::kTransposed,
+                     g.matrix.block(r, c, rows, cols), 1.0);
+          }
+        },
+        kGramTile);
   }
   mirror_lower_triangle(g.matrix);
   return g;

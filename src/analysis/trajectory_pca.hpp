@@ -19,6 +19,8 @@ class TrajectoryView {
   const Eigen::VectorXd& means() const { return means_; }
   // Rows [first_row, first_row + rows) x columns [first_col, first_col + cols) of X.
   Eigen::MatrixXd block(Eigen::Index first_row, Eigen::Index rows, Eigen::Index first_col, Eigen::Index cols) const;
+  // The same into `out` (rows x cols), which may be a block of a larger matrix.
+  void fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXd> out) const;
   Eigen::MatrixXd columns(Eigen::Index first_col, Eigen::Index cols) const { return block(0, rows(), first_col, cols); }
 
  private:

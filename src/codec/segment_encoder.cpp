@@ -162,7 +162,8 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   if (knobs.basis_method == BasisMethod::kCobra) {
     const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
     e.coded = knobs.scheme.is_cobra()
-                  ? encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.law, steps.means, basis_out)
+                  ? encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.law, steps.means, basis_out,
+                                 threads_)
                   : encode_basis_parametric(pca_.basis.leftCols(n), trajectories_.means(), steps,
                                             knobs.scheme.predictor, basis_out);
   } else {

@@ -43,8 +43,9 @@ struct CodedBasis {
   size_t basis_residual_bytes = 0, means_residual_bytes = 0;
 };
 
+// Each vector's predictor is chosen on up to `threads` threads; the bytes do not depend on the count.
 CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
-                        double means_step, ByteWriter& out);
+                        double means_step, ByteWriter& out, int threads = 1);
 CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
                             ByteWriter& out);
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,

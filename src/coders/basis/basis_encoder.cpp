@@ -5,6 +5,7 @@
 #include "coders/basis/lpc_predictor.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 #include "coders/entropy/symbol_coder.hpp"
+#include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
@@ -79,7 +80,7 @@ void put_residuals(const std::vector<int32_t>& basis_residuals, const std::vecto
 }  // namespace
 
 CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
-                        double means_step, ByteWriter& out) {
+                        double means_step, ByteWriter& out, int threads) {
   const Eigen::Index rows = basis.rows(), n = basis.cols();
   const size_t frames = size_t(rows / 3);
   CodedBasis coded;
@@ -88,11 +89,16 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   coded.basis.resize(rows, n);
   coded.means.resize(rows);
 
+  // Each vector's predictor trials on its own; put together in order.
+  std::vector<CodedSignal> signals(static_cast<size_t>(n));
+  parallel_for(n, threads, [&](int64_t i) {
+    signals[size_t(i)] = code_signal(basis.col(i).data(), size_t(rows), frames, law.step(uint32_t(i + 1)));
+  });
   std::vector<int32_t> basis_residuals;
   basis_residuals.reserve(size_t(rows * n));
   for (Eigen::Index i = 0; i < n; ++i) {
     const double step = law.step(uint32_t(i + 1));
-    CodedSignal s = code_signal(basis.col(i).data(), size_t(rows), frames, step);
+    const CodedSignal& s = signals[size_t(i)];
     coded.orders.push_back(s.order);
     basis_residuals.insert(basis_residuals.end(), s.residuals.begin(), s.residuals.end());
     for (Eigen::Index r = 0; r < rows; ++r) coded.basis(r, i) = double(s.indices[size_t(r)]) * step;
