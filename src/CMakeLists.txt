@@ -47,6 +47,7 @@ set(COBRA_ENCODER_SOURCES
   io/point_cache.cpp
   io/point_cache_source.cpp
   analysis/dense_product.cpp
+  analysis/symmetric_eigen.cpp
   analysis/blocked_products.cpp
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp

@@ -13,6 +13,7 @@ add_executable(cobra_tests
   io_test.cpp
   pca_test.cpp
   dense_product_test.cpp
+  symmetric_eigen_test.cpp
   basis_coder_test.cpp
   entropy_test.cpp
   connectivity_test.cpp

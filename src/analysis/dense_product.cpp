@@ -106,6 +106,24 @@ void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::
   }
 }
 
+bool using_openblas() {
+#ifdef COBRA_HAVE_OPENBLAS
+  return openblas_usable();
+#else
+  return false;
+#endif
+}
+
+void run_lapack(const std::function<void()>& fn) {
+#ifdef COBRA_HAVE_OPENBLAS
+  if (openblas_usable()) {
+    on_one_thread(fn);
+    return;
+  }
+#endif
+  fn();
+}
+
 const char* dense_product_backend() {
 #ifdef COBRA_HAVE_OPENBLAS
   if (openblas_usable()) return "OpenBLAS";

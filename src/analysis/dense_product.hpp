@@ -4,6 +4,7 @@
 // into fixed tiles (blocked_products.hpp), and a tile must come out the same whichever thread computes it.
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 
 namespace cobra {
 
@@ -19,6 +20,11 @@ void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<E
 // y = op(a) x, the same way.
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,
               Eigen::Ref<Eigen::VectorXd> y);
+
+// Whether OpenBLAS (with its LAPACK) is in use, and fn() run on this thread alone as far as OpenBLAS is concerned
+// (for LAPACK calls, which thread through BLAS).
+bool using_openblas();
+void run_lapack(const std::function<void()>& fn);
 
 // Which implementation multiply() uses in this process ("OpenBLAS" or "Eigen"), for reports.
 const char* dense_product_backend();

@@ -1,6 +1,5 @@
 #include "analysis/trajectory_pca.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Spectra/SymEigsSolver.h>
 #include <algorithm>
@@ -8,6 +7,7 @@
 
 #include "analysis/blocked_products.hpp"
 #include "analysis/dense_product.hpp"
+#include "analysis/symmetric_eigen.hpp"
 #include "common/parallel.hpp"
 
 namespace cobra {
@@ -22,12 +22,6 @@ struct Eigenpairs {
   Eigen::VectorXd values;   // decreasing
   Eigen::MatrixXd vectors;  // matching columns
 };
-
-Eigenpairs full_solve(const Eigen::MatrixXd& gram) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
-  // Eigen sorts ascending; the basis wants the largest first.
-  return {solver.eigenvalues().reverse().cwiseMax(0.0), solver.eigenvectors().rowwise().reverse()};
-}
 
 // y = G x for Spectra's Lanczos, in fixed blocks of rows on up to `threads` threads: Lanczos spends its time here,
 // and Spectra's own product is serial. G is symmetric, so a block of rows is a block of columns transposed, read
@@ -167,8 +161,7 @@ Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& gram, Eigen::Ind
     Eigenpairs pairs = partial_solve(gram, std::max<Eigen::Index>(count, 1), threads);
     if (pairs.values.size()) return pairs.values;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram, Eigen::EigenvaluesOnly);
-  return solver.eigenvalues().reverse().cwiseMax(0.0);
+  return symmetric_eigenvalues(gram).cwiseMax(0.0);
 }
 
 double TrajectoryPca::tail(Eigen::Index n) const {
@@ -206,9 +199,12 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
       k = next;
     }
   }
-  if (pairs.values.size() == 0) {
-    pairs = full_solve(gram.matrix);
-    keep = wanted_count(pairs.values, pca.energy, request, rank_bound);
+  if (pairs.values.size() == 0) {  // every eigenvalue (unless the planner has them), then the vectors of those kept
+    pairs.values = gram.leading_eigenvalues.size() == n ? gram.leading_eigenvalues
+                                                         : Eigen::VectorXd(symmetric_eigenvalues(gram.matrix).cwiseMax(0.0));
+    keep = std::clamp<Eigen::Index>(wanted_count(pairs.values, pca.energy, request, rank_bound), 0,
+                                    std::min(n, rank_bound));
+    pairs.vectors = leading_symmetric_eigenpairs(gram.matrix, keep).vectors;
   }
   keep = std::clamp<Eigen::Index>(keep, 0, std::min<Eigen::Index>(pairs.vectors.cols(), rank_bound));
   pca.eigenvalues = pairs.values;

@@ -1,0 +1,19 @@
+// Dense eigen-solves of symmetric matrices (the lower triangle is read), largest first. With OpenBLAS (see
+// dense_product.hpp) LAPACK's MRRR solver (dsyevr) on one thread: 2x Eigen's solver for the eigenvalues of a 600-square
+// Gram, and only the vectors asked for are computed. Otherwise Eigen's self-adjoint solver. Cost O(n^3).
+#pragma once
+#include <Eigen/Dense>
+
+namespace cobra {
+
+// Every eigenvalue, decreasing.
+Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& m);
+
+// The `count` largest eigenvalues (decreasing) and their unit eigenvectors as columns.
+struct SymmetricEigenpairs {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+};
+SymmetricEigenpairs leading_symmetric_eigenpairs(const Eigen::MatrixXd& m, Eigen::Index count);
+
+}  // namespace cobra
