@@ -12,7 +12,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # The encoder's large products (the Gram, projections, trial solves; src/analysis/dense_product.cpp). Debian's
 # OpenMP build of OpenBLAS picks kernels for the CPU at run time; it must be that build (see dense_product.cpp).
-option(COBRA_WITH_OPENBLAS "Run the encoder's dense products on OpenBLAS (libopenblas-openmp-dev)" ON)
+# Debian's OpenBLAS OpenMP build runs on GCC's libgomp: with another compiler's OpenMP runtime (clang's libomp) both
+# would be loaded, each spinning threads against the other's, so the default is on with GCC only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(openblas_default ON)
+else()
+  set(openblas_default OFF)
+endif()
+option(COBRA_WITH_OPENBLAS "Run the encoder's dense products on OpenBLAS (libopenblas-openmp-dev)" ${openblas_default})
 if(COBRA_WITH_OPENBLAS)
   set(openblas_hints /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp)
   find_library(COBRA_OPENBLAS_LIBRARY openblas HINTS ${openblas_hints} NO_DEFAULT_PATH)

@@ -80,4 +80,17 @@ SymmetricEigenpairs leading_symmetric_eigenpairs(const Eigen::MatrixXd& m, Eigen
   return {solver.eigenvalues().tail(count).reverse(), solver.eigenvectors().rightCols(count).rowwise().reverse()};
 }
 
+SymmetricEigenpairs symmetric_eigenpairs(const Eigen::MatrixXd& m,
+                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count) {
+  if (using_openblas()) {
+    Eigen::VectorXd values = symmetric_eigenvalues(m);
+    const Eigen::Index wanted = std::clamp<Eigen::Index>(count(values), 0, m.rows());
+    return {std::move(values), leading_symmetric_eigenpairs(m, wanted).vectors};
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(m);
+  Eigen::VectorXd values = solver.eigenvalues().reverse();
+  const Eigen::Index wanted = std::clamp<Eigen::Index>(count(values), 0, m.rows());
+  return {std::move(values), solver.eigenvectors().rightCols(wanted).rowwise().reverse()};
+}
+
 }  // namespace cobra

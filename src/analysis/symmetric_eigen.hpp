@@ -3,6 +3,7 @@
 // Gram, and only the vectors asked for are computed. Otherwise Eigen's self-adjoint solver. Cost O(n^3).
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 
 namespace cobra {
 
@@ -15,5 +16,10 @@ struct SymmetricEigenpairs {
   Eigen::MatrixXd vectors;
 };
 SymmetricEigenpairs leading_symmetric_eigenpairs(const Eigen::MatrixXd& m, Eigen::Index count);
+
+// Every eigenvalue (decreasing) and the vectors of the `count(values)` largest: with LAPACK a values-only solve, then
+// the vectors asked for; with Eigen one full solve.
+SymmetricEigenpairs symmetric_eigenpairs(const Eigen::MatrixXd& m,
+                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count);
 
 }  // namespace cobra

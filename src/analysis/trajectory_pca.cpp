@@ -199,12 +199,18 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
       k = next;
     }
   }
-  if (pairs.values.size() == 0) {  // every eigenvalue (unless the planner has them), then the vectors of those kept
-    pairs.values = gram.leading_eigenvalues.size() == n ? gram.leading_eigenvalues
-                                                         : Eigen::VectorXd(symmetric_eigenvalues(gram.matrix).cwiseMax(0.0));
-    keep = std::clamp<Eigen::Index>(wanted_count(pairs.values, pca.energy, request, rank_bound), 0,
-                                    std::min(n, rank_bound));
-    pairs.vectors = leading_symmetric_eigenpairs(gram.matrix, keep).vectors;
+  if (pairs.values.size() == 0) {  // every eigenvalue, then the vectors of those kept
+    auto kept = [&](const Eigen::VectorXd& values) {
+      return keep = std::clamp<Eigen::Index>(wanted_count(values.cwiseMax(0.0), pca.energy, request, rank_bound), 0,
+                                             std::min(n, rank_bound));
+    };
+    if (gram.leading_eigenvalues.size() == n && using_openblas()) {  // the planner's, found the same way
+      pairs.values = gram.leading_eigenvalues;
+      pairs.vectors = leading_symmetric_eigenpairs(gram.matrix, kept(pairs.values)).vectors;
+    } else {
+      SymmetricEigenpairs all = symmetric_eigenpairs(gram.matrix, kept);
+      pairs = {all.values.cwiseMax(0.0), std::move(all.vectors)};
+    }
   }
   keep = std::clamp<Eigen::Index>(keep, 0, std::min<Eigen::Index>(pairs.vectors.cols(), rank_bound));
   pca.eigenvalues = pairs.values;
