@@ -5,6 +5,9 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <vector>
+
+#include "common/parallel.hpp"
 
 namespace cobra {
 namespace {
@@ -126,20 +129,25 @@ class Search {
   AtBases best_at(uint32_t n) {
     auto cached = tried_.find(n);
     if (cached != tried_.end()) return cached->second;
-    ++stats_.bases_tried;
+    std::vector<SegmentEncoding> trials;
+    const AtBases result = trials_at(n, nearest_scale(n), trials);
+    return recorded(n, result, trials);
+  }
+
+  // The trials at n bases from a starting scale. Touches nothing shared, so several N_B can be tried side by side.
+  AtBases trials_at(uint32_t n, double scale, std::vector<SegmentEncoding>& trials) const {
     AtBases result;
-    double scale = nearest_scale(n);
     double previous_log_scale = 0, previous_log_measure = 0;
     bool have_previous = false;
     for (int t = 0; t < (free_steps() ? kScaleTrialsPerBases : 1); ++t) {
-      SegmentEncoding e = segment_.encode(knobs_at(n, scale), trial_measure());
+      trials.push_back(segment_.encode(knobs_at(n, scale), trial_measure()));
+      const SegmentEncoding& e = trials.back();
       const double m = std::max(measure(e), 1e-300);
       const bool ok = m <= goal_.value;
       if (ok && (!result.objective || objective(e) < *result.objective)) {
         result.objective = objective(e);
         result.scale = scale;
       }
-      keep(std::move(e));
       if (ok && m >= kCloseEnough * goal_.value) break;
       // Errors grow about linearly with the steps (slope 1 in log-log), sizes fall; learn the slope as we go.
       const double log_scale = std::log(scale), log_measure = std::log(m);
@@ -155,8 +163,13 @@ class Search {
       have_previous = true;
       scale *= std::exp(step);
     }
-    tried_[n] = result;
     return result;
+  }
+
+  AtBases recorded(uint32_t n, const AtBases& result, std::vector<SegmentEncoding>& trials) {
+    ++stats_.bases_tried;
+    for (SegmentEncoding& e : trials) keep(std::move(e));
+    return tried_[n] = result;
   }
 
   double nearest_scale(uint32_t n) const {
@@ -210,14 +223,24 @@ class Search {
         if (n < best) below = std::max(below, n);
         if (n > best) above = std::min(above, n);
       }
-      bool refined = false;
-      for (uint32_t n : {below ? (below + best) / 2 : 0u, above <= most ? (best + above + 1) / 2 : 0u}) {
-        if (n == 0 || n == best || tried_.count(n)) continue;
-        refined = true;
-        double v = value_at(n);
-        if (v < best_value) best = n, best_value = v;
+      // The two midpoints are independent: each starts from the scale of a neighbour tried before, never from the
+      // other (which is farther), so they run side by side with the same results as one after the other.
+      std::vector<uint32_t> midpoints;
+      for (uint32_t n : {below ? (below + best) / 2 : 0u, above <= most ? (best + above + 1) / 2 : 0u})
+        if (n != 0 && n != best && !tried_.count(n)) midpoints.push_back(n);
+      if (midpoints.empty()) break;
+      std::vector<double> starts;
+      for (uint32_t n : midpoints) starts.push_back(nearest_scale(n));
+      std::vector<std::vector<SegmentEncoding>> trials(midpoints.size());
+      std::vector<AtBases> results(midpoints.size());
+      parallel_for(int64_t(midpoints.size()), segment_.threads(), [&](int64_t k) {
+        results[size_t(k)] = trials_at(midpoints[size_t(k)], starts[size_t(k)], trials[size_t(k)]);
+      });
+      for (size_t k = 0; k < midpoints.size(); ++k) {
+        const AtBases r = recorded(midpoints[k], results[k], trials[k]);
+        const double v = r.objective ? *r.objective : std::numeric_limits<double>::infinity();
+        if (v < best_value) best = midpoints[k], best_value = v;
       }
-      if (!refined) break;
     }
   }
 

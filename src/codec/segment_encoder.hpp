@@ -67,6 +67,7 @@ class SegmentEncoder {
   uint32_t frames() const { return input_.frame_count; }
   uint32_t vertices() const { return input_.vertices; }
   uint32_t max_bases() const { return uint32_t(pca_.basis.cols()); }
+  int threads() const { return threads_; }  // what each encode may use
   double energy() const { return pca_.energy; }
   double truncation_error(uint32_t bases) const { return pca_.tail(bases); }
 
