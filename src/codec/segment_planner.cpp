@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "common/parallel.hpp"
+
 namespace cobra {
 namespace {
 
@@ -40,6 +42,8 @@ SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int t
       cached = leading_gram_eigenvalues(c.grams[run].matrix, std::max(count, kFirstPartialCount), threads);
     return cached;
   };
+  // The model first asks every run for its leading eigenvalues: those solves side by side.
+  parallel_for(int64_t(c.runs.size()), threads, [&](int64_t run) { fetch(size_t(run), 0); });
   return model_segmentation(c.runs, c.models, fetch, vertices, budget);
 }
 
