@@ -15,7 +15,8 @@ Eigen::MatrixXd gram_of_random(Eigen::Index n) {
 TEST(SymmetricEigen, ValuesAreEigensAndDecreasing) {
   const Eigen::MatrixXd m = gram_of_random(120);
   const Eigen::VectorXd values = symmetric_eigenvalues(m);
-  const Eigen::VectorXd reference = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().reverse();
+  const Eigen::VectorXd reference =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().reverse();
   ASSERT_EQ(values.size(), 120);
   EXPECT_LT((values - reference).norm(), 1e-10 * reference.norm());
   for (Eigen::Index i = 1; i < values.size(); ++i) EXPECT_LE(values(i), values(i - 1));

@@ -71,7 +71,8 @@ void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::
 }
 
 void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
-  if (c.rows() != a.rows() || c.cols() != a.rows()) throw std::invalid_argument("add_lower_row_gram: the shapes do not match");
+  if (c.rows() != a.rows() || c.cols() != a.rows())
+    throw std::invalid_argument("add_lower_row_gram: the shapes do not match");
   if (a.rows() == 0 || a.cols() == 0) return;
 #ifdef COBRA_HAVE_OPENBLAS
   if (openblas_usable()) {

@@ -30,7 +30,8 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
       TrajectoryView view(window + size_t(r.first_frame) * vertices * 3, r.frames, vertices);
       c.grams.push_back(trajectory_gram(view, threads));
     }
-    c.models.push_back({c.grams.back().matrix.diagonal().sum(), std::min<Eigen::Index>(3 * Eigen::Index(r.frames), vertices)});
+    c.models.push_back({c.grams.back().matrix.diagonal().sum(),
+                        std::min<Eigen::Index>(3 * Eigen::Index(r.frames), vertices)});
   }
   return c;
 }
