@@ -10,10 +10,10 @@ find_package(Spectra REQUIRED)             # partial eigen-solves of long segmen
 find_package(OpenMP REQUIRED)              # threads (deterministic tiles, see src/common/parallel.hpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-# The encoder's large products (the Gram, projections, trial solves; src/analysis/dense_product.cpp). Debian's
-# OpenMP build of OpenBLAS picks kernels for the CPU at run time; it must be that build (see dense_product.cpp).
-# Debian's OpenBLAS OpenMP build runs on GCC's libgomp: with another compiler's OpenMP runtime (clang's libomp) both
-# would be loaded, each spinning threads against the other's, so the default is on with GCC only.
+# The encoder's large products and eigen-solves (src/analysis/dense_product.cpp, symmetric_eigen.cpp) on Debian's
+# OpenMP build of OpenBLAS, which picks kernels for the CPU at run time; only that build stays serial inside our
+# threads (dense_product.cpp). It runs on GCC's libgomp: with clang's libomp both runtimes would be loaded, so the
+# default is on with GCC only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(openblas_default ON)
 else()

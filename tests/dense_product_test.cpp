@@ -48,7 +48,7 @@ TEST(DenseProduct, SameBitsInsideAndOutsideParallelWork) {
   multiply(a, Op::kPlain, b, Op::kPlain, alone);
   std::vector<Eigen::MatrixXd> shared(4, Eigen::MatrixXd(600, 500));
   parallel_for(4, 2, [&](int64_t i) { multiply(a, Op::kPlain, b, Op::kPlain, shared[size_t(i)]); });
-  for (const Eigen::MatrixXd& m : shared) EXPECT_TRUE(m == alone) << dense_product_backend();
+  for (const Eigen::MatrixXd& m : shared) EXPECT_TRUE(m == alone) << (using_openblas() ? "OpenBLAS" : "Eigen");
 }
 
 }  // namespace

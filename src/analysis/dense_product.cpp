@@ -115,21 +115,12 @@ bool using_openblas() {
 #endif
 }
 
-void run_lapack(const std::function<void()>& fn) {
+void on_one_blas_thread(const std::function<void()>& fn) {
 #ifdef COBRA_HAVE_OPENBLAS
-  if (openblas_usable()) {
-    on_one_thread(fn);
-    return;
-  }
-#endif
+  on_one_thread(fn);
+#else
   fn();
-}
-
-const char* dense_product_backend() {
-#ifdef COBRA_HAVE_OPENBLAS
-  if (openblas_usable()) return "OpenBLAS";
 #endif
-  return "Eigen";
 }
 
 }  // namespace cobra

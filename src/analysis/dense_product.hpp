@@ -1,6 +1,6 @@
 // One dense product c = op(a) op(b) + beta c, on the calling thread. With OpenBLAS (an OpenMP build, as Debian's
 // libopenblas-openmp-dev) it runs the kernels for the CPU at hand, which on AVX2 and AVX-512 machines are 4-5x
-// Eigen's products compiled for baseline x86-64; otherwise Eigen's. It never threads itself: callers cut their work
+// Eigen's products compiled for baseline x86-64 (cobra_dense_bench); otherwise Eigen's. It never threads itself: callers cut their work
 // into fixed tiles (blocked_products.hpp), and a tile must come out the same whichever thread computes it.
 #pragma once
 #include <Eigen/Dense>
@@ -21,12 +21,9 @@ void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<E
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,
               Eigen::Ref<Eigen::VectorXd> y);
 
-// Whether OpenBLAS (with its LAPACK) is in use, and fn() run on this thread alone as far as OpenBLAS is concerned
-// (for LAPACK calls, which thread through BLAS).
+// Whether these products run on OpenBLAS in this process (else Eigen's), and fn() run so that OpenBLAS keeps to the
+// calling thread: for its LAPACK, whose calls thread through BLAS.
 bool using_openblas();
-void run_lapack(const std::function<void()>& fn);
-
-// Which implementation multiply() uses in this process ("OpenBLAS" or "Eigen"), for reports.
-const char* dense_product_backend();
+void on_one_blas_thread(const std::function<void()>& fn);
 
 }  // namespace cobra

@@ -33,7 +33,7 @@ bool lapack_solve(const Eigen::MatrixXd& m, Eigen::Index count, bool vectors, Ei
   z.resize(vectors ? n : 1, vectors ? count : 1);
   const int ldz = vectors ? n : 1;
   std::vector<int> isuppz(2 * size_t(std::max<Eigen::Index>(count, 1)));
-  run_lapack([&] {
+  on_one_blas_thread([&] {
     dsyevr_(jobz, range, "L", &n, a.data(), &n, &vl, &vu, &il, &iu, &abstol, &found, w.data(), z.data(), &ldz,
             isuppz.data(), &work_size, &lwork, &iwork_size, &liwork, &info, 1, 1, 1);
     if (info != 0) return;
@@ -81,9 +81,10 @@ SymmetricEigenpairs leading_symmetric_eigenpairs(const Eigen::MatrixXd& m, Eigen
 }
 
 SymmetricEigenpairs symmetric_eigenpairs(const Eigen::MatrixXd& m,
-                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count) {
+                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count,
+                                         const Eigen::VectorXd& known_values) {
   if (using_openblas()) {
-    Eigen::VectorXd values = symmetric_eigenvalues(m);
+    Eigen::VectorXd values = known_values.size() == m.rows() ? known_values : symmetric_eigenvalues(m);
     const Eigen::Index wanted = std::clamp<Eigen::Index>(count(values), 0, m.rows());
     return {std::move(values), leading_symmetric_eigenpairs(m, wanted).vectors};
   }

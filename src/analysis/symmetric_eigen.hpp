@@ -1,6 +1,7 @@
 // Dense eigen-solves of symmetric matrices (the lower triangle is read), largest first. With OpenBLAS (see
-// dense_product.hpp) LAPACK's MRRR solver (dsyevr) on one thread: 2x Eigen's solver for the eigenvalues of a 600-square
-// Gram, and only the vectors asked for are computed. Otherwise Eigen's self-adjoint solver. Cost O(n^3).
+// dense_product.hpp) LAPACK's MRRR solver (dsyevr) on one thread: 2x Eigen's solver for the eigenvalues of a
+// 600-square Gram, and only the vectors asked for are computed (cobra_dense_bench). Otherwise Eigen's self-adjoint
+// solver. Cost O(n^3).
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
@@ -17,9 +18,11 @@ struct SymmetricEigenpairs {
 };
 SymmetricEigenpairs leading_symmetric_eigenpairs(const Eigen::MatrixXd& m, Eigen::Index count);
 
-// Every eigenvalue (decreasing) and the vectors of the `count(values)` largest: with LAPACK a values-only solve, then
-// the vectors asked for; with Eigen one full solve.
+// Every eigenvalue (decreasing) and the vectors of the `count(values)` largest: with LAPACK a values-only solve
+// (skipped when `known_values` holds all of them, from symmetric_eigenvalues), then the vectors asked for; with Eigen
+// one full solve.
 SymmetricEigenpairs symmetric_eigenpairs(const Eigen::MatrixXd& m,
-                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count);
+                                         const std::function<Eigen::Index(const Eigen::VectorXd&)>& count,
+                                         const Eigen::VectorXd& known_values = Eigen::VectorXd());
 
 }  // namespace cobra

@@ -13,8 +13,8 @@
 namespace cobra {
 namespace {
 
-// Output tiles of the Gram: larger than kRowTile, as BLAS runs small products below its speed (42 against 58 GFMA/s
-// on 2 threads at 3F = 3000 with 192 and 384).
+// Output tiles of the Gram: larger than kRowTile, as BLAS runs small products below its speed (31 against 41 GFMA/s
+// on 2 threads at 3F = 3000 with 192 and 384: cobra_dense_bench's BM_GramTiles).
 constexpr Eigen::Index kGramTile = 384;
 constexpr Eigen::Index kFillColumns = 128;  // X's columns are built in pieces this wide, side by side
 
@@ -204,13 +204,8 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
       return keep = std::clamp<Eigen::Index>(wanted_count(values.cwiseMax(0.0), pca.energy, request, rank_bound), 0,
                                              std::min(n, rank_bound));
     };
-    if (gram.leading_eigenvalues.size() == n && using_openblas()) {  // the planner's, found the same way
-      pairs.values = gram.leading_eigenvalues;
-      pairs.vectors = leading_symmetric_eigenpairs(gram.matrix, kept(pairs.values)).vectors;
-    } else {
-      SymmetricEigenpairs all = symmetric_eigenpairs(gram.matrix, kept);
-      pairs = {all.values.cwiseMax(0.0), std::move(all.vectors)};
-    }
+    SymmetricEigenpairs all = symmetric_eigenpairs(gram.matrix, kept, gram.leading_eigenvalues);  // the planner's
+    pairs = {all.values.cwiseMax(0.0), std::move(all.vectors)};
   }
   keep = std::clamp<Eigen::Index>(keep, 0, std::min<Eigen::Index>(pairs.vectors.cols(), rank_bound));
   pca.eigenvalues = pairs.values;
