@@ -23,7 +23,7 @@ constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing e
 
 // out[r][v] = means[r] + sum_i b[r][i] c[i][v], for R rows and kLanes vertices at a time: the R accumulators stay in
 // registers while i runs, so each coefficient load feeds R multiply-adds. Per output value the operations and
-// their order are those of the plain loop (no FMA contraction under ISO C++), so any clone, any R, any blocking
+// their order are those of the plain loop (no fused multiply-add: -ffp-contract=off), so any clone, any R, any blocking
 // and either coefficient storage (int16 converts to float exactly) give the same floats.
 using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
 

@@ -12,9 +12,9 @@
 // block's normal equations stay in L1; a block needs only earlier steps' values at the same and earlier indices.
 //
 // Determinism: encoder and decoder, native (any clone) and WebAssembly, must get the same weights to the bit. Every
-// weight comes out of float arithmetic in one fixed order (lanes side by side, never a sum across lanes, no FMA
-// contraction under ISO C++) and is rounded to kWeightFractionBits before use; the prediction itself is integer
-// arithmetic.
+// weight comes out of float arithmetic in one fixed order (lanes side by side, never a sum across lanes, no fused
+// multiply-add: -ffp-contract=off, CMakeLists.txt) and is rounded to kWeightFractionBits before use; the prediction
+// itself is integer arithmetic.
 #pragma once
 #include <cstdint>
 #include <vector>
