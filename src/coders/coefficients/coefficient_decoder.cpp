@@ -66,6 +66,11 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   if (bases > 0 && predictors[0] == CoefficientPredictor::kFitted)
     in.fail("basis index 0 has no coded indices to fit weights on");
 
+  // No fit needs the values of indices after the last fitted one.
+  uint32_t last_fitted = 0;
+  for (uint32_t i = 0; i < bases; ++i)
+    if (predictors[i] == CoefficientPredictor::kFitted) last_fitted = i;
+
   // Values, step-major (the sentinel step's zeros last), block by block through every index; on several threads a
   // wavefront: block b trails block b - 1 by an index. parallel_for hands blocks out in increasing order, so a block
   // only ever waits for one that a thread is already running.
@@ -76,7 +81,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   parallel_for(int64_t(blocks), threads, [&](int64_t b) {
     BlockFit fit(neighbourhoods, size_t(b));
     for (uint32_t i = 0; i < bases; ++i) {
-      if (i > 0) fit.add_index(values.data(), stride, i - 1, fit_scale(exponents[i - 1]));
+      if (i > 0 && i <= last_fitted) fit.add_index(values.data(), stride, i - 1, fit_scale(exponents[i - 1]));
       if (!wavefront.wait(size_t(b), i)) return;
       const CoefficientPredictor predictor = predictors[i];
       if (predictor == CoefficientPredictor::kFitted) fit.solve();
