@@ -92,12 +92,18 @@ TEST(TrajectoryPca, SameBitsForAnyThreadCount) {
 
 // Above kFullSolveSize rows the leading vectors come from Lanczos: their reconstruction error must match the
 // full solve's within 1% at every N_B asked.
-TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
-  Animation a = procedural::make_sheet_animation({32, 32, 310});  // 3F = 930 > kFullSolveSize, V = 1024
-  // Thirty extra rank-2 motions of decaying amplitude, so the spectrum has a tail worth comparing.
+// 3F = 930 > kFullSolveSize, V = 1024, with thirty extra rank-2 motions of decaying amplitude, so the spectrum has a
+// tail worth comparing.
+Animation animation_for_lanczos() {
+  Animation a = procedural::make_sheet_animation({32, 32, 310});
   for (uint32_t f = 0; f < a.frames; ++f)
     for (uint32_t v = 0; v < a.vertices; ++v)
       for (int k = 1; k <= 30; ++k) a.vertex(f, v)[k % 3] += float(0.05 * std::pow(0.8, k) * std::cos(0.37 * k * f + 1.3 * k * v));
+  return a;
+}
+
+TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
+  Animation a = animation_for_lanczos();
   TrajectoryView x(a.positions.data(), a.frames, a.vertices);
   ASSERT_GT(x.rows(), kFullSolveSize);
   TrajectoryGram gram = trajectory_gram(x, 2);
@@ -117,6 +123,33 @@ TEST(TrajectoryPca, PartialSolveMatchesTheFullSolve) {
     // Lanczos's products are split over threads in fixed blocks: the same vectors on one thread.
     EXPECT_TRUE(trajectory_pca(x, gram, request, 1).basis == pca.basis) << "N_B " << n;
   }
+}
+
+// The planner's partial solve leaves its vectors in the Gram: the PCA takes them when they are enough, else solves.
+TEST(TrajectoryPca, PlannersVectorsServeWhenEnoughOfThemWereFound) {
+  Animation a = animation_for_lanczos();
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  TrajectoryGram gram = trajectory_gram(x, 2);
+  find_leading_eigenvalues(gram, 12, 2);
+  ASSERT_EQ(gram.leading_eigenvectors.cols(), gram.leading_eigenvalues.size());
+  ASSERT_GE(gram.leading_eigenvectors.cols(), 12);
+  PcaRequest request;
+  request.max_bases = 10;
+  const TrajectoryPca reused = trajectory_pca(x, gram, request, 2);
+  ASSERT_EQ(reused.basis.cols(), 10);
+  for (Eigen::Index i = 0; i < 10; ++i) {
+    const Eigen::VectorXd found = gram.leading_eigenvectors.col(i);
+    EXPECT_TRUE(reused.basis.col(i) == found || reused.basis.col(i) == -found) << "vector " << i;
+  }
+  // More than were found: a solve of its own, with every vector asked for.
+  request.max_bases = 2 * gram.leading_eigenvectors.cols();
+  const TrajectoryPca solved = trajectory_pca(x, gram, request, 2);
+  EXPECT_EQ(solved.basis.cols(), request.max_bases);
+  const Eigen::MatrixXd centred = centred_matrix(x);
+  const Eigen::MatrixXd head = solved.basis.leftCols(10);
+  const double solved_error = (centred - head * (head.transpose() * centred)).squaredNorm();
+  const double reused_error = (centred - reused.basis * (reused.basis.transpose() * centred)).squaredNorm();
+  EXPECT_NEAR(reused_error, solved_error, 1e-3 * solved_error);
 }
 
 }  // namespace

@@ -155,13 +155,18 @@ Eigen::MatrixXd sub_gram(const Eigen::MatrixXd& window, uint32_t window_frames, 
   return out;
 }
 
-Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& gram, Eigen::Index count, int threads) {
-  const Eigen::Index n = gram.rows();
+void find_leading_eigenvalues(TrajectoryGram& gram, Eigen::Index count, int threads) {
+  const Eigen::Index n = gram.matrix.rows();
   if (n > kFullSolveSize && count < n / 2) {
-    Eigenpairs pairs = partial_solve(gram, std::max<Eigen::Index>(count, 1), threads);
-    if (pairs.values.size()) return pairs.values;
+    Eigenpairs pairs = partial_solve(gram.matrix, std::max<Eigen::Index>(count, 1), threads);
+    if (pairs.values.size()) {
+      gram.leading_eigenvalues = std::move(pairs.values);
+      gram.leading_eigenvectors = std::move(pairs.vectors);
+      return;
+    }
   }
-  return symmetric_eigenvalues(gram).cwiseMax(0.0);
+  gram.leading_eigenvalues = symmetric_eigenvalues(gram.matrix).cwiseMax(0.0);
+  gram.leading_eigenvectors = Eigen::MatrixXd();
 }
 
 double TrajectoryPca::tail(Eigen::Index n) const {
@@ -184,8 +189,19 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
     // are: each Lanczos run costs more than the one before, so skip the doublings they rule out.
     const Eigen::Index known = wanted_count(gram.leading_eigenvalues, pca.energy, request, rank_bound);
     k = known >= 0 ? std::max<Eigen::Index>(known, 1) : 2 * gram.leading_eigenvalues.size();
+    // The planner's partial solve found vectors too: they serve if they cover the request with half its headroom
+    // (rate control rarely searches that far above its first guess), and spare a second Lanczos run of about the
+    // same cost (chickenCrossing: 97 vectors against 122, ~100 ms).
+    PcaRequest bare = request;
+    bare.headroom = 1.0;
+    const Eigen::Index needed = wanted_count(gram.leading_eigenvalues, pca.energy, bare, rank_bound);
+    const Eigen::Index found = gram.leading_eigenvectors.cols();
+    if (known >= 0 && found > 0 && double(found) >= 0.5 * double(needed + known)) {
+      pairs = {gram.leading_eigenvalues, gram.leading_eigenvectors};
+      keep = std::min(known, found);
+    }
   }
-  if (n > kFullSolveSize && k < n / 2) {
+  if (pairs.values.size() == 0 && n > kFullSolveSize && k < n / 2) {
     while (true) {
       pairs = partial_solve(gram.matrix, k, threads);
       if (pairs.values.size() == 0) break;  // no convergence: fall back to the full solve

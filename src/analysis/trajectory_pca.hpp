@@ -39,6 +39,7 @@ struct TrajectoryGram {
   Eigen::MatrixXd matrix;  // symmetric, both triangles filled
   bool of_rows = true;     // X X^T
   Eigen::VectorXd leading_eigenvalues;  // decreasing, as many as were computed so far (none yet: empty)
+  Eigen::MatrixXd leading_eigenvectors;  // theirs, when a partial solve found them (a full one: empty)
 };
 TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads);
 
@@ -66,9 +67,10 @@ struct PcaRequest {
 // doubled until the request holds. Through X^T X the vectors are mapped back by u = X w and re-orthonormalised.
 constexpr Eigen::Index kFullSolveSize = 900;
 constexpr Eigen::Index kFirstPartialCount = 48;  // Lanczos starts with this many vectors, doubling as needed
-// The leading eigenvalues of a Gram, decreasing: at least `count` of them (every one for a small Gram). Lanczos's
-// products run on up to `threads` threads, with the same result for any count.
-Eigen::VectorXd leading_gram_eigenvalues(const Eigen::MatrixXd& gram, Eigen::Index count, int threads);
+// Sets gram.leading_eigenvalues: at least `count` of them (every one for a small Gram), and with a partial solve
+// their vectors, which trajectory_pca then uses instead of solving again when they are enough. Lanczos's products run
+// on up to `threads` threads, with the same result for any count.
+void find_leading_eigenvalues(TrajectoryGram& gram, Eigen::Index count, int threads);
 
 TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram, const PcaRequest& request,
                              int threads);

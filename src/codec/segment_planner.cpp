@@ -25,7 +25,7 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
       c.grams.push_back(std::move(*window_gram));
       window_gram.reset();
     } else if (window_gram && window_gram->of_rows) {
-      c.grams.push_back({sub_gram(window_gram->matrix, frames, r.first_frame, r.frames), true, {}});
+      c.grams.push_back({sub_gram(window_gram->matrix, frames, r.first_frame, r.frames), true, {}, {}});
     } else {
       TrajectoryView view(window + size_t(r.first_frame) * vertices * 3, r.frames, vertices);
       c.grams.push_back(trajectory_gram(view, threads));
@@ -38,10 +38,10 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
 
 SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int threads) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
-    Eigen::VectorXd& cached = c.grams[run].leading_eigenvalues;  // grown on demand; the PCA reuses them
-    if (cached.size() == 0 || count > cached.size())
-      cached = leading_gram_eigenvalues(c.grams[run].matrix, std::max(count, kFirstPartialCount), threads);
-    return cached;
+    TrajectoryGram& gram = c.grams[run];  // its eigenvalues grown on demand; the PCA reuses them
+    if (gram.leading_eigenvalues.size() == 0 || count > gram.leading_eigenvalues.size())
+      find_leading_eigenvalues(gram, std::max(count, kFirstPartialCount), threads);
+    return gram.leading_eigenvalues;
   };
   // The model first asks every run for its leading eigenvalues: those solves side by side.
   parallel_for(int64_t(c.runs.size()), threads, [&](int64_t run) { fetch(size_t(run), 0); });
