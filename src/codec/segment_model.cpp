@@ -39,25 +39,28 @@ inline __attribute__((always_inline)) void load_lanes(const int16_t* c, Lanes& v
 }
 #endif
 
-// (R is fixed at kRowsPerPass: clang cannot multiversion templates.) b holds the rows' basis values interleaved,
-// b[i * kRowsPerPass + r], so that one pointer walks them (WebAssembly has no scaled addressing). The coefficients
-// are floats: int16 ones are converted per vertex block first, once for all the rows that share them.
-COBRA_MULTIVERSIONED
-void accumulate_rows(float* const* out, const float* means, const float* b, const float* coefficients,
-                     Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+// (R is fixed at kRowsPerPass.) b holds the rows' basis values interleaved, b[i * kRowsPerPass + r], so that one
+// pointer walks them (WebAssembly has no scaled addressing). The coefficients are floats: int16 ones are converted
+// per vertex block first, once for all the rows that share them. Vector is a GCC vector of floats, its width the
+// vertices done at a time.
+template <typename Vector>
+inline __attribute__((always_inline)) void accumulate_rows_body(float* const* out, const float* means, const float* b,
+                                                                const float* coefficients, Eigen::Index stride,
+                                                                Eigen::Index bases, Eigen::Index width) {
+  constexpr int lanes = int(sizeof(Vector) / sizeof(float));
   Eigen::Index v0 = 0;
-  for (; v0 + kLanes <= width; v0 += kLanes) {
-    Lanes acc[kRowsPerPass];
-    for (int r = 0; r < kRowsPerPass; ++r) acc[r] = Lanes{} + means[r];
+  for (; v0 + lanes <= width; v0 += lanes) {
+    Vector acc[kRowsPerPass];
+    for (int r = 0; r < kRowsPerPass; ++r) acc[r] = Vector{} + means[r];
     const float* bi = b;
     const float* ci = coefficients + v0;
     for (Eigen::Index i = 0; i < bases; ++i, bi += kRowsPerPass, ci += stride) {
-      Lanes c;
-      load_lanes(ci, c);
+      Vector c;
+      std::memcpy(&c, ci, sizeof c);
       for (int r = 0; r < kRowsPerPass; ++r) acc[r] += bi[r] * c;
     }
     for (int r = 0; r < kRowsPerPass; ++r)
-      for (int j = 0; j < kLanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
+      for (int j = 0; j < lanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
   }
   for (; v0 < width; ++v0)
     for (int r = 0; r < kRowsPerPass; ++r) {
@@ -65,6 +68,31 @@ void accumulate_rows(float* const* out, const float* means, const float* b, cons
       for (Eigen::Index i = 0; i < bases; ++i) acc += b[i * kRowsPerPass + r] * coefficients[i * stride + v0];
       out[r][v0 * 3] = acc;
     }
+}
+
+COBRA_MULTIVERSIONED
+void accumulate_rows_in_lanes(float* const* out, const float* means, const float* b, const float* coefficients,
+                              Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+  accumulate_rows_body<Lanes>(out, means, b, coefficients, stride, bases, width);
+}
+
+#if defined(__x86_64__) && defined(__ELF__)
+// With AVX-512, 16 vertices at a time in 12 of its 32 registers: half the instructions of the 8-lane kernel for the
+// same sums (each output its own, in the same order: the same floats). A clone cannot change the vector width.
+using WideLanes = float __attribute__((vector_size(64)));
+__attribute__((target("avx512f"))) void accumulate_rows_wide(float* const* out, const float* means, const float* b,
+                                                             const float* coefficients, Eigen::Index stride,
+                                                             Eigen::Index bases, Eigen::Index width) {
+  accumulate_rows_body<WideLanes>(out, means, b, coefficients, stride, bases, width);
+}
+#endif
+
+void accumulate_rows(float* const* out, const float* means, const float* b, const float* coefficients,
+                     Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+#if defined(__x86_64__) && defined(__ELF__)
+  if (__builtin_cpu_supports("avx512f")) return accumulate_rows_wide(out, means, b, coefficients, stride, bases, width);
+#endif
+  accumulate_rows_in_lanes(out, means, b, coefficients, stride, bases, width);
 }
 
 // The same sums for one frame (3 rows, b[i * 3 + r]): accumulators for the whole block in L1 and the coefficients
