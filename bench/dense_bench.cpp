@@ -93,8 +93,8 @@ void BM_PairsEigen(benchmark::State& state) {
 void BM_PairsCobra(benchmark::State& state) {
   const Eigen::MatrixXd g = random_gram(state.range(0));
   const Eigen::Index count = state.range(1);
-  for (auto _ : state)
-    benchmark::DoNotOptimize(cobra::symmetric_eigenpairs(g, [&](const Eigen::VectorXd&) { return count; }).vectors.data());
+  const auto wanted = [&](const Eigen::VectorXd&) { return count; };
+  for (auto _ : state) benchmark::DoNotOptimize(cobra::symmetric_eigenpairs(g, wanted).vectors.data());
 }
 
 }  // namespace

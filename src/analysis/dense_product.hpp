@@ -1,7 +1,8 @@
 // One dense product c = op(a) op(b) + beta c, on the calling thread. With OpenBLAS (an OpenMP build, as Debian's
 // libopenblas-openmp-dev) it runs the kernels for the CPU at hand, which on AVX2 and AVX-512 machines are 4-5x
-// Eigen's products compiled for baseline x86-64 (cobra_dense_bench); otherwise Eigen's. It never threads itself: callers cut their work
-// into fixed tiles (blocked_products.hpp), and a tile must come out the same whichever thread computes it.
+// Eigen's products compiled for baseline x86-64 (cobra_dense_bench); otherwise Eigen's. It never threads itself:
+// callers cut their work into fixed tiles (blocked_products.hpp), and a tile must come out the same whichever thread
+// computes it.
 #pragma once
 #include <Eigen/Dense>
 #include <functional>

@@ -198,7 +198,7 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
     const Eigen::Index found = gram.leading_eigenvectors.cols();
     if (known >= 0 && found > 0 && double(found) >= 0.5 * double(needed + known)) {
       pairs = {gram.leading_eigenvalues, gram.leading_eigenvectors};
-      keep = std::min(known, found);
+      keep = known;  // at most `found`: clamped to the vectors below
     }
   }
   if (pairs.values.size() == 0 && n > kFullSolveSize && k < n / 2) {

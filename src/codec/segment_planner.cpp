@@ -38,7 +38,7 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
 
 SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int threads) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
-    TrajectoryGram& gram = c.grams[run];  // its eigenvalues grown on demand; the PCA reuses them
+    TrajectoryGram& gram = c.grams[run];  // eigenvalues (and vectors) grown on demand; the PCA reuses them
     if (gram.leading_eigenvalues.size() == 0 || count > gram.leading_eigenvalues.size())
       find_leading_eigenvalues(gram, std::max(count, kFirstPartialCount), threads);
     return gram.leading_eigenvalues;
