@@ -30,7 +30,7 @@ class CoefficientLane {
       predictor = coder_.code(predictor_bits_[1], predictor == CoefficientPredictor::kZero) ? CoefficientPredictor::kZero
                                                                                            : CoefficientPredictor::kPlan;
     }
-    const int64_t change = code_residual(coder_, exponent_contexts_, int64_t(scale_exponent) - last_exponent_);
+    const int64_t change = code_signed(coder_, exponent_contexts_, int64_t(scale_exponent) - last_exponent_);
     const int64_t e = last_exponent_ + change;
     scale_exponent = int(e > kMaxScaleExponent ? kMaxScaleExponent : e < -kMaxScaleExponent ? -kMaxScaleExponent : e);
     last_exponent_ = scale_exponent;
@@ -41,7 +41,7 @@ class CoefficientLane {
     const uint32_t* previous = has_previous_ ? previous_.data() : nullptr;
     for (size_t s = 0; s < plan_.order.size(); ++s) {
       const int c = activity_class(plan_, s, magnitudes_.data(), previous);
-      const int64_t r = code_residual(coder_, contexts_[size_t(c)], residuals[s]);
+      const int64_t r = code_signed(coder_, contexts_[size_t(c)], residuals[s]);
       residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r);  // only a decoder's garbage reaches 2^31
       magnitudes_[plan_.order[s]] = uint32_t(r < 0 ? -r : r);
     }
@@ -52,8 +52,8 @@ class CoefficientLane {
  private:
   Coder& coder_;
   const TraversalPlan& plan_;
-  std::array<ResidualContexts, kActivityClasses> contexts_;
-  ResidualContexts exponent_contexts_;
+  std::array<IntegerContexts, kActivityClasses> contexts_;
+  IntegerContexts exponent_contexts_;
   AdaptiveBit predictor_bits_[2];
   int last_exponent_ = 0;
   std::vector<uint32_t> magnitudes_, previous_;  // |residual| per input vertex, this index and the previous
