@@ -17,6 +17,7 @@ add_executable(cobra_tests
   basis_coder_test.cpp
   entropy_test.cpp
   connectivity_test.cpp
+  vertex_map_test.cpp
   traversal_test.cpp
   codec_test.cpp
   tools_test.cpp
