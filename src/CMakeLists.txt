@@ -11,6 +11,7 @@ set(COBRA_DECODER_SOURCES
   coders/basis/basis_quantisation.cpp
   coders/basis/signal_quantisation.cpp
   coders/basis/lpc_predictor.cpp
+  coders/basis/basis_residuals.cpp
   coders/basis/basis_decoder.cpp
   coders/connectivity/draco_mesh.cpp
   coders/connectivity/vertex_map.cpp

@@ -5,6 +5,8 @@
 
 #include "coders/basis/basis_coder.hpp"
 #include "coders/basis/basis_quantisation.hpp"
+#include "coders/basis/basis_residuals.hpp"
+#include "coders/entropy/symbol_coder.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 
 namespace cobra {
@@ -177,6 +179,39 @@ TEST(BasisCoder, CorruptParametricHeadersAreRefused) {
   std::vector<uint8_t> weight = good;
   for (size_t b = 20; b < 28; ++b) weight.at(b) = 0xff;  // the means' first LPC weight: a NaN
   EXPECT_TRUE(refused(weight));
+}
+
+// Residuals whose scale falls from vector to vector (as the basis's do: unit vectors over steps that grow with the
+// index) and bursts along a block: the adaptive classes follow both, which one static table over all of them (what
+// format 2 sent, Draco's rANS symbol coder) cannot.
+TEST(BasisResiduals, ScaleThatChangesCostsLessThanOneTable) {
+  constexpr size_t kBlock = 60, kVectors = 12;
+  std::mt19937 rng(21);
+  std::vector<int32_t> basis, means;
+  for (size_t i = 0; i < kVectors; ++i)
+    for (size_t r = 0; r < 3 * kBlock; ++r) {
+      const double scale = 40.0 / double(i + 1) * (r % kBlock > 20 && r % kBlock < 30 ? 4.0 : 1.0);
+      basis.push_back(int32_t(std::lround(std::normal_distribution<double>(0.0, scale)(rng))));
+    }
+  for (size_t r = 0; r < 3 * kBlock; ++r) means.push_back(int32_t(r % 7) - 3);
+  ByteWriter out;
+  encode_basis_residuals(basis, means, kBlock, out);
+  ByteWriter one_table;
+  encode_residuals(basis, one_table);
+  encode_residuals(means, one_table);
+  EXPECT_LT(double(out.size()), 0.9 * double(one_table.size())) << one_table.size();
+  std::vector<uint8_t> bytes = out.take();
+  ByteReader in(bytes.data(), bytes.size(), "basis residuals");
+  std::vector<int32_t> basis_back(basis.size()), means_back(means.size());
+  decode_basis_residuals(in, kBlock, basis_back, means_back);
+  EXPECT_TRUE(in.at_end());
+  EXPECT_EQ(basis_back, basis);
+  EXPECT_EQ(means_back, means);
+  // Cut short: refused, not read past the end.
+  for (size_t cut : {size_t(1), bytes.size() / 2, bytes.size() - 1}) {
+    ByteReader truncated(bytes.data(), cut, "basis residuals");
+    EXPECT_THROW(decode_basis_residuals(truncated, kBlock, basis_back, means_back), Error) << cut;
+  }
 }
 
 }  // namespace

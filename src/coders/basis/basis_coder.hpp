@@ -3,12 +3,13 @@
 // Stream: u8 method, then
 //   COBRA (0, the default): per vector the physical predictor of order 1-4 with the lowest trial entropy,
 //     quantisation steps from the power law (basis) and Q_m (means): f64 k, q, a, f64 Q_m, u8 means order, u8 order
-//     per basis vector, residuals of all basis vectors (N_B * 3F), residuals of the means (3F);
+//     per basis vector, the residuals of all basis vectors (N_B * 3F) and of the means (3F), range coded
+//     (basis_residuals.hpp);
 //   raw float32 / float64 (1, 2; what most PCA codecs ship, a comparison point): the basis column by column, then
 //     the means;
 //   parametric (3; the paper's comparison coders): u8 step layout, then f64 k, q, a (power law) | f64 step
 //     (uniform) | N_B f64 (explicit); f64 Q_m; u8 predictor kind; for the means then each basis vector u8 order
-//     (0 without prediction) and, for LPC, that many f64 weights; the two residual streams as in COBRA.
+//     (0 without prediction) and, for LPC, that many f64 weights; the residuals as in COBRA.
 #pragma once
 #include <Eigen/Dense>
 #include <vector>

@@ -1,9 +1,9 @@
 #include <cmath>
 
 #include "coders/basis/basis_coder.hpp"
+#include "coders/basis/basis_residuals.hpp"
 #include "coders/basis/lpc_predictor.hpp"
 #include "coders/basis/signal_quantisation.hpp"
-#include "coders/entropy/symbol_coder.hpp"
 
 namespace cobra {
 namespace {
@@ -33,11 +33,12 @@ CodedBasis decode_raw(ByteReader& in, size_t rows, uint32_t bases, BasisMethod p
   return coded;
 }
 
-// A residual stream that must hold exactly `count` symbols.
-std::vector<int32_t> read_residuals(ByteReader& in, uint64_t count) {
-  std::vector<int32_t> residuals = decode_residuals(in, count);
-  if (residuals.size() != count) in.fail("basis residual counts do not match the header");
-  return residuals;
+// The basis vectors' residuals (rows x bases) and the means' (rows).
+void read_residuals(ByteReader& in, size_t rows, uint32_t bases, size_t frames, std::vector<int32_t>& basis,
+                    std::vector<int32_t>& means) {
+  basis.assign(rows * bases, 0);
+  means.assign(rows, 0);
+  decode_basis_residuals(in, frames, basis, means);
 }
 
 double read_step(ByteReader& in, const char* what) {
@@ -108,8 +109,8 @@ CodedBasis decode_parametric(ByteReader& in, uint32_t frames, uint32_t bases) {
     codings.push_back(read_signal_coding(in, kind));
     coded.orders.push_back(codings.back().order);
   }
-  const std::vector<int32_t> basis_residuals = read_residuals(in, uint64_t(rows) * bases);
-  const std::vector<int32_t> means_residuals = read_residuals(in, rows);
+  std::vector<int32_t> basis_residuals, means_residuals;
+  read_residuals(in, rows, bases, frames, basis_residuals, means_residuals);
   coded.basis.resize(Eigen::Index(rows), bases);
   for (uint32_t i = 0; i < bases; ++i) {
     std::vector<int64_t> idx = signal_from_residuals(codings[i], kind, basis_residuals.data() + i * rows, rows, frames, in);
@@ -140,8 +141,8 @@ CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
   if (!(coded.means_step > 0) || !std::isfinite(coded.means_step)) in.fail("means quantisation step is invalid");
   coded.means_order = read_order(in);
   for (uint32_t i = 0; i < bases; ++i) coded.orders.push_back(read_order(in));
-  const std::vector<int32_t> basis_residuals = read_residuals(in, uint64_t(rows) * bases);
-  const std::vector<int32_t> means_residuals = read_residuals(in, rows);
+  std::vector<int32_t> basis_residuals, means_residuals;
+  read_residuals(in, rows, bases, frames, basis_residuals, means_residuals);
 
   coded.basis.resize(Eigen::Index(rows), bases);
   for (uint32_t i = 0; i < bases; ++i) {

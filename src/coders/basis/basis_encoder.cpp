@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "coders/basis/basis_coder.hpp"
+#include "coders/basis/basis_residuals.hpp"
 #include "coders/basis/lpc_predictor.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 #include "coders/entropy/symbol_coder.hpp"
@@ -67,14 +68,15 @@ CodedSignal code_signal(const double* values, size_t count, size_t block, double
 
 // The residual streams (basis, then means) and the entropy/size figures of a coded basis.
 void put_residuals(const std::vector<int32_t>& basis_residuals, const std::vector<int32_t>& means_residuals,
-                   CodedBasis& coded, ByteWriter& out) {
+                   size_t block, CodedBasis& coded, ByteWriter& out) {
   coded.basis_entropy_bits = zero_order_entropy_bits(basis_residuals);
-  size_t before = out.size();
-  encode_residuals(basis_residuals, out);
-  coded.basis_residual_bytes = out.size() - before;
-  before = out.size();
-  encode_residuals(means_residuals, out);
-  coded.means_residual_bytes = out.size() - before;
+  // The means alone, for the studies' split of the bytes.
+  ByteWriter means_alone;
+  encode_basis_residuals({}, means_residuals, block, means_alone);
+  coded.means_residual_bytes = means_alone.size();
+  const size_t before = out.size();
+  encode_basis_residuals(basis_residuals, means_residuals, block, out);
+  coded.basis_residual_bytes = out.size() - before - std::min(coded.means_residual_bytes, out.size() - before);
 }
 
 }  // namespace
@@ -114,7 +116,7 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   out.put_f64(means_step);
   out.put_u8(uint8_t(m.order));
   for (int order : coded.orders) out.put_u8(uint8_t(order));
-  put_residuals(basis_residuals, m.residuals, coded, out);
+  put_residuals(basis_residuals, m.residuals, frames, coded, out);
   return coded;
 }
 
@@ -164,7 +166,7 @@ CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::Ve
     basis_residuals.insert(basis_residuals.end(), s.residuals.begin(), s.residuals.end());
     for (Eigen::Index r = 0; r < rows; ++r) coded.basis(r, i) = double(s.indices[size_t(r)]) * step;
   }
-  put_residuals(basis_residuals, m.residuals, coded, out);
+  put_residuals(basis_residuals, m.residuals, frames, coded, out);
   return coded;
 }
 
