@@ -315,5 +315,29 @@ TEST(Errors, EveryCodeHasAName) {
     EXPECT_STRNE(error_code_name(c), "unknown error");
 }
 
+// Seam copies (exporters split vertices along UV seams: the same trajectory twice): a sheet and an exact copy of it
+// laid on top, as another component of twice the vertices, costs little more than the sheet alone, and every copy
+// decodes to exactly its original's positions.
+TEST(Codec, SeamCopiesOfVerticesCostLittle) {
+  const Animation sheet = procedural::make_sheet_animation({16, 12, 30});
+  Animation doubled = sheet;
+  const uint32_t v_count = sheet.vertices;
+  doubled.vertices = 2 * v_count;
+  doubled.positions.clear();
+  for (uint32_t f = 0; f < sheet.frames; ++f)
+    for (int copy = 0; copy < 2; ++copy)
+      doubled.positions.insert(doubled.positions.end(), sheet.vertex(f, 0), sheet.vertex(f, 0) + 3 * v_count);
+  for (const Triangle& t : sheet.triangles) doubled.triangles.push_back({t[0] + v_count, t[1] + v_count, t[2] + v_count});
+  EncodeOptions o;
+  o.bases = 8;
+  o.coefficient_step = 1e-3;
+  o.basis_step = 1e-3;
+  const std::vector<uint8_t> single = encode(sheet, o), twice = encode(doubled, o);
+  EXPECT_LT(double(twice.size()), 1.25 * double(single.size())) << single.size();
+  const Animation back = decode(twice);
+  for (uint32_t f = 0; f < back.frames; ++f)
+    ASSERT_TRUE(std::equal(back.vertex(f, 0), back.vertex(f, 0) + 3 * v_count, back.vertex(f, v_count))) << f;
+}
+
 }  // namespace
 }  // namespace cobra

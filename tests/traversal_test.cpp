@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include "cobra/error.hpp"
 
 #include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/coefficients/coefficient_twins.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
 #include "procedural_animation.hpp"
@@ -121,6 +123,78 @@ TEST(CoefficientCoder, LanesAndWavefrontAgreeOnAnyThreadCount) {
       EXPECT_NE(decode_coefficients(in, plan, bases, a.vertices, threads), q) << threads << " threads";
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::kCorrupt) << e.what();
+    }
+  }
+}
+
+// Columns equal to an earlier vertex's (seam copies) are sent as twins: they come back exactly, on any thread count,
+// whichever of the two the traversal reaches first, and cost far less than columns of their own.
+TEST(CoefficientCoder, TwinColumnsAreCopiedNotCoded) {
+  procedural::SheetOptions o;
+  o.columns = 40, o.rows = 30, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
+  Animation a = procedural::make_sheet_animation(o);
+  TraversalPlan plan = plan_traversal(connectivity_of(a));
+  const uint32_t bases = 12, v_count = a.vertices;
+  std::vector<int32_t> distinct(size_t(v_count) * bases);  // smooth over the sheet
+  for (uint32_t v = 0; v < v_count; ++v)
+    for (uint32_t i = 0; i < bases; ++i) {
+      const float* p = a.vertex(0, v);
+      distinct[size_t(i) * v_count + v] = int32_t(std::lround(200 * std::sin(p[0] * (i + 1) + p[1] * i))) + int32_t(v % 5);
+    }
+  // Every third vertex copies the column of a vertex 7 before it; `near` is the same but for one unit in one index
+  // of each copy, so that nothing there is a twin.
+  std::vector<int32_t> twinned = distinct;
+  size_t copies = 0;
+  for (uint32_t v = 7; v < v_count; v += 3) {
+    for (uint32_t i = 0; i < bases; ++i) twinned[size_t(i) * v_count + v] = twinned[size_t(i) * v_count + v - 7];
+    ++copies;
+  }
+  std::vector<int32_t> near = twinned;
+  for (uint32_t v = 7; v < v_count; v += 3) near[size_t(v % bases) * v_count + v] += 1;
+  const std::vector<uint32_t> twin_of = find_twins(twinned, bases, v_count);
+  EXPECT_EQ(size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; })), copies);
+  auto coded = [&](const std::vector<int32_t>& q) {
+    ByteWriter out;
+    encode_coefficients(plan, q, bases, out);
+    return out.take();
+  };
+  const std::vector<uint8_t> twinned_bytes = coded(twinned), near_bytes = coded(near);
+  for (int threads : {1, 2}) {
+    ByteReader in(twinned_bytes.data(), twinned_bytes.size(), "COEF");
+    EXPECT_EQ(decode_coefficients(in, plan, bases, v_count, threads), twinned) << threads << " threads";
+    EXPECT_TRUE(in.at_end());
+  }
+  EXPECT_LT(double(twinned_bytes.size()), 0.8 * double(near_bytes.size()));
+}
+
+TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {
+  // Vertex 2 equals 0, vertex 3 equals 1 but is all zeros.
+  const std::vector<int32_t> q = {5, 0, 5, 0, /* index 1 */ -2, 0, -2, 0};
+  const std::vector<uint32_t> twin_of = find_twins(q, 2, 4);
+  EXPECT_EQ(twin_of, (std::vector<uint32_t>{kNoTwin, kNoTwin, 0, kNoTwin}));
+  ByteWriter out;
+  encode_twins(twin_of, out);
+  std::vector<uint8_t> bytes = out.take();
+  ByteReader in(bytes.data(), bytes.size(), "twins");
+  EXPECT_EQ(decode_twins(in, 4), twin_of);
+  // The same map read as one of 2 vertices: vertex 2 does not exist, and a count above the vertices is refused.
+  ByteReader short_in(bytes.data(), bytes.size(), "twins");
+  EXPECT_THROW(decode_twins(short_in, 0), Error);
+  // Garbage maps never name a source at or after their vertex.
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 300; ++trial) {
+    ByteWriter framed;
+    framed.put_varint(1 + rng() % 4);
+    std::vector<uint8_t> blob(1 + rng() % 12);
+    for (uint8_t& x : blob) x = uint8_t(rng());
+    framed.put_blob(blob);
+    std::vector<uint8_t> b = framed.take();
+    ByteReader garbage(b.data(), b.size(), "twins");
+    try {
+      const std::vector<uint32_t> map = decode_twins(garbage, 6);
+      for (uint32_t v = 0; v < 6; ++v) EXPECT_TRUE(map[v] == kNoTwin || map[v] < v);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kCorrupt);
     }
   }
 }

@@ -9,8 +9,8 @@ namespace cobra {
 // PNG-style magic: the high byte and CR LF / LF catch 7-bit and text-mode transfers.
 constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a, '\n'};
 // 2: coefficients range coded with adaptive contexts, fitted-weight predictors, lanes.
-// 3: the vertex map coded by candidates and ranks, and the basis residuals in classes, with adaptive contexts (older
-//    streams are refused).
+// 3: the vertex map coded by candidates and ranks, and the basis residuals in classes, with adaptive contexts; twin
+//    vertices in COEF (older streams are refused).
 constexpr uint32_t kFormatVersion = 3;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;

@@ -40,6 +40,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
                                          uint32_t vertices, int threads) {
   const size_t steps = plan.order.size(), stride = bases;
   if (steps != vertices) in.fail("traversal and vertex counts differ");
+  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, decode_twins(in, vertices));
   const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
   if (lanes != coefficient_lanes(bases, vertices))
     in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +
@@ -59,7 +60,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
     const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
     for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
       lane.code_index_header(predictors[i], exponents[i]);
-      lane.code_residuals(residuals.data() + size_t(i) * steps);
+      lane.code_residuals(residuals.data() + size_t(i) * steps, copy_from.data());
     }
     if (coder.overran()) bytes.fail("range-coded lane ends early");
   });
@@ -88,6 +89,10 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
       const int32_t* r = residuals.data() + size_t(i) * steps;
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;
+        if (copy_from[s] != kNoTwin) {
+          values[s * stride + i] = values[size_t(copy_from[s]) * stride + i];
+          continue;
+        }
         int64_t prediction = 0;
         if (predictor == CoefficientPredictor::kFitted) prediction = fit.predict(l, values.data(), stride, i);
         if (predictor == CoefficientPredictor::kPlan) prediction = predict_step(step_plan, s, values.data() + i, stride);

@@ -35,6 +35,56 @@ double residual_cost(const int32_t* residuals, size_t count) {
   return bits;
 }
 
+
+// The residuals each predictor leaves, per index ([index][step]; fitted: index 0 has none), from step-major values.
+struct CandidateResiduals {
+  std::vector<int32_t> fitted, plan, zero;
+};
+
+// Per index the cheapest of the fitted, the plan's and no prediction, weighed over the steps coded (not the twins),
+// then the lanes; appended to `out` after the twin map.
+void code_with_twins(const TraversalPlan& plan, const CandidateResiduals& candidates, const std::vector<int>& exponents,
+                     uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out, int threads) {
+  const size_t steps = plan.order.size();
+  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
+  std::vector<int32_t> residuals(steps * bases);
+  std::vector<CoefficientPredictor> predictors(bases);
+  parallel_for(int64_t(bases), threads, [&](int64_t index) {
+    const uint32_t i = uint32_t(index);
+    const size_t row = size_t(i) * steps;
+    const int32_t* rows[3] = {candidates.fitted.data() + row, candidates.plan.data() + row,
+                              candidates.zero.data() + row};
+    double best = INFINITY;
+    std::vector<int32_t> coded(steps);
+    for (int p = i > 0 ? 0 : 1; p < 3; ++p) {
+      for (size_t s = 0; s < steps; ++s) coded[s] = copy_from[s] == kNoTwin ? rows[p][s] : 0;
+      const double cost = residual_cost(coded.data(), steps);
+      if (cost < best) {
+        best = cost;
+        predictors[i] = CoefficientPredictor(p);
+      }
+    }
+    std::copy(rows[int(predictors[i])], rows[int(predictors[i])] + steps, residuals.begin() + ptrdiff_t(row));
+  });
+
+  encode_twins(twin_of, out);
+  const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
+  std::vector<std::vector<uint8_t>> lane_bytes(lanes);
+  parallel_for(lanes, threads, [&](int64_t l) {
+    RangeEncoder coder;
+    CoefficientLane<RangeEncoder> lane(coder, plan);
+    const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
+    for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
+      int exponent = exponents[i];
+      lane.code_index_header(predictors[i], exponent);
+      lane.code_residuals(residuals.data() + size_t(i) * steps, copy_from.data());
+    }
+    lane_bytes[size_t(l)] = coder.finish();
+  });
+  out.put_varint(lanes);
+  for (const std::vector<uint8_t>& b : lane_bytes) out.put_blob(b);
+}
+
 }  // namespace
 
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
@@ -49,9 +99,11 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
   std::vector<int> exponents(bases);
   for (uint32_t i = 0; i < bases; ++i) exponents[i] = fit_scale_exponent(values.data() + i, steps, stride);
 
-  // Every index's residuals under the fitted weights (index 0 has none), block by block side by side.
+  // Every index's residuals under the fitted weights (index 0 has none), block by block side by side. Twins copy
+  // values equal to their source's, so the values and every prediction are the same with or without them.
+  CandidateResiduals candidates;
+  candidates.fitted.assign(steps * bases, 0);
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
-  std::vector<int32_t> fitted(steps * bases);
   parallel_for(int64_t(neighbourhoods.blocks()), threads, [&](int64_t b) {
     BlockFit fit(neighbourhoods, size_t(b));
     for (uint32_t i = 1; i < bases; ++i) {
@@ -59,52 +111,39 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
       fit.solve();
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;
-        fitted[size_t(i) * steps + s] =
+        candidates.fitted[size_t(i) * steps + s] =
             int32_t(values[s * stride + i] - clamp_prediction(fit.predict(l, values.data(), stride, i)));
       }
     }
   });
-
-  // Per index the cheapest of the fitted, the plan's and no prediction.
   const TraversalPlan step_plan = plan_in_steps(plan);
-  std::vector<int32_t> residuals(steps * bases);
-  std::vector<CoefficientPredictor> predictors(bases);
+  candidates.plan.resize(steps * bases);
+  candidates.zero.resize(steps * bases);
   parallel_for(int64_t(bases), threads, [&](int64_t index) {
     const uint32_t i = uint32_t(index);
-    std::vector<int32_t> plan_residuals(steps), zero_residuals(steps);
     for (size_t s = 0; s < steps; ++s) {
       const int64_t value = values[s * stride + i];
-      plan_residuals[s] = int32_t(value - clamp_prediction(predict_step(step_plan, s, values.data() + i, stride)));
-      zero_residuals[s] = int32_t(value);
+      candidates.plan[size_t(i) * steps + s] =
+          int32_t(value - clamp_prediction(predict_step(step_plan, s, values.data() + i, stride)));
+      candidates.zero[size_t(i) * steps + s] = int32_t(value);
     }
-    const int32_t* candidates[3] = {fitted.data() + size_t(i) * steps, plan_residuals.data(), zero_residuals.data()};
-    double best = INFINITY;
-    for (int p = i > 0 ? 0 : 1; p < 3; ++p) {
-      const double cost = residual_cost(candidates[p], steps);
-      if (cost < best) {
-        best = cost;
-        predictors[i] = CoefficientPredictor(p);
-      }
-    }
-    std::copy(candidates[int(predictors[i])], candidates[int(predictors[i])] + steps,
-              residuals.begin() + ptrdiff_t(size_t(i) * steps));
   });
-  fitted = std::vector<int32_t>();
 
-  const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
-  std::vector<std::vector<uint8_t>> lane_bytes(lanes);
-  parallel_for(lanes, threads, [&](int64_t l) {
-    RangeEncoder coder;
-    CoefficientLane<RangeEncoder> lane(coder, plan);
-    const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
-    for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
-      lane.code_index_header(predictors[i], exponents[i]);
-      lane.code_residuals(residuals.data() + size_t(i) * steps);
+  // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
+  // which on a few scattered ones (horse_gallop's 17 chance matches) is the more.
+  const std::vector<uint32_t> no_twins(steps, kNoTwin);
+  ByteWriter plain;
+  code_with_twins(plan, candidates, exponents, bases, no_twins, plain, threads);
+  const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
+  if (twin_of != no_twins) {
+    ByteWriter twinned;
+    code_with_twins(plan, candidates, exponents, bases, twin_of, twinned, threads);
+    if (twinned.size() < plain.size()) {
+      out.put_bytes(twinned.take());
+      return;
     }
-    lane_bytes[size_t(l)] = coder.finish();
-  });
-  out.put_varint(lanes);
-  for (const std::vector<uint8_t>& b : lane_bytes) out.put_blob(b);
+  }
+  out.put_bytes(plain.take());
 }
 
 }  // namespace cobra

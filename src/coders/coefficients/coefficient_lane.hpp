@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/coefficients/coefficient_twins.hpp"
 #include "coders/coefficients/neighbour_fit.hpp"
 #include "coders/coefficients/residual_model.hpp"
 
@@ -37,9 +38,16 @@ class CoefficientLane {
   }
 
   // One basis index's residuals in traversal order: read from `residuals` by an encoder, written by a decoder.
-  void code_residuals(int32_t* residuals) {
+  // Twin steps (copy_from[s] != kNoTwin, coefficient_twins.hpp) are not coded: their residual is 0 and their
+  // magnitude, for the classes of the steps after them, the step's they copy.
+  void code_residuals(int32_t* residuals, const uint32_t* copy_from) {
     const uint32_t* previous = has_previous_ ? previous_.data() : nullptr;
     for (size_t s = 0; s < plan_.order.size(); ++s) {
+      if (copy_from[s] != kNoTwin) {
+        residuals[s] = 0;
+        magnitudes_[plan_.order[s]] = magnitudes_[plan_.order[copy_from[s]]];
+        continue;
+      }
       const int c = activity_class(plan_, s, magnitudes_.data(), previous);
       const int64_t r = code_signed(coder_, contexts_[size_t(c)], residuals[s]);
       residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r);  // only a decoder's garbage reaches 2^31

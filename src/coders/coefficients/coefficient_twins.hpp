@@ -1,0 +1,33 @@
+// Vertices whose quantised coefficients equal an earlier vertex's in every basis index: the copies exporters make
+// along UV and normal seams (the same position and skinning, split for another attribute), 12-52% of the vertices of
+// the shared glTF and game characters. Each is sent once as a twin of the earlier vertex, and the coefficient coder
+// copies its values from whichever of the two it reaches first, instead of coding residuals for it. An all-zero
+// column is left alone: it costs next to nothing to code.
+//
+// Stream: varint count T of twin vertices; if T > 0, varint length and a range-coded blob: per vertex v in input
+// order a decision "twin" (context: whether v - 1 was one); for a twin, its source u < v as a signed integer, the
+// difference from (the previous twin's source + 1) (0 before the first): seams' copies come in runs that follow the
+// originals.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "coders/coefficients/traversal_plan.hpp"
+#include "common/byte_stream.hpp"
+
+namespace cobra {
+
+constexpr uint32_t kNoTwin = UINT32_MAX;
+
+// Per vertex the smallest earlier vertex with the same column of quantised (N_B x V, basis-major), or kNoTwin.
+// Cost O(N_B V) expected (hashing).
+std::vector<uint32_t> find_twins(const std::vector<int32_t>& quantised, uint32_t bases, uint32_t vertices);
+
+void encode_twins(const std::vector<uint32_t>& twin_of, ByteWriter& out);
+// Each twin's source is an earlier vertex (refused otherwise).
+std::vector<uint32_t> decode_twins(ByteReader& in, uint32_t vertices);
+
+// Per traversal step the earlier step whose values it copies (the first-coded vertex of its twin group), or kNoTwin.
+std::vector<uint32_t> twin_copy_steps(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of);
+
+}  // namespace cobra
