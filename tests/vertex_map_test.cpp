@@ -44,7 +44,7 @@ TEST(VertexMap, RandomMapsWithCopiesAndGapsRoundTrip) {
 // Exporters number vertices in the order triangles first use them, and that order follows the mesh only loosely
 // (here: tiles of 8 x 8 quads). Draco's traversal is another order, so +-1/+-2 candidates often miss; ranks among the
 // unused vertices from the latest neighbour's stay small. The escape from (largest used + 1) it replaced cost 2,040 B
-// on this mesh (3.9 bits a vertex); ranks code it in 1,327 B.
+// on this mesh (3.9 bits a vertex); ranks code it in 1,127 B.
 TEST(VertexMap, FirstUseOrderOfATiledMeshIsCheap) {
   const uint32_t quads = 64, tile = 8;
   std::map<uint32_t, uint32_t> first_use;

@@ -81,7 +81,6 @@ void code_vertex_map(Coder& coder, std::vector<uint32_t>& map, const std::vector
   UsedVertices used(vertices);
   MapContexts k;
   std::vector<uint32_t> candidates;
-  uint32_t next_unseen = 0;  // one past the largest vertex used
   for (uint32_t p = 0; p < points; ++p) {
     candidates.clear();
     uint32_t latest = UINT32_MAX;  // the latest mapped neighbour
@@ -104,7 +103,9 @@ void code_vertex_map(Coder& coder, std::vector<uint32_t>& map, const std::vector
       if (choice >= candidates.size()) fail("vertex map candidate out of range");
       decoded = candidates[choice];
     } else {
-      const uint32_t reference = latest != UINT32_MAX ? map[latest] : next_unseen;
+      // Without a mapped neighbour (a new component), one past the previous point's vertex: Draco starts a component
+      // where the last one ended, and exporters often number components one after the other.
+      const uint32_t reference = latest != UINT32_MAX ? map[latest] : p > 0 ? std::min(map[p - 1] + 1, vertices) : 0;
       const bool can_copy = used.used_count() > 0, can_be_new = used.used_count() < vertices;
       const bool is_copy = vertex < vertices && used.is_used(vertex);  // an encoder's
       const bool copy = can_copy && (!can_be_new || coder.code(k.split_copy, is_copy));
@@ -121,7 +122,6 @@ void code_vertex_map(Coder& coder, std::vector<uint32_t>& map, const std::vector
     }
     map[p] = decoded;
     used.mark(decoded);
-    next_unseen = std::max(next_unseen, decoded + 1);
   }
 }
 
