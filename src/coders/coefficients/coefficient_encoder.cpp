@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "coders/coefficients/coefficient_coder.hpp"
@@ -130,12 +131,14 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
   });
 
   // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
-  // which on a few scattered ones (horse_gallop's 17 chance matches) is the more.
+  // which on a few scattered ones (horse_gallop's 17 chance matches) is the more. Under 1% of the vertices
+  // (chickenCrossing has 11 of 3,030) the second coding, a whole lane coding more per trial, is not worth trying.
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
   code_with_twins(plan, candidates, exponents, bases, no_twins, plain, threads);
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
-  if (twin_of != no_twins) {
+  const size_t twins = size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
+  if (twins * 100 >= steps && twins > 0) {
     ByteWriter twinned;
     code_with_twins(plan, candidates, exponents, bases, twin_of, twinned, threads);
     if (twinned.size() < plain.size()) {
