@@ -37,35 +37,44 @@ double residual_cost(const int32_t* residuals, size_t count) {
 }
 
 
-// The residuals each predictor leaves, per index ([index][step]; fitted: index 0 has none), from step-major values.
-struct CandidateResiduals {
-  std::vector<int32_t> fitted, plan, zero;
+// Step-major values (neighbour_fit.hpp) with what a predictor choice needs besides: each index's fit scale and its
+// residuals under the fitted weights ([index][step]; index 0 has none).
+struct PredictedValues {
+  std::vector<int32_t> values;
+  size_t stride = 0;
+  std::vector<int> exponents;
+  std::vector<int32_t> fitted;
 };
 
 // Per index the cheapest of the fitted, the plan's and no prediction, weighed over the steps coded (not the twins),
 // then the lanes; appended to `out` after the twin map.
-void code_with_twins(const TraversalPlan& plan, const CandidateResiduals& candidates, const std::vector<int>& exponents,
+void code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan, const PredictedValues& p,
                      uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out, int threads) {
-  const size_t steps = plan.order.size();
+  const size_t steps = plan.order.size(), stride = p.stride;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
   std::vector<int32_t> residuals(steps * bases);
   std::vector<CoefficientPredictor> predictors(bases);
   parallel_for(int64_t(bases), threads, [&](int64_t index) {
     const uint32_t i = uint32_t(index);
-    const size_t row = size_t(i) * steps;
-    const int32_t* rows[3] = {candidates.fitted.data() + row, candidates.plan.data() + row,
-                              candidates.zero.data() + row};
+    std::vector<int32_t> plan_residuals(steps), zero_residuals(steps), fitted_residuals(steps);
+    for (size_t s = 0; s < steps; ++s) {
+      if (copy_from[s] != kNoTwin) continue;  // not coded: nothing to weigh (the vectors' zeros)
+      const int64_t value = p.values[s * stride + i];
+      plan_residuals[s] = int32_t(value - clamp_prediction(predict_step(step_plan, s, p.values.data() + i, stride)));
+      zero_residuals[s] = int32_t(value);
+      fitted_residuals[s] = p.fitted[size_t(i) * steps + s];
+    }
+    const int32_t* candidates[3] = {fitted_residuals.data(), plan_residuals.data(), zero_residuals.data()};
     double best = INFINITY;
-    std::vector<int32_t> coded(steps);
-    for (int p = i > 0 ? 0 : 1; p < 3; ++p) {
-      for (size_t s = 0; s < steps; ++s) coded[s] = copy_from[s] == kNoTwin ? rows[p][s] : 0;
-      const double cost = residual_cost(coded.data(), steps);
+    for (int k = i > 0 ? 0 : 1; k < 3; ++k) {
+      const double cost = residual_cost(candidates[k], steps);
       if (cost < best) {
         best = cost;
-        predictors[i] = CoefficientPredictor(p);
+        predictors[i] = CoefficientPredictor(k);
       }
     }
-    std::copy(rows[int(predictors[i])], rows[int(predictors[i])] + steps, residuals.begin() + ptrdiff_t(row));
+    std::copy(candidates[int(predictors[i])], candidates[int(predictors[i])] + steps,
+              residuals.begin() + ptrdiff_t(size_t(i) * steps));
   });
 
   encode_twins(twin_of, out);
@@ -76,7 +85,7 @@ void code_with_twins(const TraversalPlan& plan, const CandidateResiduals& candid
     CoefficientLane<RangeEncoder> lane(coder, plan);
     const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
     for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
-      int exponent = exponents[i];
+      int exponent = p.exponents[i];
       lane.code_index_header(predictors[i], exponent);
       lane.code_residuals(residuals.data() + size_t(i) * steps, copy_from.data());
     }
@@ -91,56 +100,46 @@ void code_with_twins(const TraversalPlan& plan, const CandidateResiduals& candid
 void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                          ByteWriter& out, int threads) {
   const size_t steps = plan.order.size(), stride = bases;
-  // Step-major values (neighbour_fit.hpp), the sentinel step's zeros last, and each index's fit scale.
-  std::vector<int32_t> values((steps + 1) * stride, 0);
+  // Step-major values, the sentinel step's zeros last, and each index's fit scale.
+  PredictedValues p;
+  p.stride = stride;
+  p.values.assign((steps + 1) * stride, 0);
   parallel_for(int64_t(bases), threads, [&](int64_t i) {
     const int32_t* row = quantised.data() + size_t(i) * steps;
-    for (size_t s = 0; s < steps; ++s) values[s * stride + size_t(i)] = row[plan.order[s]];
+    for (size_t s = 0; s < steps; ++s) p.values[s * stride + size_t(i)] = row[plan.order[s]];
   });
-  std::vector<int> exponents(bases);
-  for (uint32_t i = 0; i < bases; ++i) exponents[i] = fit_scale_exponent(values.data() + i, steps, stride);
+  p.exponents.resize(bases);
+  for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
 
   // Every index's residuals under the fitted weights (index 0 has none), block by block side by side. Twins copy
   // values equal to their source's, so the values and every prediction are the same with or without them.
-  CandidateResiduals candidates;
-  candidates.fitted.assign(steps * bases, 0);
+  p.fitted.assign(steps * bases, 0);
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
   parallel_for(int64_t(neighbourhoods.blocks()), threads, [&](int64_t b) {
     BlockFit fit(neighbourhoods, size_t(b));
     for (uint32_t i = 1; i < bases; ++i) {
-      fit.add_index(values.data(), stride, i - 1, fit_scale(exponents[i - 1]));
+      fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
       fit.solve();
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;
-        candidates.fitted[size_t(i) * steps + s] =
-            int32_t(values[s * stride + i] - clamp_prediction(fit.predict(l, values.data(), stride, i)));
+        p.fitted[size_t(i) * steps + s] =
+            int32_t(p.values[s * stride + i] - clamp_prediction(fit.predict(l, p.values.data(), stride, i)));
       }
-    }
-  });
-  const TraversalPlan step_plan = plan_in_steps(plan);
-  candidates.plan.resize(steps * bases);
-  candidates.zero.resize(steps * bases);
-  parallel_for(int64_t(bases), threads, [&](int64_t index) {
-    const uint32_t i = uint32_t(index);
-    for (size_t s = 0; s < steps; ++s) {
-      const int64_t value = values[s * stride + i];
-      candidates.plan[size_t(i) * steps + s] =
-          int32_t(value - clamp_prediction(predict_step(step_plan, s, values.data() + i, stride)));
-      candidates.zero[size_t(i) * steps + s] = int32_t(value);
     }
   });
 
   // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
   // which on a few scattered ones (horse_gallop's 17 chance matches) is the more. Under 1% of the vertices
   // (chickenCrossing has 11 of 3,030) the second coding, a whole lane coding more per trial, is not worth trying.
+  const TraversalPlan step_plan = plan_in_steps(plan);
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
-  code_with_twins(plan, candidates, exponents, bases, no_twins, plain, threads);
+  code_with_twins(plan, step_plan, p, bases, no_twins, plain, threads);
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
   const size_t twins = size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
-  if (twins * 100 >= steps && twins > 0) {
+  if (twins > 0 && twins * 100 >= steps) {
     ByteWriter twinned;
-    code_with_twins(plan, candidates, exponents, bases, twin_of, twinned, threads);
+    code_with_twins(plan, step_plan, p, bases, twin_of, twinned, threads);
     if (twinned.size() < plain.size()) {
       out.put_bytes(twinned.take());
       return;
