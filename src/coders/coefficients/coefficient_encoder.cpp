@@ -36,7 +36,6 @@ double residual_cost(const int32_t* residuals, size_t count) {
   return bits;
 }
 
-
 // Step-major values (neighbour_fit.hpp) with what a predictor choice needs besides: each index's fit scale and its
 // residuals under the fitted weights ([index][step]; index 0 has none).
 struct PredictedValues {
