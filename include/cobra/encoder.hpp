@@ -126,7 +126,7 @@ struct EncodeReport {
   double power_law_k = 0, power_law_q = 0, power_law_a = 0;  // Q_i = k * i^q + a
   std::vector<int> predictor_orders;                          // per basis vector, 1..4
   int means_predictor_order = 0;
-  size_t means_bytes = 0;  // of section_bytes["basis"], the means' residual stream (all segments)
+  size_t means_bytes = 0;  // of section_bytes["basis"], what the means' residuals take (all segments)
   std::string target;       // e.g. "kg<=0.15", "max_error<=0.01", "bytes<=100000"
   bool target_met = false;  // false only if no setting could reach it (e.g. a max error below float precision)
   int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA

@@ -39,9 +39,9 @@ struct CodedBasis {
   std::vector<int> orders;  // per basis vector
   int means_order = 1;
   BasisMethod method = BasisMethod::kCobra;
-  // Encoder side, for studies: zero-order entropy of the basis residuals, and the bytes of each residual stream.
+  // Encoder side, for studies: zero-order entropy of the basis residuals, and the bytes the means' residuals take.
   double basis_entropy_bits = 0;
-  size_t basis_residual_bytes = 0, means_residual_bytes = 0;
+  size_t means_residual_bytes = 0;
 };
 
 // Each vector's predictor is chosen on up to `threads` threads; the bytes do not depend on the count.

@@ -66,17 +66,11 @@ CodedSignal code_signal(const double* values, size_t count, size_t block, double
   return best;
 }
 
-// The residual streams (basis, then means) and the entropy/size figures of a coded basis.
+// The residuals (basis, then means) and the entropy/size figures of a coded basis.
 void put_residuals(const std::vector<int32_t>& basis_residuals, const std::vector<int32_t>& means_residuals,
                    size_t block, CodedBasis& coded, ByteWriter& out) {
   coded.basis_entropy_bits = zero_order_entropy_bits(basis_residuals);
-  // The means alone, for the studies' split of the bytes.
-  ByteWriter means_alone;
-  encode_basis_residuals({}, means_residuals, block, means_alone);
-  coded.means_residual_bytes = means_alone.size();
-  const size_t before = out.size();
-  encode_basis_residuals(basis_residuals, means_residuals, block, out);
-  coded.basis_residual_bytes = out.size() - before - std::min(coded.means_residual_bytes, out.size() - before);
+  coded.means_residual_bytes = encode_basis_residuals(basis_residuals, means_residuals, block, out);
 }
 
 }  // namespace
@@ -189,7 +183,6 @@ CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd&
     for (Eigen::Index r = 0; r < coded.basis.rows(); ++r) put(coded.basis(r, i));
   for (Eigen::Index r = 0; r < coded.means.size(); ++r) put(coded.means(r));
   coded.means_residual_bytes = size_t(coded.means.size()) * (precision == BasisMethod::kFloat32 ? 4 : 8);
-  coded.basis_residual_bytes = size_t(coded.basis.size()) * (precision == BasisMethod::kFloat32 ? 4 : 8);
   return coded;
 }
 

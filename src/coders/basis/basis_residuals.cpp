@@ -1,5 +1,6 @@
 #include "coders/basis/basis_residuals.hpp"
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -49,14 +50,17 @@ void code_vectors(Coder& coder, SignalContexts& k, int32_t* values, size_t count
 
 }  // namespace
 
-void encode_basis_residuals(const std::vector<int32_t>& basis, const std::vector<int32_t>& means, size_t block,
-                            ByteWriter& out) {
+size_t encode_basis_residuals(const std::vector<int32_t>& basis, const std::vector<int32_t>& means, size_t block,
+                              ByteWriter& out) {
   RangeEncoder coder;
   SignalContexts basis_contexts, means_contexts;
   std::vector<int32_t> b = basis, m = means;
   code_vectors(coder, basis_contexts, b.data(), b.size(), block);
+  const size_t after_basis = coder.size();
   code_vectors(coder, means_contexts, m.data(), m.size(), block);
-  out.put_blob(coder.finish());
+  const std::vector<uint8_t> bytes = coder.finish();
+  out.put_blob(bytes);
+  return bytes.size() - std::min(after_basis, bytes.size());
 }
 
 void decode_basis_residuals(ByteReader& in, size_t block, std::vector<int32_t>& basis, std::vector<int32_t>& means) {

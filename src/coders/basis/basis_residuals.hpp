@@ -12,9 +12,10 @@
 
 namespace cobra {
 
-// block: the samples of one block (F); both counts are multiples of it.
-void encode_basis_residuals(const std::vector<int32_t>& basis, const std::vector<int32_t>& means, size_t block,
-                            ByteWriter& out);
+// block: the samples of one block (F); both counts are multiples of it. Returns the bytes the means take: the blob's
+// growth from after the basis vectors to its end.
+size_t encode_basis_residuals(const std::vector<int32_t>& basis, const std::vector<int32_t>& means, size_t block,
+                              ByteWriter& out);
 // Throws kCorrupt (through `in`) on a blob that is cut short.
 void decode_basis_residuals(ByteReader& in, size_t block, std::vector<int32_t>& basis, std::vector<int32_t>& means);
 
