@@ -7,6 +7,7 @@
 
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/coefficients/coefficient_twins.hpp"
+#include "coders/coefficients/neighbour_fit.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
 #include "procedural_animation.hpp"
@@ -91,6 +92,19 @@ TEST(CoefficientCoder, IntegerRoundTripOnAMessyMesh) {
   ByteReader in(bytes.data(), bytes.size(), "COEF");
   EXPECT_EQ(decode_coefficients(in, plan, bases, a.vertices), q);
   EXPECT_TRUE(in.at_end());
+}
+
+// The weights are solved at every index below 16, then at every 2nd, 4th, ... one per octave: FORMAT.md's schedule.
+TEST(CoefficientCoder, FitWeightsAreSolvedOnTheDocumentedSchedule) {
+  std::vector<uint32_t> refits;
+  for (uint32_t i = 1; i < 70; ++i)
+    if (refits_at(i)) refits.push_back(i);
+  const std::vector<uint32_t> expected = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16, 18,
+                                          20, 22, 24, 26, 28, 30, 32, 36, 40, 44, 48, 52, 56, 60, 64};
+  EXPECT_EQ(refits, expected);
+  uint32_t solves = 0;
+  for (uint32_t i = 1; i < 232; ++i) solves += refits_at(i);
+  EXPECT_EQ(solves, 46u);  // of pjump's 231 fitted indices at KG 0.1
 }
 
 // Enough indices and vertices for several lanes and many fit blocks: the lanes and the blocks' wavefront decoded on

@@ -10,8 +10,10 @@ namespace cobra {
 constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a, '\n'};
 // 2: coefficients range coded with adaptive contexts, fitted-weight predictors, lanes.
 // 3: the vertex map coded by candidates and ranks, and the basis residuals in classes, with adaptive contexts; twin
-//    vertices in COEF (older streams are refused).
-constexpr uint32_t kFormatVersion = 3;
+//    vertices in COEF.
+// 4: the fitted weights solved on a schedule (every index below 16, then ever more sparsely), a coefficient lane per
+//    2^17 coefficients (older streams are refused).
+constexpr uint32_t kFormatVersion = 4;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
 

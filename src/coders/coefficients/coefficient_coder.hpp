@@ -28,8 +28,9 @@ inline int64_t clamp_prediction(int64_t p) {
   return p > kLimit ? kLimit : p < -kLimit ? -kLimit : p;
 }
 // A lane per this many coefficients (at most kMaxLanes, at most one per basis index): long enough that fresh
-// contexts cost nothing measurable.
-constexpr uint64_t kLaneCoefficients = uint64_t(1) << 18;
+// contexts cost little (0.07% of the coefficients against 2^18), short enough that a stream of chickenCrossing's
+// size (N_B x V = 240k) decodes on two threads.
+constexpr uint64_t kLaneCoefficients = uint64_t(1) << 17;
 constexpr uint32_t kMaxLanes = 64;
 
 enum class CoefficientPredictor : uint8_t { kFitted = 0, kPlan = 1, kZero = 2 };

@@ -67,10 +67,17 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   if (bases > 0 && predictors[0] == CoefficientPredictor::kFitted)
     in.fail("basis index 0 has no coded indices to fit weights on");
 
-  // No fit needs the values of indices after the last fitted one.
-  uint32_t last_fitted = 0;
-  for (uint32_t i = 0; i < bases; ++i)
-    if (predictors[i] == CoefficientPredictor::kFitted) last_fitted = i;
+  // No fit needs the values of indices after the last fitted one, and the weights are solved at a refit index only
+  // if a fitted index uses them before the next one.
+  uint32_t last_fitted = 0, last_refit = 0;
+  std::vector<uint8_t> solve_at(bases, 0);
+  for (uint32_t i = 0; i < bases; ++i) {
+    if (refits_at(i)) last_refit = i;
+    if (predictors[i] == CoefficientPredictor::kFitted) {
+      last_fitted = i;
+      solve_at[last_refit] = 1;
+    }
+  }
 
   // Values, step-major (the sentinel step's zeros last), block by block through every index; on several threads a
   // wavefront: block b trails block b - 1 by an index. parallel_for hands blocks out in increasing order, so a block
@@ -85,7 +92,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
       if (i > 0 && i <= last_fitted) fit.add_index(values.data(), stride, i - 1, fit_scale(exponents[i - 1]));
       if (!wavefront.wait(size_t(b), i)) return;
       const CoefficientPredictor predictor = predictors[i];
-      if (predictor == CoefficientPredictor::kFitted) fit.solve();
+      if (solve_at[i]) fit.solve();
       const int32_t* r = residuals.data() + size_t(i) * steps;
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;

@@ -118,7 +118,7 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
     BlockFit fit(neighbourhoods, size_t(b));
     for (uint32_t i = 1; i < bases; ++i) {
       fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
-      fit.solve();
+      if (refits_at(i)) fit.solve();
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;
         p.fitted[size_t(i) * steps + s] =

@@ -47,6 +47,16 @@ int fit_scale_exponent(const int32_t* values, size_t count, size_t stride);
 // 2^(-e/4) in float, exactly the same everywhere.
 float fit_scale(int exponent);
 
+// Whether the weights are fitted anew at index i (on indices 0..i-1) or kept from the last index that was: at every
+// index below 16, then at every second index in [16, 32), every fourth in [32, 64), and so on. Later indices change
+// the weights little, and the solves were a fifth of pjump's open at one per index; this schedule makes 46 of its
+// 231 and costs 0.2% of the coefficients' bytes (docs/results/scaling.md).
+inline bool refits_at(uint32_t i) {
+  int skip = 0;  // log2 of the spacing
+  for (uint32_t m = i; m >= 16; m >>= 1) ++skip;
+  return (i & ((1u << skip) - 1)) == 0;
+}
+
 // The normal equations of one block of steps, index by index. Memory: ~4 KB.
 class BlockFit {
  public:
@@ -54,7 +64,7 @@ class BlockFit {
 
   // Adds index i (values step-major with `stride`, the sentinel step's 0) at `scale`. Cost O(kFitNeighbours^2).
   void add_index(const int32_t* values, size_t stride, uint32_t i, float scale);
-  // Weights from the indices added so far. Cost O(kFitNeighbours^3 / 6) a step.
+  // Weights from the indices added so far (at the indices refits_at() names). Cost O(kFitNeighbours^3 / 6) a step.
   void solve();
   size_t first_step() const { return first_; }
   size_t steps() const { return count_; }
