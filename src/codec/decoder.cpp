@@ -53,26 +53,37 @@ Decoder::Decoder(const std::vector<uint8_t>& stream, const DecodeLimits& limits,
 Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, int threads)
     : state_(std::make_unique<State>()) {
   set_threads(threads);
+  State& st = *state_;
   const std::vector<Section> sections = read_sections(data, size);
   for (const Section& s : sections) check_tag_known(s.tag);
-  StreamPrelude prelude = decode_prelude(section_reader(head_section(sections)),
-                                         section_reader(find_section(sections, kConnectivityTag)), limits,
-                                         DecodedExtent::kAllFrames);
-  for (const Section& s : sections)
-    if (is_metadata_tag(s.tag)) read_metadata(prelude, s.tag, section_reader(s));
-
+  StreamPrelude prelude =
+      read_prelude_header(section_reader(head_section(sections)), limits, DecodedExtent::kAllFrames);
+  const Section& connectivity = find_section(sections, kConnectivityTag);
   SegmentSectionMap map(prelude.header);
   for (size_t i = 0; i < sections.size(); ++i)
     if (sections[i].tag == kBasisTag || sections[i].tag == kCoefficientsTag)
       map.add(sections[i].tag, section_reader(sections[i]), i);
   map.check_complete();
 
-  State& st = *state_;
+  // The mesh and the first segment's basis need nothing of each other: side by side on two threads (each is
+  // sequential; on chickenCrossing, 4 and 3.6 ms of a 21 ms open).
+  auto basis_of = [&](uint32_t i) {
+    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, limits,
+                                DecodedExtent::kAllFrames);
+  };
+  CodedBasis first_basis;
+  parallel_for(2, std::min(st.threads, 2), [&](int64_t task) {
+    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity));
+    if (task == 1) first_basis = basis_of(0);
+  });
+  for (const Section& s : sections)
+    if (is_metadata_tag(s.tag)) read_metadata(prelude, s.tag, section_reader(s));
+
   st.segments.reserve(prelude.header.segments.size());
   for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
-    st.segments.push_back(decode_segment(section_reader(sections[map.basis(i)]),
-                                         section_reader(sections[map.coefficients(i)]), i, prelude, limits,
-                                         DecodedExtent::kAllFrames, st.threads));
+    const CodedBasis basis = i == 0 ? std::move(first_basis) : basis_of(i);
+    st.segments.push_back(
+        decode_segment_coefficients(basis, section_reader(sections[map.coefficients(i)]), i, prelude, st.threads));
     st.bases = std::max(st.bases, uint32_t(st.segments.back().bases()));
   }
   st.float_copies.resize(st.segments.size());

@@ -7,7 +7,6 @@
 #include "codec/clip_table.hpp"
 #include "codec/mesh_parts.hpp"
 #include "coders/attributes/attribute_coder.hpp"
-#include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
 
@@ -20,14 +19,23 @@ void check_tag_known(const SectionTag& tag) {
                 "stream has a required section " + tag_name(tag) + " this decoder does not know");
 }
 
-StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
-                             DecodedExtent extent) {
+StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, DecodedExtent extent) {
   StreamPrelude p;
   p.header = read_stream_header(head, limits, extent);
+  return p;
+}
+
+void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity) {
   Connectivity c = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
   connectivity.expect_end();
   p.plan = plan_traversal(c);
   p.triangles = std::move(c.triangles);
+}
+
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
+                             DecodedExtent extent) {
+  StreamPrelude p = read_prelude_header(head, limits, extent);
+  decode_prelude_mesh(p, connectivity);
   return p;
 }
 
@@ -70,12 +78,10 @@ void SegmentSectionMap::check_complete() const {
       throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
 }
 
-SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
-                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
-                            int threads) {
-  const StreamHeader& h = prelude.header;
+CodedBasis decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
+                                const DecodeLimits& limits, DecodedExtent extent) {
   const SegmentRange range = h.segments[index];
-  if (read_segment_index(basis_in, h) != index || read_segment_index(coefficient_in, h) != index)
+  if (read_segment_index(basis_in, h) != index)
     basis_in.fail("sections of segment " + std::to_string(index) + " name another segment");
   const uint32_t bases = read_basis_count(basis_in, range, limits);
   const uint64_t model_floats = (3ull * range.frames + h.vertices) * bases + 3ull * range.frames;
@@ -85,13 +91,29 @@ SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint
                                        std::to_string(limits.max_output_values));
   CodedBasis basis = decode_basis(basis_in, range.frames, bases);
   basis_in.expect_end();
+  return basis;
+}
 
+SegmentModel decode_segment_coefficients(const CodedBasis& basis, ByteReader coefficient_in, uint32_t index,
+                                         const StreamPrelude& prelude, int threads) {
+  const StreamHeader& h = prelude.header;
+  const SegmentRange range = h.segments[index];
+  if (read_segment_index(coefficient_in, h) != index)
+    coefficient_in.fail("sections of segment " + std::to_string(index) + " name another segment");
+  const uint32_t bases = uint32_t(basis.basis.cols());
   if (coefficient_in.get_count(bases, "basis count") != bases) coefficient_in.fail("coefficient and basis counts differ");
   const double step = coefficient_in.get_f64();
   if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
   std::vector<int32_t> q = decode_coefficients(coefficient_in, prelude.plan, bases, h.vertices, threads);
   coefficient_in.expect_end();
   return make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), h.vertices, step);
+}
+
+SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
+                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
+                            int threads) {
+  const CodedBasis basis = decode_segment_basis(basis_in, index, prelude.header, limits, extent);
+  return decode_segment_coefficients(basis, coefficient_in, index, prelude, threads);
 }
 
 Decoder::Segment segment_view(const SegmentModel& m, const float* float_coefficients) {

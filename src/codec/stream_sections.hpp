@@ -8,6 +8,7 @@
 
 #include "codec/segment_model.hpp"
 #include "codec/stream_header.hpp"
+#include "coders/basis/basis_coder.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "common/byte_stream.hpp"
 #include "container/stream_format.hpp"
@@ -31,6 +32,10 @@ struct StreamPrelude {
 };
 StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
                              DecodedExtent extent);
+// The same in two steps: the header alone (cheap), then the triangles and the traversal, which a caller can run
+// beside a segment's basis (decode_segment_basis needs only the header).
+StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, DecodedExtent extent);
+void decode_prelude_mesh(StreamPrelude& prelude, ByteReader connectivity);
 
 // Optional sections the decoders read in full when they open a stream (others are skipped unread).
 bool is_metadata_tag(const SectionTag& tag);
@@ -66,6 +71,11 @@ class SegmentSectionMap {
 SegmentModel decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
                             const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
                             int threads);
+// The same in two steps: the basis (from the header alone), then the coefficients with the prelude's traversal.
+CodedBasis decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
+                                const DecodeLimits& limits, DecodedExtent extent);
+SegmentModel decode_segment_coefficients(const CodedBasis& basis, ByteReader coefficient_section, uint32_t index,
+                                         const StreamPrelude& prelude, int threads);
 
 // The public view of a decoded segment: pointers into the model, the coefficients as floats.
 Decoder::Segment segment_view(const SegmentModel& model, const float* float_coefficients);
