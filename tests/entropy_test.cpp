@@ -3,6 +3,9 @@
 #include <cstdint>
 #include <random>
 
+#include <cmath>
+
+#include "coders/entropy/range_coder.hpp"
 #include "coders/entropy/symbol_coder.hpp"
 
 namespace cobra {
@@ -25,6 +28,38 @@ std::vector<int32_t> round_trip(const std::vector<int32_t>& r, size_t* bytes = n
   std::vector<int32_t> back = decode_residuals(in, r.size());
   EXPECT_TRUE(in.at_end());
   return back;
+}
+
+// What the decisions cost under the context's learnt probabilities, in bits.
+double adaptive_cost(const std::vector<int>& bits) {
+  AdaptiveBit context;
+  double cost = 0;
+  for (int bit : bits) {
+    const double p0 = context.p0() / 32768.0;
+    cost -= std::log2(bit ? 1 - p0 : p0);
+    context.update(bit);
+  }
+  return cost;
+}
+
+// A fresh context learns about as fast as a running count: 64 zeros cost 2.6 bits (the fixed rates 1/16 and 1/128
+// took 28.5), and a 1:9 source 300 decisions long 160 bits (170; its entropy is 141).
+TEST(AdaptiveBit, FreshContextsLearnFast) {
+  EXPECT_LT(adaptive_cost(std::vector<int>(64, 0)), 4.0);
+  std::mt19937 rng(1);
+  std::vector<int> skewed(300);
+  for (int& bit : skewed) bit = rng() % 10 == 0;
+  EXPECT_LT(adaptive_cost(skewed), 165.0);
+}
+
+// Long runs never drive the probability to 0 or 1, which the range coder cannot code.
+TEST(AdaptiveBit, ProbabilityStaysWithinItsBounds) {
+  for (int bit : {0, 1}) {
+    AdaptiveBit context;
+    for (int k = 0; k < 100000; ++k) context.update(bit);
+    EXPECT_GE(context.p0(), 23u);
+    EXPECT_LE(context.p0(), 32744u);
+  }
 }
 
 TEST(SymbolCoder, RoundTripsEmptySmallAndExtremeValues) {

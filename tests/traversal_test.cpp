@@ -6,6 +6,7 @@
 #include "cobra/error.hpp"
 
 #include "coders/coefficients/coefficient_coder.hpp"
+#include "coders/coefficients/coefficient_lane.hpp"
 #include "coders/coefficients/coefficient_twins.hpp"
 #include "coders/coefficients/neighbour_fit.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
@@ -105,6 +106,29 @@ TEST(CoefficientCoder, FitWeightsAreSolvedOnTheDocumentedSchedule) {
   uint32_t solves = 0;
   for (uint32_t i = 1; i < 232; ++i) solves += refits_at(i);
   EXPECT_EQ(solves, 46u);  // of pjump's 231 fitted indices at KG 0.1
+}
+
+// Residual signs that agree with their neighbours' (a region the prediction undershoots) cost less than the same
+// magnitudes with random signs: the sign is coded in a context of the neighbours' signs, not as a raw bit.
+TEST(CoefficientCoder, CoherentResidualSignsCostLess) {
+  Animation a = procedural::make_sheet_animation({40, 40, 1});
+  const TraversalPlan plan = plan_traversal(connectivity_of(a));
+  const std::vector<uint32_t> no_twins(a.vertices, kNoTwin);
+  float middle = 0;
+  for (uint32_t v = 0; v < a.vertices; ++v) middle += a.vertex(0, v)[0] / float(a.vertices);
+  auto lane_bytes = [&](bool coherent) {
+    std::mt19937 rng(7);
+    std::vector<int32_t> residuals(a.vertices);
+    for (size_t s = 0; s < residuals.size(); ++s) {
+      const bool negative = coherent ? a.vertex(0, plan.order[s])[0] < middle : (rng() & 1) != 0;
+      residuals[s] = int32_t(1 + rng() % 3) * (negative ? -1 : 1);
+    }
+    RangeEncoder coder;
+    CoefficientLane<RangeEncoder> lane(coder, plan);
+    lane.code_residuals(residuals.data(), no_twins.data());
+    return coder.finish().size();
+  };
+  EXPECT_LT(double(lane_bytes(true)), 0.85 * double(lane_bytes(false)));
 }
 
 // Enough indices and vertices for several lanes and many fit blocks: the lanes and the blocks' wavefront decoded on

@@ -21,7 +21,7 @@ template <class Coder>
 class CoefficientLane {
  public:
   CoefficientLane(Coder& coder, const TraversalPlan& plan)
-      : coder_(coder), plan_(plan), magnitudes_(plan.order.size()), previous_(plan.order.size()) {}
+      : coder_(coder), plan_(plan), current_(plan.order.size()), previous_(plan.order.size()) {}
 
   // An index's predictor and fit scale exponent (neighbour_fit.hpp; as a difference from the lane's previous one).
   void code_index_header(CoefficientPredictor& predictor, int& scale_exponent) {
@@ -38,22 +38,24 @@ class CoefficientLane {
   }
 
   // One basis index's residuals in traversal order: read from `residuals` by an encoder, written by a decoder.
-  // Twin steps (copy_from[s] != kNoTwin, coefficient_twins.hpp) are not coded: their residual is 0 and their
-  // magnitude, for the classes of the steps after them, the step's they copy.
+  // Twin steps (copy_from[s] != kNoTwin, coefficient_twins.hpp) are not coded: their residual is 0, and for the
+  // classes of the steps after them they count as the step they copy.
   void code_residuals(int32_t* residuals, const uint32_t* copy_from) {
-    const uint32_t* previous = has_previous_ ? previous_.data() : nullptr;
+    const int32_t* previous = has_previous_ ? previous_.data() : nullptr;
     for (size_t s = 0; s < plan_.order.size(); ++s) {
+      const uint32_t v = plan_.order[s];
       if (copy_from[s] != kNoTwin) {
         residuals[s] = 0;
-        magnitudes_[plan_.order[s]] = magnitudes_[plan_.order[copy_from[s]]];
+        current_[v] = current_[plan_.order[copy_from[s]]];
         continue;
       }
-      const int c = activity_class(plan_, s, magnitudes_.data(), previous);
-      const int64_t r = code_signed(coder_, contexts_[size_t(c)], residuals[s]);
-      residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r);  // only a decoder's garbage reaches 2^31
-      magnitudes_[plan_.order[s]] = uint32_t(r < 0 ? -r : r);
+      const ResidualClasses k = residual_classes(plan_, s, current_.data(), previous);
+      const int64_t r = code_signed(coder_, contexts_[size_t(k.activity)], sign_contexts_[size_t(k.sign)], residuals[s]);
+      // Only a decoder's garbage reaches 2^31; held within +-INT32_MAX so that its magnitude fits too.
+      residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r < -INT32_MAX ? -INT32_MAX : r);
+      current_[v] = residuals[s];
     }
-    std::swap(magnitudes_, previous_);
+    std::swap(current_, previous_);
     has_previous_ = true;
   }
 
@@ -61,10 +63,11 @@ class CoefficientLane {
   Coder& coder_;
   const TraversalPlan& plan_;
   std::array<IntegerContexts, kActivityClasses> contexts_;
+  std::array<AdaptiveBit, kSignClasses> sign_contexts_;
   IntegerContexts exponent_contexts_;
   AdaptiveBit predictor_bits_[2];
   int last_exponent_ = 0;
-  std::vector<uint32_t> magnitudes_, previous_;  // |residual| per input vertex, this index and the previous
+  std::vector<int32_t> current_, previous_;  // residual per input vertex, this index and the previous
   bool has_previous_ = false;
 };
 

@@ -1,7 +1,7 @@
 // Integers as binary decisions in adaptive contexts, for the range coder (range_coder.hpp). One template serves
 // encoder and decoder (with a RangeEncoder it codes the value given, with a RangeDecoder it returns the one read), so
 // the two cannot drift apart.
-//   zero?  -> [sign, raw bit, if signed] -> magnitude above 1? -> magnitude - 1 as Elias-gamma: its bit length in
+//   zero?  -> [sign, a raw bit or a decision, if signed] -> magnitude above 1? -> magnitude - 1 as Elias-gamma: its bit length in
 //   unary, each position a context, the bit below the leading one a context per length, the rest raw bits.
 // Small values cost what their learnt probabilities say; large ones about 2 log2 of their magnitude, and no table is
 // sent (on a stream of a few thousand values a static coder's tables are 10-15% of it).
@@ -43,17 +43,30 @@ uint32_t code_magnitude_from_one(Coder& coder, IntegerContexts& k, uint32_t magn
   }
   return value + 1;
 }
+
+// A signed value, its sign coded by code_sign(negative) -> negative.
+template <class Coder, class CodeSign>
+int64_t code_signed_by(Coder& coder, IntegerContexts& k, int64_t value, CodeSign code_sign) {
+  const uint32_t magnitude = uint32_t(value < 0 ? -value : value);
+  if (!coder.code(k.nonzero, magnitude != 0)) return 0;
+  const bool negative = code_sign(value < 0);
+  const int64_t decoded = code_magnitude_from_one(coder, k, magnitude);
+  return negative ? -decoded : decoded;
+}
 }  // namespace detail
 
 // Codes `value` (ignored by a decoder) in contexts `k`; returns it (the decoded one for a decoder). A decoder fed
-// garbage gets some value of magnitude at most kMaxCodedMagnitude.
+// garbage gets some value of magnitude at most kMaxCodedMagnitude. The sign is a raw bit.
 template <class Coder>
 int64_t code_signed(Coder& coder, IntegerContexts& k, int64_t value) {
-  const uint32_t magnitude = uint32_t(value < 0 ? -value : value);
-  if (!coder.code(k.nonzero, magnitude != 0)) return 0;
-  const bool negative = coder.bypass(value < 0, 1);
-  const int64_t decoded = detail::code_magnitude_from_one(coder, k, magnitude);
-  return negative ? -decoded : decoded;
+  return detail::code_signed_by(coder, k, value, [&](bool negative) { return coder.bypass(negative, 1) != 0; });
+}
+
+// The same with the sign a decision in context `sign` (1 = negative), for residuals whose sign the caller can
+// guess from its neighbours'.
+template <class Coder>
+int64_t code_signed(Coder& coder, IntegerContexts& k, AdaptiveBit& sign, int64_t value) {
+  return detail::code_signed_by(coder, k, value, [&](bool negative) { return coder.code(sign, negative) != 0; });
 }
 
 // The same for a value >= 0, without the sign.
