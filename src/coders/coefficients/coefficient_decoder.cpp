@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <thread>
@@ -115,10 +116,17 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   });
   residuals = std::vector<int32_t>();
 
+  // To basis-major by input vertex, a block of steps at a time: the block's values (kTransposeSteps x N_B) stay in
+  // cache for every index, where a pass per index read one value per cache line of all of them (5% of the 1000 x 35k
+  // clip's open).
+  constexpr size_t kTransposeSteps = 64;
   std::vector<int32_t> quantised(steps * bases);
-  parallel_for(int64_t(bases), threads, [&](int64_t i) {
-    int32_t* row = quantised.data() + size_t(i) * vertices;
-    for (size_t s = 0; s < steps; ++s) row[plan.order[s]] = values[s * stride + size_t(i)];
+  parallel_for(int64_t((steps + kTransposeSteps - 1) / kTransposeSteps), threads, [&](int64_t block) {
+    const size_t first = size_t(block) * kTransposeSteps, end = std::min(steps, first + kTransposeSteps);
+    for (size_t i = 0; i < bases; ++i) {
+      int32_t* row = quantised.data() + i * vertices;
+      for (size_t s = first; s < end; ++s) row[plan.order[s]] = values[s * stride + i];
+    }
   });
   return quantised;
 }
