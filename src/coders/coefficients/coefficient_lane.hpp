@@ -50,7 +50,8 @@ class CoefficientLane {
         continue;
       }
       const ResidualClasses k = residual_classes(plan_, s, current_.data(), previous);
-      const int64_t r = code_signed(coder_, contexts_[size_t(k.activity)], sign_contexts_[size_t(k.sign)], residuals[s]);
+      const int64_t r =
+          code_signed(coder_, contexts_[size_t(k.activity)], sign_contexts_[size_t(k.sign)], residuals[s]);
       // Only a decoder's garbage reaches 2^31; held within +-INT32_MAX so that its magnitude fits too.
       residuals[s] = int32_t(r > INT32_MAX ? INT32_MAX : r < -INT32_MAX ? -INT32_MAX : r);
       current_[v] = residuals[s];

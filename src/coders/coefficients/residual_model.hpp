@@ -19,7 +19,7 @@ constexpr int kActivityClasses = 12;
 
 // A residual's two contexts, from its neighbourhood (one pass over the reference vertices):
 // - activity class: activity in half units, 1.5 x the mean |residual| of the reference vertices plus 0.5 x the
-//   previous index's at this vertex, doubled, counted against kActivityBounds. The weights coded chickenCrossing and
+//   previous index's at this vertex, doubled, counted against the bounds below. The weights coded chickenCrossing and
 //   pjump smallest among those tried (1:1 costs 0.5-2% more);
 // - sign class: where the motion is mispredicted the residuals share a sign, so the sign is coded in one of three
 //   contexts by the sign of the sum of the reference vertices' residual signs (negative, none, positive): 0.35% off
@@ -35,16 +35,15 @@ inline ResidualClasses residual_classes(const TraversalPlan& plan, size_t s, con
   static constexpr uint32_t kBounds[kActivityClasses - 1] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48};
   const uint32_t* r = plan.refs.data() + plan.ref_begin[s];
   const uint32_t n = plan.ref_begin[s + 1] - plan.ref_begin[s];
+  auto magnitude = [](int32_t value) { return uint64_t(value < 0 ? -int64_t(value) : value); };
   uint64_t sum = 0;
   int signs = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t value = residuals[r[i]];
-    sum += uint32_t(value < 0 ? -int64_t(value) : value);
+    sum += magnitude(value);
     signs += (value > 0) - (value < 0);
   }
-  const uint64_t before = previous ? uint32_t(previous[plan.order[s]] < 0 ? -int64_t(previous[plan.order[s]])
-                                                                          : previous[plan.order[s]])
-                                   : 0;
+  const uint64_t before = previous ? magnitude(previous[plan.order[s]]) : 0;
   // activity = floor((3 sum + floor(n / 2)) / n) + before >= bound  <=>  3 sum + floor(n / 2) + n before >= n bound
   // (all integers): no division on the way.
   const uint64_t scaled = n ? 3 * sum + n / 2 + uint64_t(n) * before : before;

@@ -1,8 +1,8 @@
 // Integers as binary decisions in adaptive contexts, for the range coder (range_coder.hpp). One template serves
 // encoder and decoder (with a RangeEncoder it codes the value given, with a RangeDecoder it returns the one read), so
 // the two cannot drift apart.
-//   zero?  -> [sign, a raw bit or a decision, if signed] -> magnitude above 1? -> magnitude - 1 as Elias-gamma: its bit length in
-//   unary, each position a context, the bit below the leading one a context per length, the rest raw bits.
+//   zero?  -> [sign, if signed: a raw bit or a decision] -> magnitude above 1? -> magnitude - 1 as Elias-gamma: its
+//   bit length in unary, each position a context, the bit below the leading one a context per length, the rest raw.
 // Small values cost what their learnt probabilities say; large ones about 2 log2 of their magnitude, and no table is
 // sent (on a stream of a few thousand values a static coder's tables are 10-15% of it).
 #pragma once
