@@ -105,20 +105,30 @@ inline __attribute__((always_inline)) void accumulate_frame_body(float* const* o
   float acc[3][kVertexBlock];
   for (int r = 0; r < 3; ++r) std::fill(acc[r], acc[r] + width, means[r]);
   const Coefficient* c = coefficients;
+  // Each coefficient converted once for its three rows (a pass per row converted and loaded it three times).
   for (Eigen::Index i = 0; i < bases; ++i, c += stride) {
-    for (int r = 0; r < 3; ++r) {
-      const float bri = b[i * 3 + r];
-      Eigen::Index v = 0;
+    const float bx = b[i * 3], by = b[i * 3 + 1], bz = b[i * 3 + 2];
+    Eigen::Index v = 0;
 #if defined(__wasm_simd128__)
-      for (; v + kLanes <= width; v += kLanes) {  // clang does not vectorise int16 -> float there (see load_lanes)
-        Lanes a, cv;
-        load_lanes(acc[r] + v, a);
-        load_lanes(c + v, cv);
-        a += bri * cv;
-        std::memcpy(acc[r] + v, &a, sizeof a);
-      }
+    for (; v + kLanes <= width; v += kLanes) {  // clang does not vectorise int16 -> float there (see load_lanes)
+      Lanes cv, ax, ay, az;
+      load_lanes(c + v, cv);
+      load_lanes(acc[0] + v, ax);
+      load_lanes(acc[1] + v, ay);
+      load_lanes(acc[2] + v, az);
+      ax += bx * cv;
+      ay += by * cv;
+      az += bz * cv;
+      std::memcpy(acc[0] + v, &ax, sizeof ax);
+      std::memcpy(acc[1] + v, &ay, sizeof ay);
+      std::memcpy(acc[2] + v, &az, sizeof az);
+    }
 #endif
-      for (; v < width; ++v) acc[r][v] += bri * float(c[v]);
+    for (; v < width; ++v) {
+      const float cv = float(c[v]);
+      acc[0][v] += bx * cv;
+      acc[1][v] += by * cv;
+      acc[2][v] += bz * cv;
     }
   }
   for (int r = 0; r < 3; ++r)
