@@ -37,15 +37,14 @@ template <class Coder>
 void code_vectors(Coder& coder, SignalContexts& k, int32_t* values, size_t count, size_t block) {
   const size_t rows = 3 * block;
   std::vector<uint32_t> before(rows, 0), magnitudes(rows, 0);
-  std::vector<int8_t> signs(rows, 0);
   for (size_t start = 0; start < count; start += rows) {
     for (size_t r = 0; r < rows; ++r) {
       const size_t block_start = r - r % block;
       const int c = activity_class(magnitudes.data() + block_start, r - block_start, before[r]);
       // The sign in the context of the sign before it in the block (none for the block's first).
-      const int sign_class = r == block_start ? 1 : signs[r - 1] + 1;
+      const int32_t previous = r == block_start ? 0 : values[start + r - 1];
+      const int sign_class = (previous > 0) - (previous < 0) + 1;
       const int64_t value = code_signed(coder, k.classes[size_t(c)], k.signs[size_t(sign_class)], values[start + r]);
-      signs[r] = int8_t((value > 0) - (value < 0));
       values[start + r] = int32_t(value > INT32_MAX ? INT32_MAX : value);  // only a decoder's garbage reaches 2^31
       const uint64_t magnitude = uint64_t(value < 0 ? -value : value);
       magnitudes[r] = uint32_t(magnitude < kMagnitudeCap ? magnitude : kMagnitudeCap);

@@ -8,9 +8,10 @@
 // best. The encoder picks, per index, the one whose residuals are smallest (sum of log2(1 + |r|)).
 //
 // Stream (after the caller's f64 step): the twin map (coefficient_twins.hpp: seam copies, coded once and copied),
-// varint lane count L, then per lane a varint byte count and its range-coded bytes. Lane l holds basis indices [l N_B / L, (l + 1) N_B / L), each as its predictor (two decisions) and its V
-// residuals in traversal order; every lane starts with fresh contexts and without a previous index, so lanes decode
-// independently (side by side on several threads).
+// varint lane count L, then per lane a varint byte count and its range-coded bytes. Lane l holds basis indices
+// [l N_B / L, (l + 1) N_B / L), each as its predictor (two decisions) and its V residuals in traversal order; every
+// lane starts with fresh contexts and without a previous index, so lanes decode independently (side by side on
+// several threads).
 #pragma once
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <thread>
@@ -116,18 +115,8 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   });
   residuals = std::vector<int32_t>();
 
-  // To basis-major by input vertex, a block of steps at a time: the block's values (kTransposeSteps x N_B) stay in
-  // cache for every index, where a pass per index read one value per cache line of all of them (5% of the 1000 x 35k
-  // clip's open).
-  constexpr size_t kTransposeSteps = 64;
   std::vector<int32_t> quantised(steps * bases);
-  parallel_for(int64_t((steps + kTransposeSteps - 1) / kTransposeSteps), threads, [&](int64_t block) {
-    const size_t first = size_t(block) * kTransposeSteps, end = std::min(steps, first + kTransposeSteps);
-    for (size_t i = 0; i < bases; ++i) {
-      int32_t* row = quantised.data() + i * vertices;
-      for (size_t s = first; s < end; ++s) row[plan.order[s]] = values[s * stride + i];
-    }
-  });
+  from_step_major(plan, values.data(), stride, bases, quantised.data(), threads);
   return quantised;
 }
 

@@ -103,10 +103,7 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
   PredictedValues p;
   p.stride = stride;
   p.values.assign((steps + 1) * stride, 0);
-  parallel_for(int64_t(bases), threads, [&](int64_t i) {
-    const int32_t* row = quantised.data() + size_t(i) * steps;
-    for (size_t s = 0; s < steps; ++s) p.values[s * stride + size_t(i)] = row[plan.order[s]];
-  });
+  to_step_major(plan, quantised.data(), bases, p.values.data(), stride, threads);
   p.exponents.resize(bases);
   for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
 

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "common/multiversion.hpp"
+#include "common/parallel.hpp"
 
 // Loops over the neighbours fully unrolled natively (index arithmetic was most of the instructions); not in
 // WebAssembly, where unrolling made the module 4% larger and opened streams no faster. It changes no result.
@@ -130,6 +131,34 @@ FitNeighbourhoods fit_neighbourhoods(const TraversalPlan& plan) {
     for (int a = k; a < kFitNeighbours; ++a) out[a] = n.steps;
   }
   return n;
+}
+
+namespace {
+constexpr size_t kTransposeSteps = 64;
+
+// copy(s, i) for every step and index, a block of kTransposeSteps steps per piece, all indices within it.
+template <class Copy>
+void for_step_blocks(size_t steps, uint32_t bases, int threads, Copy copy) {
+  parallel_for(int64_t((steps + kTransposeSteps - 1) / kTransposeSteps), threads, [&](int64_t block) {
+    const size_t first = size_t(block) * kTransposeSteps, end = std::min(steps, first + kTransposeSteps);
+    for (uint32_t i = 0; i < bases; ++i)
+      for (size_t s = first; s < end; ++s) copy(s, i);
+  });
+}
+}  // namespace
+
+void to_step_major(const TraversalPlan& plan, const int32_t* quantised, uint32_t bases, int32_t* values, size_t stride,
+                   int threads) {
+  const size_t steps = plan.order.size();
+  for_step_blocks(steps, bases, threads,
+                  [&](size_t s, uint32_t i) { values[s * stride + i] = quantised[size_t(i) * steps + plan.order[s]]; });
+}
+
+void from_step_major(const TraversalPlan& plan, const int32_t* values, size_t stride, uint32_t bases,
+                     int32_t* quantised, int threads) {
+  const size_t steps = plan.order.size();
+  for_step_blocks(steps, bases, threads,
+                  [&](size_t s, uint32_t i) { quantised[size_t(i) * steps + plan.order[s]] = values[s * stride + i]; });
 }
 
 TraversalPlan plan_in_steps(const TraversalPlan& plan) {

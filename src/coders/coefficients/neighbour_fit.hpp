@@ -86,6 +86,15 @@ class BlockFit {
   int32_t weights_[kFitNeighbours][kFitLanes];  // in 2^-kWeightFractionBits
 };
 
+// Between basis-major by input vertex (quantised[i * V + v], the coders' interface) and step-major (values[s * stride
+// + i], stride >= N_B; the sentinel step is the caller's), kTransposeSteps steps at a time over every index: a block's
+// values stay in cache, where a pass per index touched one value per cache line of the whole step-major array (5% of
+// the 1000 x 35k clip's open). The encoder and decoder use the two directions; threads share the blocks.
+void to_step_major(const TraversalPlan& plan, const int32_t* quantised, uint32_t bases, int32_t* values, size_t stride,
+                   int threads);
+void from_step_major(const TraversalPlan& plan, const int32_t* values, size_t stride, uint32_t bases,
+                     int32_t* quantised, int threads);
+
 // The plan with its references as steps instead of input vertices, for predictions over step-major values.
 TraversalPlan plan_in_steps(const TraversalPlan& plan);
 
