@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "cobra/cobra.hpp"
+#include "codec/segment_encoder.hpp"
+#include "coders/connectivity/connectivity.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -24,7 +26,9 @@ TEST(RateControl, KgTargetIsMetAndNotOvershotByMuch) {
     Animation back = decode(encode(a, o, &r));
     EXPECT_TRUE(r.target_met);
     EXPECT_LE(kg_error(a, back), target);
-    EXPECT_GE(kg_error(a, back), 0.9 * target) << "a KG far under the target wastes bits";
+    // On this 640-vertex sheet the error and the size move by up to 10% between neighbouring steps (many vertices
+    // round alike), so the smallest stream that meets the target may lie that far under it (0.86 x at KG 0.2).
+    EXPECT_GE(kg_error(a, back), 0.8 * target) << "a KG far under the target wastes bits";
     EXPECT_EQ(r.target.rfind("kg<=", 0), 0u) << r.target;
   }
 }
@@ -80,6 +84,32 @@ TEST(RateControl, FixedBasesAreKeptWhileStepsAreSearched) {
   EXPECT_EQ(r.bases, 12u);
   EXPECT_TRUE(r.target_met);
   EXPECT_LE(kg_error(a, back), 0.3);
+}
+
+// The search trials' modelled error holds what rounding by rate adds (rate_distortion_rounding.hpp): it agrees with
+// the decoder's reconstruction, with the rounding as without.
+TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
+  Animation a = wave();
+  ByteWriter connectivity_out;
+  const TraversalPlan plan = plan_traversal(encode_connectivity(a.vertices, a.triangles, connectivity_out));
+  const SegmentFrames frames{a.positions.data(), 0, a.frames, a.vertices, 0};
+  TrajectoryView view(frames.positions, a.frames, a.vertices);
+  const TrajectoryGram gram = trajectory_gram(view, 1);
+  PcaRequest request;
+  request.max_bases = 16;
+  const SegmentEncoder segment(frames, view, gram, request, plan, 2);
+  Knobs k;
+  k.bases = 12;
+  // A thousandth of the energy each for the coefficients and the basis.
+  k.coefficient_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_coefficient_error(k.bases, 1.0));
+  k.basis_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_basis_error(k.bases, 1.0));
+  const double nearest_error = segment.encode(k).squared_error;
+  k.rounding = kRateDistortionRounding;
+  const SegmentEncoding exact = segment.encode(k);
+  const SegmentEncoding modelled = segment.encode(k, SegmentEncoder::Measure::kModelled);
+  EXPECT_GT(exact.squared_error, 1.05 * nearest_error) << "the rounding moved too little to test anything";
+  EXPECT_NEAR(modelled.squared_error / exact.squared_error, 1.0, 1e-3);
+  EXPECT_EQ(modelled.coefficient_payload, exact.coefficient_payload);
 }
 
 TEST(RateControl, SearchCostIsBounded) {

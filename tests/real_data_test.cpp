@@ -95,5 +95,24 @@ TEST(RealData, AutomaticSegmentsBeatOnePcaWhereTheMotionChanges) {
       << automatic.bpfv << " bpfv against one PCA's " << one.bpfv;
 }
 
+// Rounding the coefficients by rate (the default) against the nearest integers, at the same KG target: horse_gallop
+// measured 10% smaller (docs/results/format4_levers.md).
+TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
+  const fs::path horse = data_directory() / "horse_gallop" / "horse_gallop";
+  if (!fs::exists(horse.string() + ".pc2"))
+    GTEST_SKIP() << "horse_gallop not in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  const Animation a = read_animation(horse.string() + ".pc2", horse.string() + ".obj");
+  size_t bytes[2] = {0, 0};
+  for (CoefficientRounding rounding : {CoefficientRounding::kNearest, CoefficientRounding::kRateDistortion}) {
+    EncodeOptions o;
+    o.target_kg = 0.3;
+    o.coefficient_rounding = rounding;
+    const std::vector<uint8_t> stream = encode(a, o);
+    EXPECT_LE(kg_error(a, decode(stream)), 0.3);
+    bytes[rounding == CoefficientRounding::kRateDistortion] = stream.size();
+  }
+  EXPECT_LT(double(bytes[1]), 0.95 * double(bytes[0])) << bytes[1] << " B against the nearest's " << bytes[0];
+}
+
 }  // namespace
 }  // namespace cobra

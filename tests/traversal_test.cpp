@@ -165,6 +165,61 @@ TEST(CoefficientCoder, LanesAndWavefrontAgreeOnAnyThreadCount) {
   }
 }
 
+// Rounding by rate: what the encoder says it coded is what decodes, on any thread count; no value moves more than
+// one step from its nearest; and the stream is smaller than the nearest integers' for an added error far under the
+// bits it saves at the model's lambda.
+TEST(CoefficientCoder, RoundingByRateDecodesAsCodedAndCostsLess) {
+  procedural::SheetOptions o;
+  o.columns = 60, o.rows = 50, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
+  Animation a = procedural::make_sheet_animation(o);
+  TraversalPlan plan = plan_traversal(connectivity_of(a));
+  const uint32_t bases = 12;
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.6);
+  std::vector<int32_t> nearest(size_t(a.vertices) * bases), fractions(nearest.size());
+  std::vector<double> unrounded(nearest.size());
+  for (uint32_t v = 0; v < a.vertices; ++v)
+    for (uint32_t i = 0; i < bases; ++i) {
+      const float* p = a.vertex(0, v);
+      const size_t at = size_t(i) * a.vertices + v;
+      unrounded[at] = 40.0 * std::sin(p[0] * (i + 1) + p[1] * i) / (i + 1) + noise(random);
+      nearest[at] = int32_t(std::lround(unrounded[at]));
+      fractions[at] = int32_t(std::lround((unrounded[at] - nearest[at]) * (1 << kFractionBits)));
+    }
+  auto squared_error = [&](const std::vector<int32_t>& q) {
+    double sum = 0;
+    for (size_t k = 0; k < q.size(); ++k) sum += (unrounded[k] - q[k]) * (unrounded[k] - q[k]);
+    return sum;
+  };
+  std::vector<int32_t> plain = nearest;
+  ByteWriter plain_out;
+  encode_coefficients(plan, plain, bases, plain_out);
+  EXPECT_EQ(plain, nearest) << "without fractions the nearest integers are coded";
+
+  std::vector<std::vector<uint8_t>> streams;
+  std::vector<int32_t> rounded;
+  for (int threads : {1, 2}) {
+    rounded = nearest;
+    ByteWriter out;
+    encode_coefficients(plan, rounded, bases, out, threads, {&fractions, kRateDistortionRounding});
+    streams.push_back(out.take());
+    ByteReader in(streams.back().data(), streams.back().size(), "COEF");
+    EXPECT_EQ(decode_coefficients(in, plan, bases, a.vertices, threads), rounded) << threads << " threads";
+  }
+  EXPECT_EQ(streams[0], streams[1]) << "the bytes do not depend on the thread count";
+  size_t moved = 0;
+  for (size_t k = 0; k < nearest.size(); ++k) {
+    ASSERT_LE(std::abs(rounded[k] - nearest[k]), 1);
+    moved += rounded[k] != nearest[k];
+  }
+  const double plain_bits = 8.0 * double(plain_out.size()), rounded_bits = 8.0 * double(streams[0].size());
+  EXPECT_GT(moved, nearest.size() / 20);
+  EXPECT_LT(rounded_bits, 0.9 * plain_bits);
+  const double added_error = squared_error(rounded) - squared_error(nearest);
+  EXPECT_GT(added_error, 0.0);
+  EXPECT_LT(added_error, kRateDistortionRounding.lambda * (plain_bits - rounded_bits));
+}
+
 // Columns equal to an earlier vertex's (seam copies) are sent as twins: they come back exactly, on any thread count,
 // whichever of the two the traversal reaches first, and cost far less than columns of their own.
 TEST(CoefficientCoder, TwinColumnsAreCopiedNotCoded) {
@@ -191,7 +246,7 @@ TEST(CoefficientCoder, TwinColumnsAreCopiedNotCoded) {
   for (uint32_t v = 7; v < v_count; v += 3) near[size_t(v % bases) * v_count + v] += 1;
   const std::vector<uint32_t> twin_of = find_twins(twinned, bases, v_count);
   EXPECT_EQ(size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; })), copies);
-  auto coded = [&](const std::vector<int32_t>& q) {
+  auto coded = [&](std::vector<int32_t> q) {
     ByteWriter out;
     encode_coefficients(plan, q, bases, out);
     return out.take();

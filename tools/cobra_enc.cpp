@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
                    {"lpc3", BasisPrediction::kLpc3}, {"lpc4", BasisPrediction::kLpc4}, {"none", BasisPrediction::kNone}},
                   "cobra (default: per vector the best physical predictor), cob1..cob4 (one physical predictor), "
                   "lpc1..lpc4, or none");
+  add_enum_option(app, "--coefficient-rounding", options.coefficient_rounding,
+                  {{"rd", CoefficientRounding::kRateDistortion}, {"nearest", CoefficientRounding::kNearest}},
+                  "rd (default: towards the prediction where rate and distortion say so) or nearest");
   app.add_option("--segment-frames", options.segment_frames,
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")

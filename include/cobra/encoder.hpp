@@ -32,6 +32,12 @@ enum class BasisPrediction {
   kNone,                                           // the quantised values as they are
 };
 
+// How the PCA coefficients are rounded to their quantisation step. The decoder reads either the same way.
+enum class CoefficientRounding {
+  kRateDistortion,  // each value moved towards the decoder's prediction where J = D + lambda R says so (default)
+  kNearest,         // to the nearest integer step
+};
+
 // Whether clips share a PCA basis: a character's clips move the same joints, so one PCA over several whole clips can
 // cost less than one each; segments never mix clips otherwise.
 enum class ClipBasis {
@@ -82,6 +88,7 @@ struct EncodeOptions {
   BasisCoding basis_coding = BasisCoding::kCobra;
   BasisQuantisation basis_quantisation = BasisQuantisation::kCobra;
   BasisPrediction basis_prediction = BasisPrediction::kCobra;
+  CoefficientRounding coefficient_rounding = CoefficientRounding::kRateDistortion;
   // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.

@@ -357,7 +357,9 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                    : options.basis_coding == BasisCoding::kFloat64 ? BasisMethod::kFloat64
                                                                                    : BasisMethod::kCobra;
   const RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method,
-                               basis_scheme(options)};
+                               basis_scheme(options),
+                               options.coefficient_rounding == CoefficientRounding::kNearest ? RoundingModel{}
+                                                                                             : kRateDistortionRounding};
 
   // Windows of frames, each planned into segments and encoded before the next is read.
   std::vector<EncodedSegment> segments;

@@ -17,9 +17,14 @@ constexpr double kBasesFactor = 1.25;  // N_B search moves in steps of 25%, then
 constexpr int kRefineRounds = 2;  // one round costs ~2% of rate on pdance at KG 0.1
 // A trial within this fraction under the goal is taken as hitting it (closer would cost more trials than bits).
 constexpr double kCloseEnough = 0.985;
+constexpr double kFarUnder = 0.9;  // a best trial under this share of the goal wastes bits
 // The N_B search starts where truncation alone uses this share of the aimed error, and rarely ends beyond twice that.
 constexpr double kStartTruncationShare = 0.3;
 constexpr double kBasesHeadroom = 2.0;
+// Rounding by rate adds error at a given step and saves more bits where the coefficients dominate: with it, the
+// coefficient step starts at this share of the equal-error split (the scale search then meets the target). Of 0.55
+// to 1.15, 0.7 coded the twelve shared animations smallest without any worse by 1% at KG 0.3 and 0.1.
+constexpr double kRoundedCoefficientStepShare = 0.7;
 
 class Search {
  public:
@@ -74,10 +79,13 @@ class Search {
     k.bases = n;
     k.basis_method = fixed_.basis_method;
     k.scheme = fixed_.scheme;
+    k.rounding = fixed_.rounding;
     k.coefficient_step = fixed_.coefficient_step;
     if (k.coefficient_step == 0) {
       double unit = segment_.modelled_coefficient_error(n, 1.0);
-      k.coefficient_step = std::max(scale * std::sqrt(coefficient_share * rest / unit), segment_.finest_coefficient_step(n));
+      const double share = k.rounding.lambda > 0 ? kRoundedCoefficientStepShare : 1.0;
+      k.coefficient_step = std::max(share * scale * std::sqrt(coefficient_share * rest / unit),
+                                    segment_.finest_coefficient_step(n));
     }
     k.basis_step = fixed_.basis_step;
     if (raw_basis) {
@@ -137,9 +145,21 @@ class Search {
   // The trials at n bases from a starting scale. Touches nothing shared, so several N_B can be tried side by side.
   AtBases trials_at(uint32_t n, double scale, std::vector<SegmentEncoding>& trials) const {
     AtBases result;
-    double previous_log_scale = 0, previous_log_measure = 0;
-    bool have_previous = false;
-    for (int t = 0; t < (free_steps() ? kScaleTrialsPerBases : 1); ++t) {
+    // Secant steps in log-log on the last two trials; once trials lie on both sides of the goal, between the
+    // closest of each side instead (regula falsi): measures move with the steps only roughly monotonically on
+    // small clips, and a search that keeps to one side may never come back under the goal.
+    struct Point {
+      double log_scale, log_measure;
+    };
+    std::optional<Point> previous, under, over;
+    const double aim = std::log(goal_.value * (1 + kCloseEnough) / 2);
+    // Two more trials when the bracket is found but the closest trial under the goal is still far from it.
+    auto more = [&](int t) {
+      if (!free_steps()) return t < 1;
+      if (t < kScaleTrialsPerBases) return true;
+      return t < kScaleTrialsPerBases + 2 && under && over && under->log_measure < std::log(kFarUnder * goal_.value);
+    };
+    for (int t = 0; more(t); ++t) {
       trials.push_back(segment_.encode(knobs_at(n, scale), trial_measure()));
       const SegmentEncoding& e = trials.back();
       const double m = std::max(measure(e), 1e-300);
@@ -149,18 +169,27 @@ class Search {
         result.scale = scale;
       }
       if (ok && m >= kCloseEnough * goal_.value) break;
+      const Point here{std::log(scale), std::log(m)};
+      std::optional<Point>& side = ok ? under : over;
+      if (!side || std::fabs(here.log_measure - aim) < std::fabs(side->log_measure - aim)) side = here;
       // Errors grow about linearly with the steps (slope 1 in log-log), sizes fall; learn the slope as we go.
-      const double log_scale = std::log(scale), log_measure = std::log(m);
+      const Point& from = under && over ? *under : here;
+      const std::optional<Point>& to = under && over ? over : previous;
       double slope = error_goal() ? 1.0 : -0.4;
-      if (have_previous && std::fabs(log_scale - previous_log_scale) > 1e-9) {
-        double measured = (log_measure - previous_log_measure) / (log_scale - previous_log_scale);
+      if (to && std::fabs(from.log_scale - to->log_scale) > 1e-9) {
+        const double measured = (from.log_measure - to->log_measure) / (from.log_scale - to->log_scale);
         if (error_goal() ? measured > 0.1 : measured < -0.02) slope = measured;
       }
-      const double aim = std::log(goal_.value * (1 + kCloseEnough) / 2);
-      double step = std::clamp((aim - log_measure) / slope, std::log(0.25), std::log(4.0));
-      previous_log_scale = log_scale;
-      previous_log_measure = log_measure;
-      have_previous = true;
+      double step = std::clamp((aim - from.log_measure) / slope, std::log(0.25), std::log(4.0));
+      if (under && over) {
+        // Strictly inside the bracket; in the extra trials, its middle (the secant has not been enough).
+        const double low = std::min(under->log_scale, over->log_scale), high = std::max(under->log_scale, over->log_scale);
+        const double next = t + 1 >= kScaleTrialsPerBases
+                                ? (low + high) / 2
+                                : std::clamp(from.log_scale + step, low + 0.1 * (high - low), high - 0.1 * (high - low));
+        step = next - here.log_scale;
+      }
+      previous = here;
       scale *= std::exp(step);
     }
     return result;

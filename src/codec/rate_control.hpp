@@ -31,6 +31,7 @@ struct RateControlFixed {  // knobs the caller fixed (0 = free)
   double basis_step = 0;
   BasisMethod basis_method = BasisMethod::kCobra;
   BasisScheme scheme;  // how a quantised basis is coded (not searched)
+  RoundingModel rounding;  // how coefficients are rounded (not searched)
 };
 
 struct RateControlStats {

@@ -29,9 +29,10 @@ constexpr double kFinestRelativeStep = 1.0 / (1 << 26);
 // (2 x 8 bytes per coefficient; at 35k vertices and N_B 150, 84 MB a trial). With `modelled_error`, also add
 // to it, tile by tile in tile order (the same bits for any thread count), -2 <C^, B^T X'> + <C^, B^T B C^>: the
 // data-dependent part of ||X' - B^ C^||^2.
+// Also each value's offset from its nearest integer (rate_distortion_rounding.hpp), in `fractions`.
 std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::MatrixXd& pca_basis,
                                          const Eigen::MatrixXd& pca_coefficients, const CodedBasis& coded, double step,
-                                         int threads, double* modelled_error) {
+                                         int threads, double* modelled_error, std::vector<int32_t>& fractions) {
   const Eigen::MatrixXd& b = coded.basis;
   const Eigen::Index n = b.cols(), v_count = pca_coefficients.cols();
   const Eigen::MatrixXd gram = b.transpose() * b;
@@ -46,6 +47,7 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
   const Eigen::MatrixXd to_solution = ldlt.solve(projected_basis);
   const Eigen::VectorXd solution_shift = ldlt.solve(mean_shift);
   std::vector<int32_t> quantised(size_t(v_count) * size_t(n));
+  fractions.assign(quantised.size(), 0);
   std::vector<double> tile_terms(size_t((v_count + kColumnTile - 1) / kColumnTile), 0.0);
   for_column_tiles(v_count, threads, [&](Eigen::Index first, Eigen::Index width) {
     Eigen::MatrixXd solution(n, width);
@@ -54,10 +56,12 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
     Eigen::MatrixXd dequantised(n, width);
     for (Eigen::Index v = 0; v < width; ++v)
       for (Eigen::Index i = 0; i < n; ++i) {
-        const double q = std::nearbyint(solution(i, v) / step);
+        const double unrounded = solution(i, v) / step, q = std::nearbyint(unrounded);
         if (!(std::fabs(q) < double(kMaxCoefficientIndex)))
           throw Error(ErrorCode::kInvalidArgument, "coefficient step too fine for the range of the animation");
-        quantised[size_t(i) * size_t(v_count) + size_t(first + v)] = int32_t(q);
+        const size_t at = size_t(i) * size_t(v_count) + size_t(first + v);
+        quantised[at] = int32_t(q);
+        fractions[at] = int32_t(std::lround((unrounded - q) * (1 << kFractionBits)));
         dequantised(i, v) = q * step;
       }
     if (modelled_error) {
@@ -72,6 +76,32 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
   if (modelled_error)
     for (double t : tile_terms) *modelled_error += t;
   return quantised;
+}
+
+// What rounding by rate added to ||X' - B^ C^||^2 (units of squared steps times step^2): with d = C - C^ in steps,
+// d'^T G d' - d^T G d = (d' - d)^T G (d' + d) per vertex, G = B^T B, over the few values that moved.
+double rounding_error_change(const Eigen::MatrixXd& gram, const std::vector<int32_t>& nearest,
+                             const std::vector<int32_t>& coded, const std::vector<int32_t>& fractions, uint32_t bases,
+                             uint32_t vertices, double step) {
+  double change = 0;
+  std::vector<uint32_t> moved;
+  Eigen::VectorXd sum(bases);
+  for (uint32_t v = 0; v < vertices; ++v) {
+    moved.clear();
+    for (uint32_t i = 0; i < bases; ++i)
+      if (coded[size_t(i) * vertices + v] != nearest[size_t(i) * vertices + v]) moved.push_back(i);
+    if (moved.empty()) continue;
+    for (uint32_t i = 0; i < bases; ++i) {
+      const size_t at = size_t(i) * vertices + v;
+      const double d = fractions[at] * kFractionUnit;
+      sum(i) = 2 * d + double(nearest[at] - coded[at]);
+    }
+    for (uint32_t i : moved) {
+      const size_t at = size_t(i) * vertices + v;
+      change += double(nearest[at] - coded[at]) * gram.col(i).dot(sum);
+    }
+  }
+  return change * step * step;
 }
 
 }  // namespace
@@ -174,14 +204,20 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
   // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
   double modelled_error = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
-  const std::vector<int32_t> quantised =
+  std::vector<int32_t> fractions;
+  std::vector<int32_t> quantised =
       closed_loop_indices(trajectories_, pca_.basis, pca_coefficients_, e.coded, knobs.coefficient_step, threads_,
-                          measure == Measure::kModelled ? &modelled_error : nullptr);
+                          measure == Measure::kModelled ? &modelled_error : nullptr, fractions);
+  const std::vector<int32_t> nearest = quantised;
   ByteWriter coefficient_out;
   coefficient_out.put_varint(input_.index);
   coefficient_out.put_varint(n);
   coefficient_out.put_f64(knobs.coefficient_step);
-  encode_coefficients(plan_, quantised, n, coefficient_out, threads_);
+  const RoundingRequest rounding{&fractions, knobs.rounding};
+  encode_coefficients(plan_, quantised, n, coefficient_out, threads_, rounding);
+  if (measure == Measure::kModelled && knobs.rounding.lambda > 0)
+    modelled_error += rounding_error_change(e.coded.basis.transpose() * e.coded.basis, nearest, quantised, fractions,
+                                            n, v_count, knobs.coefficient_step);
   e.coefficient_payload = coefficient_out.take();
 
   if (measure == Measure::kModelled) {

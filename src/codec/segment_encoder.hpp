@@ -8,6 +8,7 @@
 #include "analysis/trajectory_pca.hpp"
 #include "codec/segment_model.hpp"
 #include "coders/basis/basis_coder.hpp"
+#include "coders/coefficients/rate_distortion_rounding.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 
 namespace cobra {
@@ -35,6 +36,7 @@ struct Knobs {
   double basis_step = 0;  // Q; unused by the raw basis methods
   BasisMethod basis_method = BasisMethod::kCobra;  // kCobra: quantised as `scheme` says; or raw floats
   BasisScheme scheme;
+  RoundingModel rounding;  // the coefficients' rate-distortion rounding (lambda 0: to the nearest)
 };
 
 struct SegmentEncoding {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "coders/coefficients/rate_distortion_rounding.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "common/byte_stream.hpp"
 
@@ -42,11 +43,19 @@ inline uint32_t coefficient_lanes(uint32_t bases, uint32_t vertices) {
   return uint32_t(lanes > 0 ? lanes : 1);
 }
 
+// Rate-distortion rounding (rate_distortion_rounding.hpp): each value's x - round(x) in 2^-kFractionBits units,
+// laid out like the values; none, or a model with lambda 0, codes the nearest integers.
+struct RoundingRequest {
+  const std::vector<int32_t>* fractions = nullptr;
+  RoundingModel model;
+};
+
 // quantised: N_B x V, basis-major (quantised[i * V + v]): the traversal of one basis index reads and writes one
-// contiguous row (V x 4 bytes, in L2), not one value per cache line.
+// contiguous row (V x 4 bytes, in L2), not one value per cache line. The nearest integers on the way in, the
+// integers coded (what the decoder will return) on the way out.
 // Work is shared over up to `threads` threads; the bytes do not depend on the count.
-void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
-                         ByteWriter& out, int threads = 1);
+void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quantised, uint32_t bases, ByteWriter& out,
+                         int threads = 1, const RoundingRequest& rounding = {});
 std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
                                          uint32_t vertices, int threads = 1);
 

@@ -3,6 +3,7 @@
 
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/coefficients/coefficient_lane.hpp"
+#include "coders/coefficients/coefficient_wavefront.hpp"
 #include "coders/coefficients/neighbour_fit.hpp"
 #include "common/parallel.hpp"
 
@@ -43,12 +44,17 @@ struct PredictedValues {
   size_t stride = 0;
   std::vector<int> exponents;
   std::vector<int32_t> fitted;
+  std::vector<int32_t> fractions;  // step-major like values, with rate-distortion rounding (empty: nearest)
+  RoundingModel rounding;
 };
 
-// Per index the cheapest of the fitted, the plan's and no prediction, weighed over the steps coded (not the twins),
-// then the lanes; appended to `out` after the twin map.
-void code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan, const PredictedValues& p,
-                     uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out, int threads) {
+// Per index the cheapest of the fitted, the plan's and no prediction, weighed over the steps coded (not the twins)
+// on the nearest integers; then, with fractions, the values rounded by rate against those predictors; then the
+// lanes, appended to `out` after the twin map. Returns the values coded, step-major.
+std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan,
+                                     const FitNeighbourhoods& neighbourhoods, const PredictedValues& p,
+                                     uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out,
+                                     int threads) {
   const size_t steps = plan.order.size(), stride = p.stride;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
   std::vector<int32_t> residuals(steps * bases);
@@ -75,6 +81,15 @@ void code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan, 
     std::copy(candidates[int(predictors[i])], candidates[int(predictors[i])] + steps,
               residuals.begin() + ptrdiff_t(size_t(i) * steps));
   });
+  std::vector<int32_t> values = p.values;
+  if (!p.fractions.empty())
+    settle_values(step_plan, neighbourhoods, {predictors, p.exponents, copy_from}, values.data(), stride, threads,
+                  [&](uint32_t i, size_t s, int64_t prediction) {
+                    const size_t at = s * stride + i;
+                    const int64_t value = round_by_rate(values[at], p.fractions[at], prediction, p.rounding);
+                    residuals[size_t(i) * steps + s] = int32_t(value - prediction);
+                    return value;
+                  });
 
   encode_twins(twin_of, out);
   const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
@@ -92,18 +107,24 @@ void code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan, 
   });
   out.put_varint(lanes);
   for (const std::vector<uint8_t>& b : lane_bytes) out.put_blob(b);
+  return values;
 }
 
 }  // namespace
 
-void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
-                         ByteWriter& out, int threads) {
+void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quantised, uint32_t bases, ByteWriter& out,
+                         int threads, const RoundingRequest& rounding) {
   const size_t steps = plan.order.size(), stride = bases;
-  // Step-major values, the sentinel step's zeros last, and each index's fit scale.
+  // Step-major values (and fractions), the sentinel step's zeros last, and each index's fit scale.
   PredictedValues p;
   p.stride = stride;
   p.values.assign((steps + 1) * stride, 0);
   to_step_major(plan, quantised.data(), bases, p.values.data(), stride, threads);
+  if (rounding.fractions && rounding.model.lambda > 0) {
+    p.fractions.assign((steps + 1) * stride, 0);
+    to_step_major(plan, rounding.fractions->data(), bases, p.fractions.data(), stride, threads);
+    p.rounding = rounding.model;
+  }
   p.exponents.resize(bases);
   for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
 
@@ -130,18 +151,20 @@ void encode_coefficients(const TraversalPlan& plan, const std::vector<int32_t>& 
   const TraversalPlan step_plan = plan_in_steps(plan);
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
-  code_with_twins(plan, step_plan, p, bases, no_twins, plain, threads);
+  std::vector<int32_t> coded = code_with_twins(plan, step_plan, neighbourhoods, p, bases, no_twins, plain, threads);
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
   const size_t twins = size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
   if (twins > 0 && twins * 100 >= steps) {
     ByteWriter twinned;
-    code_with_twins(plan, step_plan, p, bases, twin_of, twinned, threads);
+    std::vector<int32_t> twinned_coded =
+        code_with_twins(plan, step_plan, neighbourhoods, p, bases, twin_of, twinned, threads);
     if (twinned.size() < plain.size()) {
-      out.put_bytes(twinned.take());
-      return;
+      plain = std::move(twinned);
+      coded = std::move(twinned_coded);
     }
   }
   out.put_bytes(plain.take());
+  if (!p.fractions.empty()) from_step_major(plan, coded.data(), stride, bases, quantised.data(), threads);
 }
 
 }  // namespace cobra
