@@ -78,29 +78,31 @@ std::vector<int32_t> closed_loop_indices(const TrajectoryView& x, const Eigen::M
   return quantised;
 }
 
-// What rounding by rate added to ||X' - B^ C^||^2 (units of squared steps times step^2): with d = C - C^ in steps,
-// d'^T G d' - d^T G d = (d' - d)^T G (d' + d) per vertex, G = B^T B, over the few values that moved.
+// What rounding by rate added to ||X' - B^ C^||^2: with d = C - C^ in steps, d'^T G d' - d^T G d = (d' - d)^T G (d' +
+// d) per vertex (G = B^T B), i.e. the sum of (nearest - coded) o G S with S = 2 f + (nearest - coded), f the
+// fractions; in column tiles (added in tile order: the same bits on any thread count) with one product each.
 double rounding_error_change(const Eigen::MatrixXd& gram, const std::vector<int32_t>& nearest,
                              const std::vector<int32_t>& coded, const std::vector<int32_t>& fractions, uint32_t bases,
-                             uint32_t vertices, double step) {
-  double change = 0;
-  std::vector<uint32_t> moved;
-  Eigen::VectorXd sum(bases);
-  for (uint32_t v = 0; v < vertices; ++v) {
-    moved.clear();
+                             uint32_t vertices, double step, int threads) {
+  std::vector<double> tile_terms(size_t((vertices + kColumnTile - 1) / kColumnTile), 0.0);
+  for_column_tiles(vertices, threads, [&](Eigen::Index first, Eigen::Index width) {
+    Eigen::MatrixXd moved(bases, width), sum(bases, width);
+    bool any = false;
     for (uint32_t i = 0; i < bases; ++i)
-      if (coded[size_t(i) * vertices + v] != nearest[size_t(i) * vertices + v]) moved.push_back(i);
-    if (moved.empty()) continue;
-    for (uint32_t i = 0; i < bases; ++i) {
-      const size_t at = size_t(i) * vertices + v;
-      const double d = fractions[at] * kFractionUnit;
-      sum(i) = 2 * d + double(nearest[at] - coded[at]);
-    }
-    for (uint32_t i : moved) {
-      const size_t at = size_t(i) * vertices + v;
-      change += double(nearest[at] - coded[at]) * gram.col(i).dot(sum);
-    }
-  }
+      for (Eigen::Index v = 0; v < width; ++v) {
+        const size_t at = size_t(i) * vertices + size_t(first + v);
+        const double m = double(nearest[at] - coded[at]);
+        any |= m != 0;
+        moved(i, v) = m;
+        sum(i, v) = 2 * fractions[at] * kFractionUnit + m;
+      }
+    if (!any) return;
+    Eigen::MatrixXd g_sum(bases, width);
+    multiply(gram, Op::kPlain, sum, Op::kPlain, g_sum);
+    tile_terms[size_t(first / kColumnTile)] = (moved.array() * g_sum.array()).sum();
+  });
+  double change = 0;
+  for (double t : tile_terms) change += t;
   return change * step * step;
 }
 
@@ -217,7 +219,7 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   encode_coefficients(plan_, quantised, n, coefficient_out, threads_, rounding);
   if (measure == Measure::kModelled && knobs.rounding.lambda > 0)
     modelled_error += rounding_error_change(e.coded.basis.transpose() * e.coded.basis, nearest, quantised, fractions,
-                                            n, v_count, knobs.coefficient_step);
+                                            n, v_count, knobs.coefficient_step, threads_);
   e.coefficient_payload = coefficient_out.take();
 
   if (measure == Measure::kModelled) {

@@ -37,59 +37,67 @@ double residual_cost(const int32_t* residuals, size_t count) {
   return bits;
 }
 
-// Step-major values (neighbour_fit.hpp) with what a predictor choice needs besides: each index's fit scale and its
-// residuals under the fitted weights ([index][step]; index 0 has none).
+// Step-major values (neighbour_fit.hpp) with what a predictor choice needs besides: each index's fit scale, the
+// steps it is weighed on (those of every choice_spacing-th block of kFitLanes), and their residuals under the
+// fitted weights ([index][choice step]; index 0 has none).
 struct PredictedValues {
   std::vector<int32_t> values;
   size_t stride = 0;
   std::vector<int> exponents;
+  size_t choice_spacing = 1;
+  std::vector<size_t> choice_steps;
   std::vector<int32_t> fitted;
-  std::vector<int32_t> fractions;  // step-major like values, with rate-distortion rounding (empty: nearest)
+  std::vector<int32_t> fractions;  // step-major like values, for rounding by rate (empty: to the nearest)
   RoundingModel rounding;
 };
 
-// Per index the cheapest of the fitted, the plan's and no prediction, weighed over the steps coded (not the twins)
-// on the nearest integers; then, with fractions, the values rounded by rate against those predictors; then the
-// lanes, appended to `out` after the twin map. Returns the values coded, step-major.
+// Blocks enough to choose each index's predictor by: the choice is clear-cut but for indices where the candidates
+// cost about the same, and weighing every step was a sixth of a trial encode.
+constexpr size_t kChoiceBlocks = 64;
+
+// Per index the cheapest of the fitted, the plan's and no prediction, weighed on the nearest integers over the
+// choice blocks' steps coded (not the twins); then the values settled against those predictors (rounded by rate
+// with fractions); then the lanes, appended to `out` after the twin map. Returns the values coded, step-major.
 std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan,
                                      const FitNeighbourhoods& neighbourhoods, const PredictedValues& p,
                                      uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out,
                                      int threads) {
   const size_t steps = plan.order.size(), stride = p.stride;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
-  std::vector<int32_t> residuals(steps * bases);
+  const size_t choices = p.choice_steps.size();
   std::vector<CoefficientPredictor> predictors(bases);
   parallel_for(int64_t(bases), threads, [&](int64_t index) {
     const uint32_t i = uint32_t(index);
-    std::vector<int32_t> plan_residuals(steps), zero_residuals(steps), fitted_residuals(steps);
-    for (size_t s = 0; s < steps; ++s) {
-      if (copy_from[s] != kNoTwin) continue;  // not coded: nothing to weigh (the vectors' zeros)
+    std::vector<int32_t> plan_residuals, zero_residuals, fitted_residuals;
+    for (size_t k = 0; k < choices; ++k) {
+      const size_t s = p.choice_steps[k];
+      if (copy_from[s] != kNoTwin) continue;  // not coded: nothing to weigh
       const int64_t value = p.values[s * stride + i];
-      plan_residuals[s] = int32_t(value - clamp_prediction(predict_step(step_plan, s, p.values.data() + i, stride)));
-      zero_residuals[s] = int32_t(value);
-      fitted_residuals[s] = p.fitted[size_t(i) * steps + s];
+      plan_residuals.push_back(
+          int32_t(value - clamp_prediction(predict_step(step_plan, s, p.values.data() + i, stride))));
+      zero_residuals.push_back(int32_t(value));
+      fitted_residuals.push_back(p.fitted[size_t(i) * choices + k]);
     }
-    const int32_t* candidates[3] = {fitted_residuals.data(), plan_residuals.data(), zero_residuals.data()};
+    const std::vector<int32_t>* candidates[3] = {&fitted_residuals, &plan_residuals, &zero_residuals};
     double best = INFINITY;
     for (int k = i > 0 ? 0 : 1; k < 3; ++k) {
-      const double cost = residual_cost(candidates[k], steps);
+      const double cost = residual_cost(candidates[k]->data(), candidates[k]->size());
       if (cost < best) {
         best = cost;
         predictors[i] = CoefficientPredictor(k);
       }
     }
-    std::copy(candidates[int(predictors[i])], candidates[int(predictors[i])] + steps,
-              residuals.begin() + ptrdiff_t(size_t(i) * steps));
   });
-  std::vector<int32_t> values = p.values;
-  if (!p.fractions.empty())
-    settle_values(step_plan, neighbourhoods, {predictors, p.exponents, copy_from}, values.data(), stride, threads,
-                  [&](uint32_t i, size_t s, int64_t prediction) {
-                    const size_t at = s * stride + i;
-                    const int64_t value = round_by_rate(values[at], p.fractions[at], prediction, p.rounding);
-                    residuals[size_t(i) * steps + s] = int32_t(value - prediction);
-                    return value;
-                  });
+
+  std::vector<int32_t> values = p.values, residuals(steps * bases);
+  settle_values(step_plan, neighbourhoods, {predictors, p.exponents, copy_from}, values.data(), stride, threads,
+                [&](uint32_t i, size_t s, int64_t prediction) {
+                  const size_t at = s * stride + i;
+                  const double fraction = p.fractions.empty() ? 0.0 : p.fractions[at] * kFractionUnit;
+                  const int64_t value = round_by_rate(values[at], fraction, prediction, p.rounding);
+                  residuals[size_t(i) * steps + s] = int32_t(value - prediction);
+                  return value;
+                });
 
   encode_twins(twin_of, out);
   const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
@@ -128,18 +136,22 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   p.exponents.resize(bases);
   for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
 
-  // Every index's residuals under the fitted weights (index 0 has none), block by block side by side. Twins copy
-  // values equal to their source's, so the values and every prediction are the same with or without them.
-  p.fitted.assign(steps * bases, 0);
+  // The choice blocks' residuals under the fitted weights (index 0 has none), block by block side by side. Twins
+  // copy values equal to their source's, so the values and every prediction are the same with or without them.
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
-  parallel_for(int64_t(neighbourhoods.blocks()), threads, [&](int64_t b) {
-    BlockFit fit(neighbourhoods, size_t(b));
+  p.choice_spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
+  for (size_t s = 0; s < steps; ++s)
+    if ((s / kFitLanes) % p.choice_spacing == 0) p.choice_steps.push_back(s);
+  const size_t choices = p.choice_steps.size(), choice_blocks = (choices + kFitLanes - 1) / kFitLanes;
+  p.fitted.assign(choices * bases, 0);
+  parallel_for(int64_t(choice_blocks), threads, [&](int64_t c) {
+    BlockFit fit(neighbourhoods, size_t(c) * p.choice_spacing);
     for (uint32_t i = 1; i < bases; ++i) {
       fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
       if (refits_at(i)) fit.solve();
       for (size_t l = 0; l < fit.steps(); ++l) {
         const size_t s = fit.first_step() + l;
-        p.fitted[size_t(i) * steps + s] =
+        p.fitted[size_t(i) * choices + size_t(c) * kFitLanes + l] =
             int32_t(p.values[s * stride + i] - clamp_prediction(fit.predict(l, p.values.data(), stride, i)));
       }
     }

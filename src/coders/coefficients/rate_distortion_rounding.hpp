@@ -24,11 +24,10 @@ struct RoundingModel {
 // quantiser at 2 ln 2 / 12 = 0.12 squared steps a bit; the contexts make a residual's last step cheaper than that.
 constexpr RoundingModel kRateDistortionRounding{0.2, 3.0};
 
-// The integer to code for the value nearest + fraction * kFractionUnit, given the clamped prediction.
-inline int64_t round_by_rate(int32_t nearest, int32_t fraction, int64_t prediction, const RoundingModel& model) {
-  const int64_t r = int64_t(nearest) - prediction;
+// The integer to code for the value nearest + f (f = x - nearest, within [-1/2, 1/2]), given the prediction.
+inline int64_t round_by_rate(int64_t nearest, double f, int64_t prediction, const RoundingModel& model) {
+  const int64_t r = nearest - prediction;
   if (r == 0 || model.lambda <= 0) return nearest;
-  const double f = fraction * kFractionUnit;  // x - nearest, within [-1/2, 1/2]
   const int direction = r > 0 ? -1 : 1;       // towards the prediction
   // (x - (nearest + direction))^2 - (x - nearest)^2
   const double added_error = 1.0 - 2.0 * direction * f;
