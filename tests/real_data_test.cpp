@@ -96,7 +96,7 @@ TEST(RealData, AutomaticSegmentsBeatOnePcaWhereTheMotionChanges) {
 }
 
 // Rounding the coefficients by rate (the default) against the nearest integers, at the same KG target: horse_gallop
-// measured 10% smaller (docs/results/format4_levers.md).
+// measured 10% smaller (docs/results/rounding_by_rate.md).
 TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
   const fs::path horse = data_directory() / "horse_gallop" / "horse_gallop";
   if (!fs::exists(horse.string() + ".pc2"))

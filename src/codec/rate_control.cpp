@@ -21,10 +21,11 @@ constexpr double kFarUnder = 0.9;  // a best trial under this share of the goal 
 // The N_B search starts where truncation alone uses this share of the aimed error, and rarely ends beyond twice that.
 constexpr double kStartTruncationShare = 0.3;
 constexpr double kBasesHeadroom = 2.0;
-// Rounding by rate adds error at a given step and saves more bits where the coefficients dominate: with it, the
-// coefficient step starts at this share of the equal-error split (the scale search then meets the target). Of 0.55
-// to 1.15, 0.7 coded the twelve shared animations smallest without any worse by 1% at KG 0.3 and 0.1.
-constexpr double kRoundedCoefficientStepShare = 0.7;
+// Rounding by rate adds error at a given step and saves the more bits the more of the stream the coefficients are:
+// with it, the coefficient step starts at 1 - kRoundedStepCut x (the coefficients' share of the symbols) of the
+// equal-error split (the scale search then meets the target). A fixed 0.7 coded the twelve shared animations
+// smallest but made the basis-heavy fox_survey 1.7% larger at KG 0.05 (docs/results/rounding_by_rate.md).
+constexpr double kRoundedStepCut = 0.3;
 
 class Search {
  public:
@@ -83,7 +84,7 @@ class Search {
     k.coefficient_step = fixed_.coefficient_step;
     if (k.coefficient_step == 0) {
       double unit = segment_.modelled_coefficient_error(n, 1.0);
-      const double share = k.rounding.lambda > 0 ? kRoundedCoefficientStepShare : 1.0;
+      const double share = k.rounding.lambda > 0 ? 1.0 - kRoundedStepCut * coefficient_share : 1.0;
       k.coefficient_step = std::max(share * scale * std::sqrt(coefficient_share * rest / unit),
                                     segment_.finest_coefficient_step(n));
     }

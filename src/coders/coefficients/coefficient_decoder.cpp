@@ -39,9 +39,9 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
   // The values, each its prediction plus the residual read.
   const TraversalPlan step_plan = plan_in_steps(plan);
   std::vector<int32_t> values((steps + 1) * stride, 0);
-  const bool in_range =
-      settle_values(step_plan, neighbourhoods, {predictors, exponents, copy_from}, values.data(), stride, threads,
-                    [&](uint32_t i, size_t s, int64_t prediction) { return prediction + residuals[size_t(i) * steps + s]; });
+  const bool in_range = settle_values(
+      step_plan, neighbourhoods, {predictors, exponents, copy_from}, values.data(), stride, threads,
+      [&](uint32_t i, size_t s, int64_t prediction) { return prediction + residuals[size_t(i) * steps + s]; });
   if (!in_range) in.fail("coefficient out of range");
   residuals = std::vector<int32_t>();
 

@@ -38,13 +38,12 @@ double residual_cost(const int32_t* residuals, size_t count) {
 }
 
 // Step-major values (neighbour_fit.hpp) with what a predictor choice needs besides: each index's fit scale, the
-// steps it is weighed on (those of every choice_spacing-th block of kFitLanes), and their residuals under the
-// fitted weights ([index][choice step]; index 0 has none).
+// steps it is weighed on (those of kChoiceBlocks blocks of kFitLanes spread over the traversal), and their residuals
+// under the fitted weights ([index][choice step]; index 0 has none).
 struct PredictedValues {
   std::vector<int32_t> values;
   size_t stride = 0;
   std::vector<int> exponents;
-  size_t choice_spacing = 1;
   std::vector<size_t> choice_steps;
   std::vector<int32_t> fitted;
   std::vector<int32_t> fractions;  // step-major like values, for rounding by rate (empty: to the nearest)
@@ -139,13 +138,13 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   // The choice blocks' residuals under the fitted weights (index 0 has none), block by block side by side. Twins
   // copy values equal to their source's, so the values and every prediction are the same with or without them.
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
-  p.choice_spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
+  const size_t spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
   for (size_t s = 0; s < steps; ++s)
-    if ((s / kFitLanes) % p.choice_spacing == 0) p.choice_steps.push_back(s);
+    if ((s / kFitLanes) % spacing == 0) p.choice_steps.push_back(s);
   const size_t choices = p.choice_steps.size(), choice_blocks = (choices + kFitLanes - 1) / kFitLanes;
   p.fitted.assign(choices * bases, 0);
   parallel_for(int64_t(choice_blocks), threads, [&](int64_t c) {
-    BlockFit fit(neighbourhoods, size_t(c) * p.choice_spacing);
+    BlockFit fit(neighbourhoods, size_t(c) * spacing);
     for (uint32_t i = 1; i < bases; ++i) {
       fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
       if (refits_at(i)) fit.solve();

@@ -20,7 +20,7 @@ struct RoundingModel {
   double zero_saving = 3.0;
 };
 // The encoder's: of lambda 0.06, 0.12, 0.2 and 0.3 and savings 2 to 4.5 bits, what coded the twelve shared
-// animations smallest at a KG target (docs/results/format4_levers.md). High-rate theory puts the slope of a uniform
+// animations smallest at a KG target (docs/results/rounding_by_rate.md). High-rate theory puts the slope of a uniform
 // quantiser at 2 ln 2 / 12 = 0.12 squared steps a bit; the contexts make a residual's last step cheaper than that.
 constexpr RoundingModel kRateDistortionRounding{0.2, 3.0};
 
