@@ -45,6 +45,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["clips"] = nlohmann::json::array();
   for (const Clip& c : r.clips) j["clips"].push_back({{"name", c.name}, {"first_frame", c.first_frame}, {"frames", c.frames}, {"frame_rate", c.frame_rate}});
   j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";
+  j["coefficient_rounding"] = o.coefficient_rounding == CoefficientRounding::kNearest ? "nearest" : "rd";
   j["encode_seconds"] = seconds;      // reading (and baking a glTF) included
   j["read_seconds"] = read_seconds;   // reading the input, or baking a glTF, alone
   return j;

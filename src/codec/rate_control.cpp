@@ -184,10 +184,12 @@ class Search {
       double step = std::clamp((aim - from.log_measure) / slope, std::log(0.25), std::log(4.0));
       if (under && over) {
         // Strictly inside the bracket; in the extra trials, its middle (the secant has not been enough).
-        const double low = std::min(under->log_scale, over->log_scale), high = std::max(under->log_scale, over->log_scale);
+        const double low = std::min(under->log_scale, over->log_scale);
+        const double high = std::max(under->log_scale, over->log_scale);
+        const double margin = 0.1 * (high - low);
         const double next = t + 1 >= kScaleTrialsPerBases
                                 ? (low + high) / 2
-                                : std::clamp(from.log_scale + step, low + 0.1 * (high - low), high - 0.1 * (high - low));
+                                : std::clamp(from.log_scale + step, low + margin, high - margin);
         step = next - here.log_scale;
       }
       previous = here;

@@ -210,14 +210,15 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   std::vector<int32_t> quantised =
       closed_loop_indices(trajectories_, pca_.basis, pca_coefficients_, e.coded, knobs.coefficient_step, threads_,
                           measure == Measure::kModelled ? &modelled_error : nullptr, fractions);
-  const std::vector<int32_t> nearest = quantised;
+  const bool modelled_rounding = measure == Measure::kModelled && knobs.rounding.lambda > 0;
+  const std::vector<int32_t> nearest = modelled_rounding ? quantised : std::vector<int32_t>();
   ByteWriter coefficient_out;
   coefficient_out.put_varint(input_.index);
   coefficient_out.put_varint(n);
   coefficient_out.put_f64(knobs.coefficient_step);
   const RoundingRequest rounding{&fractions, knobs.rounding};
   encode_coefficients(plan_, quantised, n, coefficient_out, threads_, rounding);
-  if (measure == Measure::kModelled && knobs.rounding.lambda > 0)
+  if (modelled_rounding)
     modelled_error += rounding_error_change(e.coded.basis.transpose() * e.coded.basis, nearest, quantised, fractions,
                                             n, v_count, knobs.coefficient_step, threads_);
   e.coefficient_payload = coefficient_out.take();
