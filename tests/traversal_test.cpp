@@ -21,6 +21,14 @@ Connectivity connectivity_of(const Animation& a) {
   return encode_connectivity(a.vertices, a.triangles, out);
 }
 
+// One frame of two sheets of columns x rows vertices in a shuffled input order: what the coefficient coder's tests
+// fill with values of their own.
+Animation shuffled_sheets(uint32_t columns, uint32_t rows) {
+  procedural::SheetOptions o;
+  o.columns = columns, o.rows = rows, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
+  return procedural::make_sheet_animation(o);
+}
+
 void expect_valid_plan(const TraversalPlan& plan, uint32_t vertices) {
   std::vector<uint32_t> sorted = plan.order;
   std::sort(sorted.begin(), sorted.end());
@@ -134,9 +142,7 @@ TEST(CoefficientCoder, CoherentResidualSignsCostLess) {
 // Enough indices and vertices for several lanes and many fit blocks: the lanes and the blocks' wavefront decoded on
 // 1, 2 or 3 threads give the same integers, and a damaged lane is refused (not hung on) on any of them.
 TEST(CoefficientCoder, LanesAndWavefrontAgreeOnAnyThreadCount) {
-  procedural::SheetOptions o;
-  o.columns = 130, o.rows = 100, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
-  Animation a = procedural::make_sheet_animation(o);
+  Animation a = shuffled_sheets(130, 100);
   TraversalPlan plan = plan_traversal(connectivity_of(a));
   const uint32_t bases = 24;
   ASSERT_GE(coefficient_lanes(bases, a.vertices), 3u);
@@ -169,9 +175,7 @@ TEST(CoefficientCoder, LanesAndWavefrontAgreeOnAnyThreadCount) {
 // one step from its nearest; and the stream is smaller than the nearest integers' for an added error far under the
 // bits it saves at the model's lambda.
 TEST(CoefficientCoder, RoundingByRateDecodesAsCodedAndCostsLess) {
-  procedural::SheetOptions o;
-  o.columns = 60, o.rows = 50, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
-  Animation a = procedural::make_sheet_animation(o);
+  Animation a = shuffled_sheets(60, 50);
   TraversalPlan plan = plan_traversal(connectivity_of(a));
   const uint32_t bases = 12;
   std::mt19937 random(7);
@@ -223,9 +227,7 @@ TEST(CoefficientCoder, RoundingByRateDecodesAsCodedAndCostsLess) {
 // Columns equal to an earlier vertex's (seam copies) are sent as twins: they come back exactly, on any thread count,
 // whichever of the two the traversal reaches first, and cost far less than columns of their own.
 TEST(CoefficientCoder, TwinColumnsAreCopiedNotCoded) {
-  procedural::SheetOptions o;
-  o.columns = 40, o.rows = 30, o.frames = 1, o.components = 2, o.shuffle_vertices = true;
-  Animation a = procedural::make_sheet_animation(o);
+  Animation a = shuffled_sheets(40, 30);
   TraversalPlan plan = plan_traversal(connectivity_of(a));
   const uint32_t bases = 12, v_count = a.vertices;
   std::vector<int32_t> distinct(size_t(v_count) * bases);  // smooth over the sheet
