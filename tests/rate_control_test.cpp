@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cobra/cobra.hpp"
+#include "codec/rate_control.hpp"
 #include "codec/segment_encoder.hpp"
 #include "coders/connectivity/connectivity.hpp"
 #include "procedural_animation.hpp"
@@ -110,6 +111,34 @@ TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
   EXPECT_GT(exact.squared_error, 1.05 * nearest_error) << "the rounding moved too little to test anything";
   EXPECT_NEAR(modelled.squared_error / exact.squared_error, 1.0, 1e-3);
   EXPECT_EQ(modelled.coefficient_payload, exact.coefficient_payload);
+}
+
+// N_B whose truncation error exceeds a squared-error goal are ruled out without a trial, and rightly: even with
+// the finest steps their encodes miss the goal.
+TEST(RateControl, BasesBeyondReachOfTheGoalAreNotTried) {
+  Animation a = wave();
+  ByteWriter connectivity_out;
+  const TraversalPlan plan = plan_traversal(encode_connectivity(a.vertices, a.triangles, connectivity_out));
+  const SegmentFrames frames{a.positions.data(), 0, a.frames, a.vertices, 0};
+  TrajectoryView view(frames.positions, a.frames, a.vertices);
+  const TrajectoryGram gram = trajectory_gram(view, 1);
+  const double energy = gram.matrix.trace();  // of the centred trajectories
+  RateGoal goal;
+  goal.value = 1e-3 * energy;
+  const RateControlFixed fixed;
+  const SegmentEncoder segment(frames, view, gram, pca_request(goal, fixed, a.frames, a.vertices, energy), plan, 2);
+  RateControlStats stats;
+  const SegmentEncoding e = rate_control(segment, goal, fixed, &stats);
+  EXPECT_TRUE(stats.met);
+  EXPECT_LE(e.squared_error, goal.value);
+  EXPECT_GE(stats.bases_out_of_reach, 1) << "the search never came near N_B the bound rules out: test nothing";
+  for (uint32_t n = 1; n <= segment.max_bases() && segment.truncation_error(n) > goal.value; ++n) {
+    Knobs k;
+    k.bases = n;
+    k.coefficient_step = segment.finest_coefficient_step(n);
+    k.basis_step = segment.finest_basis_step(n, k.scheme);
+    EXPECT_GT(segment.encode(k).squared_error, goal.value) << n << " bases";
+  }
 }
 
 TEST(RateControl, SearchCostIsBounded) {

@@ -138,6 +138,7 @@ class Search {
   AtBases best_at(uint32_t n) {
     auto cached = tried_.find(n);
     if (cached != tried_.end()) return cached->second;
+    if (out_of_reach(n)) return ruled_out(n);
     std::vector<SegmentEncoding> trials;
     const AtBases result = trials_at(n, nearest_scale(n), trials);
     return recorded(n, result, trials);
@@ -196,6 +197,19 @@ class Search {
       scale *= std::exp(step);
     }
     return result;
+  }
+
+  // Whether no knobs at n bases can meet a squared-error goal: whatever the decoder builds is an affine rank-n
+  // approximation of the positions, whose error is at least the PCA's truncation error (Eckart-Young). Trials there
+  // were a fifth of chickenCrossing's at KG 0.3. The first N_B is always tried, so that a closest trial exists.
+  bool out_of_reach(uint32_t n) const {
+    return goal_.kind == RateGoal::Kind::kSquaredError && (best_ || closest_) &&
+           segment_.truncation_error(n) > goal_.value;
+  }
+
+  AtBases ruled_out(uint32_t n) {
+    ++stats_.bases_out_of_reach;
+    return tried_[n] = AtBases{};
   }
 
   AtBases recorded(uint32_t n, const AtBases& result, std::vector<SegmentEncoding>& trials) {
@@ -259,7 +273,13 @@ class Search {
       // other (which is farther), so they run side by side with the same results as one after the other.
       std::vector<uint32_t> midpoints;
       for (uint32_t n : {below ? (below + best) / 2 : 0u, above <= most ? (best + above + 1) / 2 : 0u})
-        if (n != 0 && n != best && !tried_.count(n)) midpoints.push_back(n);
+        if (n != 0 && n != best && !tried_.count(n)) {
+          if (out_of_reach(n)) {
+            ruled_out(n);
+          } else {
+            midpoints.push_back(n);
+          }
+        }
       if (midpoints.empty()) break;
       std::vector<double> starts;
       for (uint32_t n : midpoints) starts.push_back(nearest_scale(n));

@@ -37,6 +37,7 @@ struct RateControlFixed {  // knobs the caller fixed (0 = free)
 struct RateControlStats {
   int trials = 0;
   int bases_tried = 0;
+  int bases_out_of_reach = 0;  // N_B ruled out without a trial: their truncation error alone misses the goal
   bool met = false;
 };
 
