@@ -114,5 +114,23 @@ TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
   EXPECT_LT(double(bytes[1]), 0.95 * double(bytes[0])) << bytes[1] << " B against the nearest's " << bytes[0];
 }
 
+// Rate control weighs most N_B on one trial near the target and searches only the best to it: at most two trials per
+// N_B tried, the final exact measurement included (searching each N_B to the target took 15 trials for these 6),
+// the target still met closely.
+TEST(RealData, RateControlWeighsMostBasesOnOneTrial) {
+  const fs::path chicken = data_directory() / "chickenCrossing" / "chickenCrossing";
+  if (!fs::exists(chicken.string() + ".pc2"))
+    GTEST_SKIP() << "chickenCrossing not in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  const Animation a = read_animation(chicken.string() + ".pc2", chicken.string() + ".obj");
+  EncodeOptions o;
+  o.target_kg = 0.3;
+  EncodeReport r;
+  const Animation back = decode(encode(a, o, &r));
+  EXPECT_GE(r.bases_estimated, r.bases_tried / 2) << r.bases_estimated << " of " << r.bases_tried << " N_B";
+  EXPECT_LE(r.trial_encodes, 2 * r.bases_tried) << r.trial_encodes << " trials for " << r.bases_tried << " N_B";
+  EXPECT_LE(kg_error(a, back), 0.3);
+  EXPECT_GE(kg_error(a, back), 0.97 * 0.3);
+}
+
 }  // namespace
 }  // namespace cobra

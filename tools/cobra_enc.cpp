@@ -35,7 +35,10 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["means_bytes"] = r.means_bytes;
   j["target"] = r.target;
   j["target_met"] = r.target_met;
-  j["search"] = {{"trial_encodes", r.trial_encodes}, {"bases_tried", r.bases_tried}};
+  j["search"] = {{"trial_encodes", r.trial_encodes},
+                 {"bases_tried", r.bases_tried},
+                 {"bases_estimated", r.bases_estimated},
+                 {"bases_out_of_reach", r.bases_out_of_reach}};
   j["segments"] = nlohmann::json::array();
   for (const SegmentReport& s : r.segments)
     j["segments"].push_back({{"first_frame", s.first_frame}, {"frames", s.frames}, {"bases", s.bases},

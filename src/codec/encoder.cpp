@@ -469,6 +469,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       r.bases = std::max(r.bases, e.knobs.bases);
       r.trial_encodes += segments[i].stats.trials;
       r.bases_tried += segments[i].stats.bases_tried;
+      r.bases_estimated += segments[i].stats.bases_estimated;
+      r.bases_out_of_reach += segments[i].stats.bases_out_of_reach;
       met = met && segments[i].stats.met;
       SegmentReport sr;
       sr.first_frame = e.model.first_frame;

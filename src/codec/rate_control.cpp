@@ -26,6 +26,12 @@ constexpr double kBasesHeadroom = 2.0;
 // equal-error split (the scale search then meets the target). A fixed 0.7 coded the twelve shared animations
 // smallest but made the basis-heavy fox_survey 1.7% larger at KG 0.05 (docs/results/rounding_by_rate.md).
 constexpr double kRoundedStepCut = 0.3;
+// While N_B is searched for a squared-error goal, a trial whose error lands within this factor of the aim stands for
+// its N_B on its own: its bytes are carried to the aim along the segment's rate slope, learnt on the first N_B (bytes
+// fall as about error^-0.2..-0.4). Only the chosen N_B is then searched to the aim. A trial or two less per N_B.
+constexpr double kEstimateWithin = 1.1;
+constexpr double kDefaultRateSlope = 0.3;
+constexpr int kEstimatesSearched = 3;  // -d log bytes / d log error until the first N_B measured it
 
 class Search {
  public:
@@ -46,6 +52,7 @@ class Search {
   struct AtBases {
     std::optional<double> objective;  // of the best feasible trial (none: the goal was not met at these bases)
     double scale = 1;
+    bool estimated = false;  // objective and scale carried to the aim from one trial (kEstimateWithin)
   };
 
   // Whether a step is left to the search (a raw basis has no step).
@@ -140,12 +147,31 @@ class Search {
     if (cached != tried_.end()) return cached->second;
     if (out_of_reach(n)) return ruled_out(n);
     std::vector<SegmentEncoding> trials;
-    const AtBases result = trials_at(n, nearest_scale(n), trials);
+    const AtBases result = trials_at(n, nearest_scale(n), trials, may_estimate());
+    if (!rate_slope_) rate_slope_ = measured_rate_slope(trials);
     return recorded(n, result, trials);
   }
 
+  // Whether a trial near the aim may stand for its N_B: once the first N_B has measured the rate slope, while N_B is
+  // searched for a squared-error goal.
+  bool may_estimate() const {
+    return goal_.kind == RateGoal::Kind::kSquaredError && rate_slope_ && !fixed_.bases && free_steps();
+  }
+
+  // -d log bytes / d log error between the first and the last trial at one N_B, if they differ enough to tell.
+  static double measured_rate_slope(const std::vector<SegmentEncoding>& trials) {
+    if (trials.size() >= 2) {
+      const SegmentEncoding &a = trials.front(), &b = trials.back();
+      const double error_change = std::log(b.squared_error / a.squared_error);
+      const double bytes_change = std::log(double(b.bytes()) / double(a.bytes()));
+      if (std::fabs(error_change) > 0.02 && std::isfinite(bytes_change))
+        return std::clamp(-bytes_change / error_change, 0.05, 1.0);
+    }
+    return kDefaultRateSlope;
+  }
+
   // The trials at n bases from a starting scale. Touches nothing shared, so several N_B can be tried side by side.
-  AtBases trials_at(uint32_t n, double scale, std::vector<SegmentEncoding>& trials) const {
+  AtBases trials_at(uint32_t n, double scale, std::vector<SegmentEncoding>& trials, bool estimate) const {
     AtBases result;
     // Secant steps in log-log on the last two trials; once trials lie on both sides of the goal, between the
     // closest of each side instead (regula falsi): measures move with the steps only roughly monotonically on
@@ -171,6 +197,13 @@ class Search {
         result.scale = scale;
       }
       if (ok && m >= kCloseEnough * goal_.value) break;
+      if (estimate && t == 0 && std::fabs(std::log(m) - aim) < std::log(kEstimateWithin)) {
+        // Errors grow about linearly with the scale (slope 1 in log-log).
+        result.objective = double(e.bytes()) * std::exp(*rate_slope_ * (std::log(m) - aim));
+        result.scale = scale * std::exp(aim - std::log(m));
+        result.estimated = true;
+        break;
+      }
       const Point here{std::log(scale), std::log(m)};
       std::optional<Point>& side = ok ? under : over;
       if (!side || std::fabs(here.log_measure - aim) < std::fabs(side->log_measure - aim)) side = here;
@@ -214,6 +247,7 @@ class Search {
 
   AtBases recorded(uint32_t n, const AtBases& result, std::vector<SegmentEncoding>& trials) {
     ++stats_.bases_tried;
+    stats_.bases_estimated += result.estimated;
     for (SegmentEncoding& e : trials) keep(std::move(e));
     return tried_[n] = result;
   }
@@ -286,13 +320,25 @@ class Search {
       std::vector<std::vector<SegmentEncoding>> trials(midpoints.size());
       std::vector<AtBases> results(midpoints.size());
       parallel_for(int64_t(midpoints.size()), segment_.threads(), [&](int64_t k) {
-        results[size_t(k)] = trials_at(midpoints[size_t(k)], starts[size_t(k)], trials[size_t(k)]);
+        results[size_t(k)] = trials_at(midpoints[size_t(k)], starts[size_t(k)], trials[size_t(k)], may_estimate());
       });
       for (size_t k = 0; k < midpoints.size(); ++k) {
         const AtBases r = recorded(midpoints[k], results[k], trials[k]);
         const double v = r.objective ? *r.objective : std::numeric_limits<double>::infinity();
         if (v < best_value) best = midpoints[k], best_value = v;
       }
+    }
+    // The best estimate searched to the aim, while one is below the best measured objective: neighbouring N_B lie
+    // within a few tenths of a percent, about as far as an estimate may be off.
+    for (int k = 0; k < kEstimatesSearched; ++k) {
+      std::optional<uint32_t> lowest;
+      for (const auto& [n, r] : tried_)
+        if (r.estimated && (!lowest || *r.objective < *tried_[*lowest].objective)) lowest = n;
+      if (!lowest || (best_ && *tried_[*lowest].objective >= objective(*best_))) break;
+      AtBases& chosen = tried_[*lowest];
+      std::vector<SegmentEncoding> trials;
+      chosen = trials_at(*lowest, chosen.scale, trials, false);
+      for (SegmentEncoding& e : trials) keep(std::move(e));
     }
   }
 
@@ -303,6 +349,7 @@ class Search {
   const std::function<void(int)>& on_trial_;
   std::map<uint32_t, AtBases> tried_;
   std::optional<SegmentEncoding> best_, closest_;
+  std::optional<double> rate_slope_;
 };
 
 }  // namespace
