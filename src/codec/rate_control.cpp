@@ -29,7 +29,7 @@ constexpr double kRoundedStepCut = 0.3;
 // While N_B is searched for a squared-error goal, a trial whose error lands within this factor of the aim stands for
 // its N_B on its own: its bytes are carried to the aim along the segment's rate slope, learnt on the first N_B (bytes
 // fall as about error^-0.2..-0.4). Only the chosen N_B is then searched to the aim. A trial or two less per N_B.
-constexpr double kEstimateWithin = 1.1;
+constexpr double kEstimateWithin = 1.2;
 constexpr double kDefaultRateSlope = 0.3;
 constexpr int kEstimatesSearched = 3;  // -d log bytes / d log error until the first N_B measured it
 
