@@ -28,10 +28,12 @@ constexpr double kBasesHeadroom = 2.0;
 constexpr double kRoundedStepCut = 0.3;
 // While N_B is searched for a squared-error goal, a trial whose error lands within this factor of the aim stands for
 // its N_B on its own: its bytes are carried to the aim along the segment's rate slope, learnt on the first N_B (bytes
-// fall as about error^-0.2..-0.4). Only the chosen N_B is then searched to the aim. A trial or two less per N_B.
+// fall as about error^-0.2..-0.4). Only the lowest estimate is then searched to the aim, and the next while one beats
+// the best measured objective (up to kEstimatesSearched). A trial or two less per N_B; 20% took 128 trials over the
+// twelve shared animations at KG 0.3 where 10% took 140, for the same bytes within 0.005%.
 constexpr double kEstimateWithin = 1.2;
-constexpr double kDefaultRateSlope = 0.3;
-constexpr int kEstimatesSearched = 3;  // -d log bytes / d log error until the first N_B measured it
+constexpr double kDefaultRateSlope = 0.3;  // -d log bytes / d log error until the first N_B measured it
+constexpr int kEstimatesSearched = 3;
 
 class Search {
  public:
