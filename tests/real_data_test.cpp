@@ -115,8 +115,8 @@ TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
 }
 
 // Rate control weighs most N_B on one trial near the target and searches only the best to it: at most two trials per
-// N_B tried, the final exact measurement included (searching each N_B to the target took 15 trials for these 6),
-// the target still met closely.
+// N_B tried, the final exact measurement included (searching each N_B to the target took 19 trials for 7), the target
+// still met closely.
 TEST(RealData, RateControlWeighsMostBasesOnOneTrial) {
   const fs::path chicken = data_directory() / "chickenCrossing" / "chickenCrossing";
   if (!fs::exists(chicken.string() + ".pc2"))

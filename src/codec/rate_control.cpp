@@ -27,12 +27,12 @@ constexpr double kBasesHeadroom = 2.0;
 // smallest but made the basis-heavy fox_survey 1.7% larger at KG 0.05 (docs/results/rounding_by_rate.md).
 constexpr double kRoundedStepCut = 0.3;
 // While N_B is searched for a squared-error goal, a trial whose error lands within this factor of the aim stands for
-// its N_B on its own: its bytes are carried to the aim along the segment's rate slope, learnt on the first N_B (bytes
-// fall as about error^-0.2..-0.4). Only the lowest estimate is then searched to the aim, and the next while one beats
-// the best measured objective (up to kEstimatesSearched). A trial or two less per N_B; 20% took 128 trials over the
-// twelve shared animations at KG 0.3 where 10% took 140, for the same bytes within 0.005%.
+// its N_B on its own: its bytes are carried to the aim along a rate slope of kRateSlope (bytes fall as about
+// error^-0.2..-0.4 on the shared animations). Only the lowest estimate is then searched to the aim, and the next
+// while one beats the best measured objective (up to kEstimatesSearched). A trial or two less per N_B
+// (docs/results/scaling.md, "Rate control: fewer trials").
 constexpr double kEstimateWithin = 1.2;
-constexpr double kDefaultRateSlope = 0.3;  // -d log bytes / d log error until the first N_B measured it
+constexpr double kRateSlope = 0.3;  // -d log bytes / d log error; 0.2 and 0.4 took more trials for no fewer bytes
 constexpr int kEstimatesSearched = 3;
 
 class Search {
@@ -150,26 +150,12 @@ class Search {
     if (out_of_reach(n)) return ruled_out(n);
     std::vector<SegmentEncoding> trials;
     const AtBases result = trials_at(n, nearest_scale(n), trials, may_estimate());
-    if (!rate_slope_) rate_slope_ = measured_rate_slope(trials);
     return recorded(n, result, trials);
   }
 
-  // Whether a trial near the aim may stand for its N_B: once the first N_B has measured the rate slope, while N_B is
-  // searched for a squared-error goal.
+  // Whether a trial near the aim may stand for its N_B: while N_B is searched for a squared-error goal.
   bool may_estimate() const {
-    return goal_.kind == RateGoal::Kind::kSquaredError && rate_slope_ && !fixed_.bases && free_steps();
-  }
-
-  // -d log bytes / d log error between the first and the last trial at one N_B, if they differ enough to tell.
-  static double measured_rate_slope(const std::vector<SegmentEncoding>& trials) {
-    if (trials.size() >= 2) {
-      const SegmentEncoding &a = trials.front(), &b = trials.back();
-      const double error_change = std::log(b.squared_error / a.squared_error);
-      const double bytes_change = std::log(double(b.bytes()) / double(a.bytes()));
-      if (std::fabs(error_change) > 0.02 && std::isfinite(bytes_change))
-        return std::clamp(-bytes_change / error_change, 0.05, 1.0);
-    }
-    return kDefaultRateSlope;
+    return goal_.kind == RateGoal::Kind::kSquaredError && !fixed_.bases && free_steps();
   }
 
   // The trials at n bases from a starting scale. Touches nothing shared, so several N_B can be tried side by side.
@@ -201,7 +187,7 @@ class Search {
       if (ok && m >= kCloseEnough * goal_.value) break;
       if (estimate && t == 0 && std::fabs(std::log(m) - aim) < std::log(kEstimateWithin)) {
         // Errors grow about linearly with the scale (slope 1 in log-log).
-        result.objective = double(e.bytes()) * std::exp(*rate_slope_ * (std::log(m) - aim));
+        result.objective = double(e.bytes()) * std::exp(kRateSlope * (std::log(m) - aim));
         result.scale = scale * std::exp(aim - std::log(m));
         result.estimated = true;
         break;
@@ -351,7 +337,6 @@ class Search {
   const std::function<void(int)>& on_trial_;
   std::map<uint32_t, AtBases> tried_;
   std::optional<SegmentEncoding> best_, closest_;
-  std::optional<double> rate_slope_;
 };
 
 }  // namespace
