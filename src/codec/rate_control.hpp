@@ -6,8 +6,8 @@
 // (at high rate each stream's bits fall by 1/2 log2 per halving of its squared error, so the optimal errors are in
 // proportion to the symbol counts, V*N_B : 3F*(N_B+1)); one scale then moves both. The scale is found by secant
 // steps on the measured error (or size), N_B by a bracketing search on the rate (or KG). For a KG target, N_B the
-// truncation error rules out get no trial, and past the first N_B one trial near the target stands for each; only
-// the best is searched to the target. Typical cost: 8-16 trial encodes, each a fraction of the PCA's cost.
+// truncation error rules out get no trial, and one trial near the target stands for each other; only the best is
+// searched to the target. Typical cost: 8-16 trial encodes, each a fraction of the PCA's cost.
 #pragma once
 #include <cstdint>
 #include <functional>
