@@ -18,6 +18,23 @@ Animation wave() {
   return procedural::make_sheet_animation(o);
 }
 
+// What a SegmentEncoder of the whole animation as one segment is built from.
+struct WholeSegment {
+  explicit WholeSegment(const Animation& a)
+      : plan(plan_of(a)),
+        frames{a.positions.data(), 0, a.frames, a.vertices, 0},
+        view(frames.positions, a.frames, a.vertices),
+        gram(trajectory_gram(view, 1)) {}
+  static TraversalPlan plan_of(const Animation& a) {
+    ByteWriter connectivity_out;
+    return plan_traversal(encode_connectivity(a.vertices, a.triangles, connectivity_out));
+  }
+  TraversalPlan plan;
+  SegmentFrames frames;
+  TrajectoryView view;
+  TrajectoryGram gram;
+};
+
 TEST(RateControl, KgTargetIsMetAndNotOvershotByMuch) {
   Animation a = wave();
   for (double target : {0.5, 0.2, 0.05}) {
@@ -91,14 +108,10 @@ TEST(RateControl, FixedBasesAreKeptWhileStepsAreSearched) {
 // the decoder's reconstruction, with the rounding as without.
 TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
   Animation a = wave();
-  ByteWriter connectivity_out;
-  const TraversalPlan plan = plan_traversal(encode_connectivity(a.vertices, a.triangles, connectivity_out));
-  const SegmentFrames frames{a.positions.data(), 0, a.frames, a.vertices, 0};
-  TrajectoryView view(frames.positions, a.frames, a.vertices);
-  const TrajectoryGram gram = trajectory_gram(view, 1);
+  const WholeSegment w(a);
   PcaRequest request;
   request.max_bases = 16;
-  const SegmentEncoder segment(frames, view, gram, request, plan, 2);
+  const SegmentEncoder segment(w.frames, w.view, w.gram, request, w.plan, 2);
   Knobs k;
   k.bases = 12;
   // A thousandth of the energy each for the coefficients and the basis.
@@ -117,16 +130,13 @@ TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
 // the finest steps their encodes miss the goal.
 TEST(RateControl, BasesBeyondReachOfTheGoalAreNotTried) {
   Animation a = wave();
-  ByteWriter connectivity_out;
-  const TraversalPlan plan = plan_traversal(encode_connectivity(a.vertices, a.triangles, connectivity_out));
-  const SegmentFrames frames{a.positions.data(), 0, a.frames, a.vertices, 0};
-  TrajectoryView view(frames.positions, a.frames, a.vertices);
-  const TrajectoryGram gram = trajectory_gram(view, 1);
-  const double energy = gram.matrix.trace();  // of the centred trajectories
+  const WholeSegment w(a);
+  const double energy = w.gram.matrix.trace();  // of the centred trajectories
   RateGoal goal;
   goal.value = 1e-3 * energy;
   const RateControlFixed fixed;
-  const SegmentEncoder segment(frames, view, gram, pca_request(goal, fixed, a.frames, a.vertices, energy), plan, 2);
+  const SegmentEncoder segment(w.frames, w.view, w.gram, pca_request(goal, fixed, a.frames, a.vertices, energy),
+                               w.plan, 2);
   RateControlStats stats;
   const SegmentEncoding e = rate_control(segment, goal, fixed, &stats);
   EXPECT_TRUE(stats.met);
