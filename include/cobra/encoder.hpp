@@ -138,7 +138,7 @@ struct EncodeReport {
   bool target_met = false;  // false only if no setting could reach it (e.g. a max error below float precision)
   int trial_encodes = 0;    // rate-control cost: trial encodes after the one PCA
   int bases_tried = 0;        // N_B values tried, over all segments
-  int bases_estimated = 0;    // of those, weighed on one trial near the target instead of searched to it
+  int bases_estimated = 0;    // of those, weighed on one trial near the target (the best then searched to it)
   int bases_out_of_reach = 0; // N_B ruled out without a trial (their truncation error alone misses the target)
   std::vector<SegmentReport> segments;
   std::vector<Clip> clips;

@@ -147,7 +147,7 @@ class Search {
   AtBases best_at(uint32_t n) {
     auto cached = tried_.find(n);
     if (cached != tried_.end()) return cached->second;
-    if (out_of_reach(n)) return ruled_out(n);
+    if (ruled_out(n)) return tried_[n];
     std::vector<SegmentEncoding> trials;
     const AtBases result = trials_at(n, nearest_scale(n), trials, may_estimate());
     return recorded(n, result, trials);
@@ -220,17 +220,17 @@ class Search {
     return result;
   }
 
-  // Whether no knobs at n bases can meet a squared-error goal: whatever the decoder builds is an affine rank-n
-  // approximation of the positions, whose error is at least the PCA's truncation error (Eckart-Young). Trials there
-  // were a fifth of chickenCrossing's at KG 0.3. The first N_B is always tried, so that a closest trial exists.
-  bool out_of_reach(uint32_t n) const {
-    return goal_.kind == RateGoal::Kind::kSquaredError && (best_ || closest_) &&
-           segment_.truncation_error(n) > goal_.value;
-  }
-
-  AtBases ruled_out(uint32_t n) {
+  // Records n as tried without a trial if no knobs at n bases can meet a squared-error goal: whatever the decoder
+  // builds is an affine rank-n approximation of the positions, whose error is at least the PCA's truncation error
+  // (Eckart-Young). Trials there were a fifth of chickenCrossing's at KG 0.3. The first N_B is always tried, so
+  // that a closest trial exists.
+  bool ruled_out(uint32_t n) {
+    if (goal_.kind != RateGoal::Kind::kSquaredError || !(best_ || closest_) ||
+        segment_.truncation_error(n) <= goal_.value)
+      return false;
     ++stats_.bases_out_of_reach;
-    return tried_[n] = AtBases{};
+    tried_[n] = AtBases{};
+    return true;
   }
 
   AtBases recorded(uint32_t n, const AtBases& result, std::vector<SegmentEncoding>& trials) {
@@ -295,13 +295,7 @@ class Search {
       // other (which is farther), so they run side by side with the same results as one after the other.
       std::vector<uint32_t> midpoints;
       for (uint32_t n : {below ? (below + best) / 2 : 0u, above <= most ? (best + above + 1) / 2 : 0u})
-        if (n != 0 && n != best && !tried_.count(n)) {
-          if (out_of_reach(n)) {
-            ruled_out(n);
-          } else {
-            midpoints.push_back(n);
-          }
-        }
+        if (n != 0 && n != best && !tried_.count(n) && !ruled_out(n)) midpoints.push_back(n);
       if (midpoints.empty()) break;
       std::vector<double> starts;
       for (uint32_t n : midpoints) starts.push_back(nearest_scale(n));
@@ -319,13 +313,13 @@ class Search {
     // The best estimate searched to the aim, while one is below the best measured objective: neighbouring N_B lie
     // within a few tenths of a percent, about as far as an estimate may be off.
     for (int k = 0; k < kEstimatesSearched; ++k) {
-      std::optional<uint32_t> lowest;
-      for (const auto& [n, r] : tried_)
-        if (r.estimated && (!lowest || *r.objective < *tried_[*lowest].objective)) lowest = n;
-      if (!lowest || (best_ && *tried_[*lowest].objective >= objective(*best_))) break;
-      AtBases& chosen = tried_[*lowest];
+      auto lowest = tried_.end();
+      for (auto it = tried_.begin(); it != tried_.end(); ++it)
+        if (it->second.estimated && (lowest == tried_.end() || *it->second.objective < *lowest->second.objective))
+          lowest = it;
+      if (lowest == tried_.end() || (best_ && *lowest->second.objective >= objective(*best_))) break;
       std::vector<SegmentEncoding> trials;
-      chosen = trials_at(*lowest, chosen.scale, trials, false);
+      lowest->second = trials_at(lowest->first, lowest->second.scale, trials, false);
       for (SegmentEncoding& e : trials) keep(std::move(e));
     }
   }

@@ -39,7 +39,7 @@ struct RateControlStats {
   int trials = 0;
   int bases_tried = 0;
   int bases_out_of_reach = 0;  // N_B ruled out without a trial: their truncation error alone misses the goal
-  int bases_estimated = 0;     // N_B weighed on one trial near the aim (rate_control.cpp, kEstimateWithin)
+  int bases_estimated = 0;     // N_B weighed on one trial near the aim, the best then searched to it (kEstimateWithin)
   bool met = false;
 };
 
