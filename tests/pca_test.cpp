@@ -152,5 +152,33 @@ TEST(TrajectoryPca, PlannersVectorsServeWhenEnoughOfThemWereFound) {
   EXPECT_NEAR(reused_error, solved_error, 1e-3 * solved_error);
 }
 
+// Rate control asks for twice the vectors its first guess needs but takes the planner's from least_headroom times on.
+TEST(TrajectoryPca, PlannersVectorsServeFromTheLeastHeadroomOn) {
+  Animation a = animation_for_lanczos();
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  TrajectoryGram gram = trajectory_gram(x, 2);
+  find_leading_eigenvalues(gram, 15, 2);
+  const Eigen::Index found = gram.leading_eigenvectors.cols();
+  ASSERT_GE(found, 15);
+  // A residual energy that takes 10 vectors: found / 10 >= 1.5, short of the headroom of 2.
+  const Eigen::Index needed = 10;
+  ASSERT_LT(found, 2 * needed);
+  const double energy = gram.matrix.diagonal().sum();
+  PcaRequest request;
+  request.max_bases = 3 * found;
+  request.residual_energy = energy - gram.leading_eigenvalues.head(needed).sum() + 1e-12 * energy;
+  ASSERT_GT(energy - gram.leading_eigenvalues.head(needed - 1).sum(), request.residual_energy);
+  request.headroom = 2.0;
+  request.least_headroom = 1.4;
+  const TrajectoryPca reused = trajectory_pca(x, gram, request, 2);
+  ASSERT_EQ(reused.basis.cols(), found);
+  for (Eigen::Index i = 0; i < found; ++i) {
+    const Eigen::VectorXd v = gram.leading_eigenvectors.col(i);
+    EXPECT_TRUE(reused.basis.col(i) == v || reused.basis.col(i) == -v) << "vector " << i;
+  }
+  request.least_headroom = 2.0;  // now the vectors found are too few: a solve for all 2 x 10
+  EXPECT_EQ(trajectory_pca(x, gram, request, 2).basis.cols(), 2 * needed);
+}
+
 }  // namespace
 }  // namespace cobra

@@ -189,14 +189,15 @@ TrajectoryPca trajectory_pca(const TrajectoryView& x, const TrajectoryGram& gram
     // are: each Lanczos run costs more than the one before, so skip the doublings they rule out.
     const Eigen::Index known = wanted_count(gram.leading_eigenvalues, pca.energy, request, rank_bound);
     k = known >= 0 ? std::max<Eigen::Index>(known, 1) : 2 * gram.leading_eigenvalues.size();
-    // The planner's partial solve found vectors too: they serve if they cover the request with half its headroom
-    // (rate control rarely searches that far above its first guess), and spare a second Lanczos run of about the
-    // same cost (chickenCrossing: 97 vectors against 122, ~100 ms).
+    // The planner's partial solve found vectors too: they serve if they cover the request with its least headroom,
+    // and spare a second Lanczos run of about the same cost (chickenCrossing: 97 vectors against 122, ~100 ms; the
+    // 1000 x 35k clip: 195 against 276, 2.2 s).
     PcaRequest bare = request;
     bare.headroom = 1.0;
     const Eigen::Index needed = wanted_count(gram.leading_eigenvalues, pca.energy, bare, rank_bound);
     const Eigen::Index found = gram.leading_eigenvectors.cols();
-    if (known >= 0 && found > 0 && double(found) >= 0.5 * double(needed + known)) {
+    const double least = std::min(request.least_headroom, request.headroom);
+    if (known >= 0 && found > 0 && double(found) >= least * double(needed)) {
       pairs = {gram.leading_eigenvalues, gram.leading_eigenvectors};
       keep = known;  // at most `found`: clamped to the vectors below
     }

@@ -60,6 +60,9 @@ struct PcaRequest {
   Eigen::Index max_bases = 0;   // never more vectors than this
   double residual_energy = 0;   // enough vectors that at most this much energy is left out (0: max_bases of them)
   double headroom = 1.0;        // then this many times as many (rate control searches above its first guess)
+  // Vectors the segment planner already found serve when they are at least this many times the count before
+  // headroom: fewer than `headroom` asks for, but a second Lanczos run costs about as much as the first.
+  double least_headroom = 1.0;
 };
 
 // The leading eigenvectors of the Gram. Small Grams (n <= kFullSolveSize) get a full self-adjoint solve,

@@ -21,6 +21,9 @@ constexpr double kFarUnder = 0.9;  // a best trial under this share of the goal 
 // The N_B search starts where truncation alone uses this share of the aimed error, and rarely ends beyond twice that.
 constexpr double kStartTruncationShare = 0.3;
 constexpr double kBasesHeadroom = 2.0;
+// Over the twelve shared animations at KG 0.05, 0.1, 0.3 and 1, the N_B chosen was at most 1.26x the start: vectors
+// the planner found serve from 1.4x the start on (the search then goes no higher).
+constexpr double kBasesLeastHeadroom = 1.4;
 // Rounding by rate adds error at a given step and saves the more bits the more of the stream the coefficients are:
 // with it, the coefficient step starts at 1 - kRoundedStepCut x (the coefficients' share of the symbols) of the
 // equal-error split (the scale search then meets the target). A fixed 0.7 coded the twelve shared animations
@@ -357,6 +360,7 @@ PcaRequest pca_request(const RateGoal& goal, const RateControlFixed& fixed, uint
   }
   r.residual_energy = kStartTruncationShare * aimed_squared_error(goal, frames, vertices, energy);
   r.headroom = kBasesHeadroom;
+  r.least_headroom = kBasesLeastHeadroom;
   return r;
 }
 
