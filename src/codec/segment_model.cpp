@@ -27,9 +27,9 @@ constexpr int kRowsPerPass = 12;    // output rows (4 frames x 3 axes) sharing e
 // and either coefficient storage (int16 converts to float exactly) give the same floats.
 using Lanes = float __attribute__((vector_size(4 * kLanes)));  // GCC vectors: one AVX register, or two SSE ones
 
+#if defined(__wasm_simd128__)
 // kLanes coefficients as floats into v (by reference: a vector passed by value changes ABI between the clones).
 inline __attribute__((always_inline)) void load_lanes(const float* c, Lanes& v) { std::memcpy(&v, c, sizeof v); }
-#if defined(__wasm_simd128__)
 // Clang 14 scalarises every int16 -> float vector conversion on WebAssembly (lane by lane); a widening load and
 // the magic-number conversion stay vectors: the bits of 1.5 * 2^23 + x read as a float are exactly 1.5 * 2^23 + x
 // (ulp 1 there), so subtracting 1.5 * 2^23 gives float(x) exactly for |x| < 2^22. (GCC vectorises the plain loop.)
