@@ -3,7 +3,8 @@
 encoder change (a rounding, a search rule) is worth once rate control has chosen its knobs around it. Arguments
 after '--' go to cobra_enc as they are (e.g. -- --coefficient-rounding nearest).
 Usage: COBRA_DATA=../shared/data scripts/target_bytes.py [--kg 0.3] [--build build] [-- cobra_enc options]
-Prints per animation the stream bytes, bpfv, KG and trial encodes, then the total bytes."""
+Prints per animation the stream bytes, bpfv, KG and trial encodes, and how far above its start the N_B search went
+(the N_B chosen and the highest weighed, over the start: the largest over the segments), then the total bytes."""
 import argparse, json, os, subprocess, sys, tempfile
 from pathlib import Path
 
@@ -28,8 +29,12 @@ def main():
             subprocess.run([str(encoder), f"{source}.pc2", "--mesh", f"{source}.obj", "--kg", args.kg, "-o",
                             str(stream), "-f", "-q", "--stats", str(stats)] + passed, check=True)
             report = json.load(open(stats))
+            searched = [s for s in report["segments"] if s["search_start_bases"]]
+            reach = (f" chosen/start={max(s['bases'] / s['search_start_bases'] for s in searched):.2f}"
+                     f" highest/start={max(s['highest_bases_weighed'] / s['search_start_bases'] for s in searched):.2f}"
+                     if searched else "")
             print(f"{folder.name} {report['total_bytes']} bpfv={report['bpfv']:.4f} kg={report['kg_error']:.4f} "
-                  f"trials={report['search']['trial_encodes']}")
+                  f"trials={report['search']['trial_encodes']}{reach}")
             total += report["total_bytes"]
     print(f"total {total}")
 

@@ -151,6 +151,28 @@ TEST(RateControl, BasesBeyondReachOfTheGoalAreNotTried) {
   }
 }
 
+// The report says where each segment's N_B search started and how high it went (what the PCA's vectors must cover);
+// with N_B given there is no search.
+TEST(RateControl, ReportsHowFarTheBasesSearchReached) {
+  EncodeReport r;
+  encode(wave(), EncodeOptions(), &r);
+  ASSERT_FALSE(r.segments.empty());
+  for (const SegmentReport& s : r.segments) {
+    EXPECT_GT(s.search_start_bases, 0u);
+    EXPECT_GE(s.highest_bases_weighed, s.search_start_bases);
+    EXPECT_GE(s.highest_bases_weighed, s.bases) << "the N_B chosen was weighed";
+  }
+  EncodeOptions given;
+  given.bases = 6;
+  EncodeReport fixed;
+  encode(wave(), given, &fixed);
+  ASSERT_FALSE(fixed.segments.empty());
+  for (const SegmentReport& s : fixed.segments) {
+    EXPECT_EQ(s.search_start_bases, 0u);
+    EXPECT_EQ(s.highest_bases_weighed, 0u);
+  }
+}
+
 TEST(RateControl, SearchCostIsBounded) {
   EncodeReport r;
   encode(wave(), EncodeOptions(), &r);

@@ -44,7 +44,9 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
     j["segments"].push_back({{"first_frame", s.first_frame}, {"frames", s.frames}, {"bases", s.bases},
                              {"bytes", s.bytes}, {"kg_error", s.kg_error}, {"max_error", s.max_error},
                              {"first_frame_max_error", s.first_frame_max_error},
-                             {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump}});
+                             {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump},
+                             {"search_start_bases", s.search_start_bases},
+                             {"highest_bases_weighed", s.highest_bases_weighed}});
   j["clips"] = nlohmann::json::array();
   for (const Clip& c : r.clips) j["clips"].push_back({{"name", c.name}, {"first_frame", c.first_frame}, {"frames", c.frames}, {"frame_rate", c.frame_rate}});
   j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";

@@ -116,6 +116,9 @@ struct SegmentReport {
   // Against the previous segment: the largest change of error between its last frame and this one's first, per
   // vertex (what shows as a jump at the seam; 0 for the first segment).
   double seam_jump = 0;
+  // Rate control's N_B search: the N_B it started from (the truncation error's guess) and the highest it weighed;
+  // 0 when N_B was given.
+  uint32_t search_start_bases = 0, highest_bases_weighed = 0;
 };
 
 // What the encoder did and what its own reconstruction (bit-identical to the decoder's) measures.

@@ -482,6 +482,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       sr.first_frame_max_error = e.frame_max_errors.front();
       sr.last_frame_max_error = e.frame_max_errors.back();
       sr.seam_jump = i ? seam_jump(segments[i - 1], segments[i]) : 0.0;
+      sr.search_start_bases = segments[i].stats.start_bases;
+      sr.highest_bases_weighed = segments[i].stats.highest_bases;
       r.segments.push_back(sr);
     }
     r.kg_error = kg(squared_error);

@@ -21,8 +21,9 @@ constexpr double kFarUnder = 0.9;  // a best trial under this share of the goal 
 // The N_B search starts where truncation alone uses this share of the aimed error, and rarely ends beyond twice that.
 constexpr double kStartTruncationShare = 0.3;
 constexpr double kBasesHeadroom = 2.0;
-// Over the twelve shared animations at KG 0.05, 0.1, 0.3 and 1, the N_B chosen was at most 1.26x the start: vectors
-// the planner found serve from 1.4x the start on (the search then goes no higher).
+// Over the twelve shared animations at KG 0.05, 0.1, 0.3 and 1, the N_B chosen was at most 1.18x the start and the
+// highest weighed 1.59x (scripts/target_bytes.py --kg K prints both): vectors the planner found serve from 1.4x the
+// start on (the search then goes no higher).
 constexpr double kBasesLeastHeadroom = 1.4;
 // Rounding by rate adds error at a given step and saves the more bits the more of the stream the coefficients are:
 // with it, the coefficient step starts at 1 - kRoundedStepCut x (the coefficients' share of the symbols) of the
@@ -265,6 +266,7 @@ class Search {
     uint32_t start = 1;
     const double aimed = aimed_squared_error();
     while (start < most && segment_.truncation_error(start) > kStartTruncationShare * aimed) ++start;
+    stats_.start_bases = start;
     auto up = [&](uint32_t n) { return std::min(most, std::max(n + 1, uint32_t(std::lround(n * kBasesFactor)))); };
     auto down = [&](uint32_t n) { return std::max(1u, std::min(n - 1, uint32_t(std::lround(n / kBasesFactor)))); };
 
@@ -325,6 +327,8 @@ class Search {
       lowest->second = trials_at(lowest->first, lowest->second.scale, trials, false);
       for (SegmentEncoding& e : trials) keep(std::move(e));
     }
+    // Those ruled out lie below the start (the truncation error falls with N_B), which is always tried.
+    stats_.highest_bases = tried_.rbegin()->first;
   }
 
   const SegmentEncoder& segment_;

@@ -40,6 +40,9 @@ struct RateControlStats {
   int bases_tried = 0;
   int bases_out_of_reach = 0;  // N_B ruled out without a trial: their truncation error alone misses the goal
   int bases_estimated = 0;     // N_B weighed on one trial near the aim, the best then searched to it (kEstimateWithin)
+  // Where the N_B search started (from the truncation error) and the highest N_B it weighed: how far above its start
+  // it reaches, which sets how many PCA vectors it needs (kBasesLeastHeadroom). 0 when N_B was not searched.
+  uint32_t start_bases = 0, highest_bases = 0;
   bool met = false;
 };
 
