@@ -14,6 +14,7 @@ set(COBRA_DECODER_SOURCES
   coders/basis/basis_residuals.cpp
   coders/basis/basis_decoder.cpp
   coders/connectivity/draco_mesh.cpp
+  coders/connectivity/mesh_neighbours.cpp
   coders/connectivity/vertex_map.cpp
   coders/connectivity/connectivity_decoder.cpp
   coders/coefficients/traversal_plan.cpp
