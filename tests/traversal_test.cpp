@@ -11,6 +11,7 @@
 #include "coders/coefficients/neighbour_fit.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
+#include "coders/connectivity/mesh_neighbours.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -262,20 +263,87 @@ TEST(CoefficientCoder, TwinColumnsAreCopiedNotCoded) {
   EXPECT_LT(double(twinned_bytes.size()), 0.8 * double(near_bytes.size()));
 }
 
+// A grid of columns x rows vertices cut along `cuts` columns into strips, as exporters cut UV seams: the cells right
+// of a cut use copies of the cut column's vertices. Vertex numbers are shuffled, so only the mesh says where copies
+// are. twin_of gives each copy's original (the smaller number of the two).
+struct SeamedGrid {
+  uint32_t vertices = 0;
+  std::vector<Triangle> triangles;
+  std::vector<uint32_t> twin_of;
+};
+
+SeamedGrid seamed_grid(uint32_t columns, uint32_t rows, const std::vector<uint32_t>& cuts, uint32_t seed) {
+  std::vector<uint32_t> id(size_t(columns) * rows), copy_id(size_t(columns) * rows, kNoTwin);
+  uint32_t next = 0;
+  for (uint32_t& x : id) x = next++;
+  for (uint32_t c : cuts)
+    for (uint32_t r = 0; r < rows; ++r) copy_id[size_t(r) * columns + c] = next++;
+  std::vector<uint32_t> shuffled(next);
+  for (uint32_t v = 0; v < next; ++v) shuffled[v] = v;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(seed));
+  SeamedGrid g;
+  g.vertices = next;
+  g.twin_of.assign(next, kNoTwin);
+  for (size_t k = 0; k < id.size(); ++k) {
+    if (copy_id[k] == kNoTwin) continue;
+    const uint32_t a = shuffled[id[k]], b = shuffled[copy_id[k]];
+    g.twin_of[std::max(a, b)] = std::min(a, b);
+  }
+  for (uint32_t r = 0; r + 1 < rows; ++r)
+    for (uint32_t c = 0; c + 1 < columns; ++c) {
+      // The cell's left corners are the copies when a cut runs along its left side.
+      auto corner = [&](uint32_t rr, uint32_t cc, bool left) {
+        const size_t k = size_t(rr) * columns + cc;
+        return shuffled[left && copy_id[k] != kNoTwin ? copy_id[k] : id[k]];
+      };
+      const uint32_t a = corner(r, c, true), b = corner(r, c + 1, false), d = corner(r + 1, c, true),
+                     e = corner(r + 1, c + 1, false);
+      g.triangles.push_back({a, b, e});
+      g.triangles.push_back({a, e, d});
+    }
+  return g;
+}
+
+// Seam copies are found through the mesh: after the first of each seam, a copy's original is a neighbour of its
+// neighbours' twins, so each costs a couple of bits where a number in the shuffled order would cost log2 V.
+TEST(CoefficientTwins, SeamCopiesAreFoundAcrossTheSeam) {
+  const SeamedGrid g = seamed_grid(60, 40, {12, 30, 47}, 5);
+  const MeshNeighbours mesh = mesh_neighbours(g.vertices, g.triangles);
+  const size_t twins =
+      size_t(std::count_if(g.twin_of.begin(), g.twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
+  ASSERT_EQ(twins, 3u * 40);
+  ByteWriter out;
+  encode_twins(g.twin_of, mesh, out);
+  const std::vector<uint8_t> bytes = out.take();
+  ByteReader in(bytes.data(), bytes.size(), "twins");
+  EXPECT_EQ(decode_twins(in, mesh, g.vertices), g.twin_of);
+  EXPECT_TRUE(in.at_end());
+  // The decisions cost at most their zero-order entropy (the contexts do better), and the sources about 3 bits each.
+  // Format 4 coded each source as a number from the previous one, log2 V = 11 bits: 274 bytes in all here, not 101.
+  const double p = double(twins) / g.vertices;
+  const double decision_bits = -double(g.vertices) * (p * std::log2(p) + (1 - p) * std::log2(1 - p));
+  EXPECT_LT(8.0 * double(bytes.size()), decision_bits + 3.0 * double(twins)) << bytes.size() << " bytes";
+}
+
 TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {
   // Vertex 2 equals 0, vertex 3 equals 1 but is all zeros.
   const std::vector<int32_t> q = {5, 0, 5, 0, /* index 1 */ -2, 0, -2, 0};
   const std::vector<uint32_t> twin_of = find_twins(q, 2, 4);
   EXPECT_EQ(twin_of, (std::vector<uint32_t>{kNoTwin, kNoTwin, 0, kNoTwin}));
+  const MeshNeighbours mesh = mesh_neighbours(4, {{0, 1, 2}, {1, 3, 2}});
   ByteWriter out;
-  encode_twins(twin_of, out);
+  encode_twins(twin_of, mesh, out);
   std::vector<uint8_t> bytes = out.take();
   ByteReader in(bytes.data(), bytes.size(), "twins");
-  EXPECT_EQ(decode_twins(in, 4), twin_of);
-  // The same map read as one of 2 vertices: vertex 2 does not exist, and a count above the vertices is refused.
+  EXPECT_EQ(decode_twins(in, mesh, 4), twin_of);
+  // The same map read as one of no vertices: a count above the vertices is refused.
   ByteReader short_in(bytes.data(), bytes.size(), "twins");
-  EXPECT_THROW(decode_twins(short_in, 0), Error);
-  // Garbage maps never name a source at or after their vertex.
+  EXPECT_THROW(decode_twins(short_in, mesh_neighbours(0, {}), 0), Error);
+  // A twin's source must be an earlier vertex that is no twin.
+  ByteWriter refused;
+  EXPECT_THROW(encode_twins({kNoTwin, 0, 1, kNoTwin}, mesh, refused), Error);
+  // Garbage maps never name a source at or after their vertex, nor one that is a twin.
+  const MeshNeighbours six = mesh_neighbours(6, {{0, 1, 2}, {1, 3, 2}, {2, 3, 4}, {3, 5, 4}});
   std::mt19937 rng(9);
   for (int trial = 0; trial < 300; ++trial) {
     ByteWriter framed;
@@ -286,8 +354,8 @@ TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {
     std::vector<uint8_t> b = framed.take();
     ByteReader garbage(b.data(), b.size(), "twins");
     try {
-      const std::vector<uint32_t> map = decode_twins(garbage, 6);
-      for (uint32_t v = 0; v < 6; ++v) EXPECT_TRUE(map[v] == kNoTwin || map[v] < v);
+      const std::vector<uint32_t> map = decode_twins(garbage, six, 6);
+      for (uint32_t v = 0; v < 6; ++v) EXPECT_TRUE(map[v] == kNoTwin || (map[v] < v && map[map[v]] == kNoTwin));
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::kCorrupt);
     }

@@ -12,8 +12,10 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 // 3: the vertex map coded by candidates and ranks, and the basis residuals in classes, with adaptive contexts; twin
 //    vertices in COEF.
 // 4: the fitted weights solved on a schedule (every index below 16, then ever more sparsely), a coefficient lane per
-//    2^17 coefficients (older streams are refused).
-constexpr uint32_t kFormatVersion = 4;
+//    2^17 coefficients.
+// 5: the twin map's sources found over the mesh: candidates across seams, else a rank among the sources so far
+//    (older streams are refused).
+constexpr uint32_t kFormatVersion = 5;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
 

@@ -9,7 +9,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& pl
                                          uint32_t vertices, int threads) {
   const size_t steps = plan.order.size(), stride = bases;
   if (steps != vertices) in.fail("traversal and vertex counts differ");
-  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, decode_twins(in, vertices));
+  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, decode_twins(in, plan.neighbours, vertices));
   const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
   if (lanes != coefficient_lanes(bases, vertices))
     in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +

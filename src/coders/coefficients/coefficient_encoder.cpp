@@ -98,7 +98,7 @@ std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalP
                   return value;
                 });
 
-  encode_twins(twin_of, out);
+  encode_twins(twin_of, plan.neighbours, out);
   const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
   std::vector<std::vector<uint8_t>> lane_bytes(lanes);
   parallel_for(lanes, threads, [&](int64_t l) {

@@ -5,14 +5,17 @@
 // column is left alone: it costs next to nothing to code.
 //
 // Stream: varint count T of twin vertices; if T > 0, varint length and a range-coded blob: per vertex v in input
-// order a decision "twin" (context: whether v - 1 was one); for a twin, its source u < v as a signed integer, the
-// difference from (the previous twin's source + 1) (0 before the first): seams' copies come in runs that follow the
-// originals.
+// order a decision "twin" (contexts: whether v - 1 was one, whether a neighbour of v below it is in a twin group,
+// whether v is on a boundary). A twin's source is a vertex below it that is no twin. Seams are boundaries, and the
+// copies along them are neighbours of one another's sources, so the source is first sought among candidates the mesh
+// suggests (TwinGroups in the .cpp): a hit and its place in the list; else the source's side of the boundary split
+// and its rank there among the sources so far, as a difference from (the previous twin's source + 1)'s rank.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "coders/coefficients/traversal_plan.hpp"
+#include "coders/connectivity/mesh_neighbours.hpp"
 #include "common/byte_stream.hpp"
 
 namespace cobra {
@@ -23,9 +26,10 @@ constexpr uint32_t kNoTwin = UINT32_MAX;
 // Cost O(N_B V) expected (hashing).
 std::vector<uint32_t> find_twins(const std::vector<int32_t>& quantised, uint32_t bases, uint32_t vertices);
 
-void encode_twins(const std::vector<uint32_t>& twin_of, ByteWriter& out);
-// Each twin's source is an earlier vertex (refused otherwise).
-std::vector<uint32_t> decode_twins(ByteReader& in, uint32_t vertices);
+// mesh: the neighbours of the input vertices (TraversalPlan::neighbours). Each twin's source must be an earlier vertex
+// that is no twin (what find_twins gives; refused otherwise).
+void encode_twins(const std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh, ByteWriter& out);
+std::vector<uint32_t> decode_twins(ByteReader& in, const MeshNeighbours& mesh, uint32_t vertices);
 
 // Per traversal step the earlier step whose values it copies (the first-coded vertex of its twin group), or kNoTwin.
 std::vector<uint32_t> twin_copy_steps(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of);

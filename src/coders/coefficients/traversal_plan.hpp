@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "coders/connectivity/connectivity.hpp"
+#include "coders/connectivity/mesh_neighbours.hpp"
 
 namespace cobra {
 
@@ -25,6 +26,7 @@ struct TraversalPlan {
   std::vector<PredictionKind> kind;
   std::vector<uint32_t> ref_begin;  // refs of step s are refs[ref_begin[s] .. ref_begin[s + 1])
   std::vector<uint32_t> refs;       // input vertices
+  MeshNeighbours neighbours;        // over input vertices: what the twin map predicts its sources from
 };
 
 // Cost O(T) time and memory.
