@@ -18,6 +18,7 @@ set(COBRA_DECODER_SOURCES
   coders/connectivity/vertex_map.cpp
   coders/connectivity/connectivity_decoder.cpp
   coders/coefficients/traversal_plan.cpp
+  coders/coefficients/plan_across_seams.cpp
   coders/coefficients/neighbour_fit.cpp
   coders/coefficients/coefficient_twins.cpp
   coders/coefficients/coefficient_decoder.cpp

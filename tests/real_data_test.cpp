@@ -132,5 +132,21 @@ TEST(RealData, RateControlWeighsMostBasesOnOneTrial) {
   EXPECT_GE(kg_error(a, back), 0.97 * 0.3);
 }
 
+// cesiumman's seams: 935 of its 3,273 vertices are copies, and its mesh falls into 311 islands. The twin map over the
+// mesh and predictions across the welded seams took it from 0.787 to 0.706 bpfv at KG 0.3; issue 14's goal for short
+// clips is 1.5x under the 1.123 it started from, 0.749.
+TEST(RealData, SeamHeavyCharacterMeetsTheShortClipGoal) {
+  const fs::path cesiumman = data_directory() / "cesiumman" / "cesiumman";
+  if (!fs::exists(cesiumman.string() + ".pc2"))
+    GTEST_SKIP() << "cesiumman not in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  const Animation a = read_animation(cesiumman.string() + ".pc2", cesiumman.string() + ".obj");
+  EncodeOptions o;
+  o.target_kg = 0.3;
+  const std::vector<uint8_t> stream = encode(a, o);
+  EXPECT_LE(kg_error(a, decode(stream)), 0.3);
+  const double bpfv = 8.0 * double(stream.size()) / (double(a.frames) * a.vertices);
+  EXPECT_LT(bpfv, 1.123 / 1.5) << bpfv << " bpfv";
+}
+
 }  // namespace
 }  // namespace cobra

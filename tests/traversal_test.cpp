@@ -9,6 +9,7 @@
 #include "coders/coefficients/coefficient_lane.hpp"
 #include "coders/coefficients/coefficient_twins.hpp"
 #include "coders/coefficients/neighbour_fit.hpp"
+#include "coders/coefficients/plan_across_seams.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
 #include "coders/connectivity/mesh_neighbours.hpp"
@@ -270,6 +271,7 @@ struct SeamedGrid {
   uint32_t vertices = 0;
   std::vector<Triangle> triangles;
   std::vector<uint32_t> twin_of;
+  std::vector<uint32_t> row, column;  // of each vertex on the grid
 };
 
 SeamedGrid seamed_grid(uint32_t columns, uint32_t rows, const std::vector<uint32_t>& cuts, uint32_t seed) {
@@ -284,7 +286,14 @@ SeamedGrid seamed_grid(uint32_t columns, uint32_t rows, const std::vector<uint32
   SeamedGrid g;
   g.vertices = next;
   g.twin_of.assign(next, kNoTwin);
+  g.row.resize(next);
+  g.column.resize(next);
   for (size_t k = 0; k < id.size(); ++k) {
+    for (uint32_t x : {id[k], copy_id[k]}) {
+      if (x == kNoTwin) continue;
+      g.row[shuffled[x]] = uint32_t(k / columns);
+      g.column[shuffled[x]] = uint32_t(k % columns);
+    }
     if (copy_id[k] == kNoTwin) continue;
     const uint32_t a = shuffled[id[k]], b = shuffled[copy_id[k]];
     g.twin_of[std::max(a, b)] = std::min(a, b);
@@ -323,6 +332,56 @@ TEST(CoefficientTwins, SeamCopiesAreFoundAcrossTheSeam) {
   const double p = double(twins) / g.vertices;
   const double decision_bits = -double(g.vertices) * (p * std::log2(p) + (1 - p) * std::log2(1 - p));
   EXPECT_LT(8.0 * double(bytes.size()), decision_bits + 3.0 * double(twins)) << bytes.size() << " bytes";
+}
+
+TraversalPlan plan_of(const SeamedGrid& g) {
+  ByteWriter out;
+  return plan_traversal(encode_connectivity(g.vertices, g.triangles, out));
+}
+
+// Of the steps a plan predicts (not the copies): how many have parallelograms, how many predict from the previous
+// seed (nothing coded around them), and the sum of |value - prediction| for values smooth over the grid.
+struct PlanQuality {
+  size_t parallelograms = 0, seeds = 0;
+  double error = 0;
+};
+
+PlanQuality plan_quality(const TraversalPlan& plan, const SeamedGrid& g) {
+  std::vector<int32_t> value(g.vertices);
+  for (uint32_t v = 0; v < g.vertices; ++v)
+    value[v] = int32_t(std::lround(1000 * std::sin(0.05 * g.column[v] + 0.04 * g.row[v])));
+  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, g.twin_of);
+  PlanQuality q;
+  for (size_t s = 0; s < plan.order.size(); ++s) {
+    if (copy_from[s] != kNoTwin) continue;
+    q.parallelograms += plan.kind[s] == PredictionKind::kParallelogram;
+    q.seeds += plan.kind[s] == PredictionKind::kPrevious;
+    q.error += std::abs(double(value[plan.order[s]] - predict_step(plan, s, value.data(), 1)));
+  }
+  return q;
+}
+
+// Welded, the strips of a grid cut along every column (islands as small as cesiumman's: 311 on 3,273 vertices)
+// predict across their cuts: the same order, references only to earlier steps, and each strip after the first
+// starts from the one before instead of from the previous strip's seed.
+TEST(PlanAcrossSeams, KeepsTheOrderAndPredictsAcrossTheCuts) {
+  std::vector<uint32_t> cuts;
+  for (uint32_t c = 1; c < 59; ++c) cuts.push_back(c);
+  const SeamedGrid g = seamed_grid(60, 40, cuts, 5);
+  const TraversalPlan plan = plan_of(g);
+  const TraversalPlan welded = plan_across_seams(plan, g.twin_of);
+  EXPECT_EQ(welded.order, plan.order);
+  expect_valid_plan(welded, g.vertices);
+  const PlanQuality before = plan_quality(plan, g), after = plan_quality(welded, g);
+  EXPECT_EQ(before.seeds, cuts.size() + 1);
+  EXPECT_EQ(after.seeds, 1u);
+  EXPECT_GT(after.parallelograms, before.parallelograms);
+  EXPECT_LT(after.error, 0.9 * before.error) << before.error << " -> " << after.error;
+  // Without twins nothing is welded: every step predicts as the plan does.
+  const PlanQuality unwelded = plan_quality(plan_across_seams(plan, std::vector<uint32_t>(g.vertices, kNoTwin)), g);
+  EXPECT_EQ(unwelded.parallelograms, before.parallelograms);
+  EXPECT_EQ(unwelded.seeds, before.seeds);
+  EXPECT_EQ(unwelded.error, before.error);
 }
 
 TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {

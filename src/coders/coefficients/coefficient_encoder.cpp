@@ -5,6 +5,7 @@
 #include "coders/coefficients/coefficient_lane.hpp"
 #include "coders/coefficients/coefficient_wavefront.hpp"
 #include "coders/coefficients/neighbour_fit.hpp"
+#include "coders/coefficients/plan_across_seams.hpp"
 #include "common/parallel.hpp"
 
 namespace cobra {
@@ -54,13 +55,37 @@ struct PredictedValues {
 // cost about the same, and weighing every step was a sixth of a trial encode.
 constexpr size_t kChoiceBlocks = 64;
 
+// The choice blocks' residuals under the fitted weights (index 0 has none), block by block side by side. Twins
+// copy values equal to their source's, so the values and every prediction are the same with or without them.
+void weigh_fitted(const FitNeighbourhoods& neighbourhoods, uint32_t bases, PredictedValues& p, int threads) {
+  const size_t steps = neighbourhoods.steps, stride = p.stride;
+  const size_t spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
+  p.choice_steps.clear();
+  for (size_t s = 0; s < steps; ++s)
+    if ((s / kFitLanes) % spacing == 0) p.choice_steps.push_back(s);
+  const size_t choices = p.choice_steps.size(), choice_blocks = (choices + kFitLanes - 1) / kFitLanes;
+  p.fitted.assign(choices * bases, 0);
+  parallel_for(int64_t(choice_blocks), threads, [&](int64_t c) {
+    BlockFit fit(neighbourhoods, size_t(c) * spacing);
+    for (uint32_t i = 1; i < bases; ++i) {
+      fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
+      if (refits_at(i)) fit.solve();
+      for (size_t l = 0; l < fit.steps(); ++l) {
+        const size_t s = fit.first_step() + l;
+        p.fitted[size_t(i) * choices + size_t(c) * kFitLanes + l] =
+            int32_t(p.values[s * stride + i] - clamp_prediction(fit.predict(l, p.values.data(), stride, i)));
+      }
+    }
+  });
+}
+
 // Per index the cheapest of the fitted, the plan's and no prediction, weighed on the nearest integers over the
 // choice blocks' steps coded (not the twins); then the values settled against those predictors (rounded by rate
 // with fractions); then the lanes, appended to `out` after the twin map. Returns the values coded, step-major.
 std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan,
                                      const FitNeighbourhoods& neighbourhoods, const PredictedValues& p,
-                                     uint32_t bases, const std::vector<uint32_t>& twin_of, ByteWriter& out,
-                                     int threads) {
+                                     uint32_t bases, const std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh,
+                                     ByteWriter& out, int threads) {
   const size_t steps = plan.order.size(), stride = p.stride;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
   const size_t choices = p.choice_steps.size();
@@ -98,7 +123,7 @@ std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalP
                   return value;
                 });
 
-  encode_twins(twin_of, plan.neighbours, out);
+  encode_twins(twin_of, mesh, out);
   const uint32_t lanes = coefficient_lanes(bases, uint32_t(steps));
   std::vector<std::vector<uint8_t>> lane_bytes(lanes);
   parallel_for(lanes, threads, [&](int64_t l) {
@@ -135,26 +160,8 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   p.exponents.resize(bases);
   for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
 
-  // The choice blocks' residuals under the fitted weights (index 0 has none), block by block side by side. Twins
-  // copy values equal to their source's, so the values and every prediction are the same with or without them.
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
-  const size_t spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
-  for (size_t s = 0; s < steps; ++s)
-    if ((s / kFitLanes) % spacing == 0) p.choice_steps.push_back(s);
-  const size_t choices = p.choice_steps.size(), choice_blocks = (choices + kFitLanes - 1) / kFitLanes;
-  p.fitted.assign(choices * bases, 0);
-  parallel_for(int64_t(choice_blocks), threads, [&](int64_t c) {
-    BlockFit fit(neighbourhoods, size_t(c) * spacing);
-    for (uint32_t i = 1; i < bases; ++i) {
-      fit.add_index(p.values.data(), stride, i - 1, fit_scale(p.exponents[i - 1]));
-      if (refits_at(i)) fit.solve();
-      for (size_t l = 0; l < fit.steps(); ++l) {
-        const size_t s = fit.first_step() + l;
-        p.fitted[size_t(i) * choices + size_t(c) * kFitLanes + l] =
-            int32_t(p.values[s * stride + i] - clamp_prediction(fit.predict(l, p.values.data(), stride, i)));
-      }
-    }
-  });
+  weigh_fitted(neighbourhoods, bases, p, threads);
 
   // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
   // which on a few scattered ones (horse_gallop's 17 chance matches) is the more. Under 1% of the vertices
@@ -162,13 +169,18 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   const TraversalPlan step_plan = plan_in_steps(plan);
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
-  std::vector<int32_t> coded = code_with_twins(plan, step_plan, neighbourhoods, p, bases, no_twins, plain, threads);
+  std::vector<int32_t> coded =
+      code_with_twins(plan, step_plan, neighbourhoods, p, bases, no_twins, plan.neighbours, plain, threads);
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
   const size_t twins = size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
   if (twins > 0 && twins * 100 >= steps) {
+    // With twins the decoder predicts across the seams they weld (plan_across_seams.hpp).
+    const TraversalPlan welded = plan_across_seams(plan, twin_of);
+    const FitNeighbourhoods welded_neighbourhoods = fit_neighbourhoods(welded);
+    weigh_fitted(welded_neighbourhoods, bases, p, threads);
     ByteWriter twinned;
-    std::vector<int32_t> twinned_coded =
-        code_with_twins(plan, step_plan, neighbourhoods, p, bases, twin_of, twinned, threads);
+    std::vector<int32_t> twinned_coded = code_with_twins(welded, plan_in_steps(welded), welded_neighbourhoods, p,
+                                                         bases, twin_of, plan.neighbours, twinned, threads);
     if (twinned.size() < plain.size()) {
       plain = std::move(twinned);
       coded = std::move(twinned_coded);

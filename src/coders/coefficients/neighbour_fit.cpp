@@ -163,8 +163,12 @@ void from_step_major(const TraversalPlan& plan, const int32_t* values, size_t st
 
 TraversalPlan plan_in_steps(const TraversalPlan& plan) {
   const std::vector<uint32_t> step_of = steps_of_vertices(plan);
-  TraversalPlan p = plan;
-  for (uint32_t& r : p.refs) r = step_of[r];
+  TraversalPlan p;  // the mesh is not needed in steps
+  p.kind = plan.kind;
+  p.ref_begin = plan.ref_begin;
+  p.refs.reserve(plan.refs.size());
+  for (uint32_t r : plan.refs) p.refs.push_back(step_of[r]);
+  p.order.resize(plan.order.size());
   for (size_t s = 0; s < p.order.size(); ++s) p.order[s] = uint32_t(s);
   return p;
 }

@@ -33,6 +33,8 @@ class PlanBuilder {
   explicit PlanBuilder(const Connectivity& c) : c_(c), mesh_(build_mesh(c)), coded_(c.vertices, 0) {
     plan_.ref_begin.push_back(0);
     plan_.neighbours = mesh_neighbours(c.vertices, c.triangles);
+    for (const Triangle& t : c.triangles)
+      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) plan_.triangles.push_back(t);
   }
 
   TraversalPlan build() {

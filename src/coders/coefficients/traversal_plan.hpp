@@ -26,7 +26,9 @@ struct TraversalPlan {
   std::vector<PredictionKind> kind;
   std::vector<uint32_t> ref_begin;  // refs of step s are refs[ref_begin[s] .. ref_begin[s + 1])
   std::vector<uint32_t> refs;       // input vertices
-  MeshNeighbours neighbours;        // over input vertices: what the twin map predicts its sources from
+  // The mesh over input vertices, for side data and for predictions across seams (plan_across_seams.hpp).
+  MeshNeighbours neighbours;        // what the twin map predicts its sources from
+  std::vector<Triangle> triangles;  // the connectivity's, degenerate ones left out
 };
 
 // Cost O(T) time and memory.
