@@ -79,6 +79,32 @@ TEST(Traversal, InteriorVerticesUseParallelograms) {
   EXPECT_GT(parallelograms, plan.order.size() * 8 / 10);
 }
 
+// Most constrained first: on a grid whose cells are split along random diagonals (valences 4 to 8), a vertex is coded
+// when it completes coded triangles, so most steps average two parallelograms or more: 756 of these 900, where a
+// breadth-first walk, reaching many vertices from one coded triangle, made 619.
+TEST(Traversal, MostConstrainedVerticesComeFirst) {
+  const uint32_t n = 30;
+  std::vector<Triangle> triangles;
+  std::mt19937 rng(3);
+  for (uint32_t r = 0; r + 1 < n; ++r)
+    for (uint32_t c = 0; c + 1 < n; ++c) {
+      const uint32_t a = r * n + c, b = a + 1, d = a + n, e = d + 1;
+      if (rng() & 1) {
+        triangles.push_back({a, b, e});
+        triangles.push_back({a, e, d});
+      } else {
+        triangles.push_back({a, b, d});
+        triangles.push_back({b, e, d});
+      }
+    }
+  ByteWriter out;
+  const TraversalPlan plan = plan_traversal(encode_connectivity(n * n, triangles, out));
+  size_t two_or_more = 0;
+  for (size_t s = 0; s < plan.order.size(); ++s)
+    two_or_more += plan.kind[s] == PredictionKind::kParallelogram && plan.ref_begin[s + 1] - plan.ref_begin[s] >= 6;
+  EXPECT_GT(two_or_more, plan.order.size() * 8 / 10) << two_or_more << " of " << plan.order.size();
+}
+
 TEST(Traversal, RoundedMeanIsExactAndRoundsHalfUp) {
   EXPECT_EQ(rounded_mean(7, 2), 4);
   EXPECT_EQ(rounded_mean(-7, 2), -3);

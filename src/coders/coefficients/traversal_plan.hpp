@@ -1,8 +1,8 @@
 // The order in which vertices' coefficient vectors are coded and, for each, how it is predicted from vertices coded
 // before it. Built from the connectivity alone, so encoder and decoder build the same plan.
 //
-// The walk is a breadth-first traversal of OpenMesh half-edges over Draco's points, seeded at the lowest unvisited
-// point of each component. A vertex is predicted by the average of every parallelogram a + b - c it completes
+// The walk goes over OpenMesh half-edges on Draco's points, seeded at the lowest unvisited point of each component,
+// most constrained point first (the one completing the most triangles with coded corners; traversal_plan.cpp). A vertex is predicted by the average of every parallelogram a + b - c it completes
 // (triangle (v, a, b) with a, b coded, c the far vertex across edge ab, coded); else by the average of its coded
 // neighbours; else (first vertex of a component) from the previous seed. Vertices no triangle uses come last, each
 // predicted from the one before. Points that are split copies of an already coded vertex cost nothing.
