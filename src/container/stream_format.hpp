@@ -13,8 +13,9 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 //    vertices in COEF.
 // 4: the fitted weights solved on a schedule (every index below 16, then ever more sparsely), a coefficient lane per
 //    2^17 coefficients.
-// 5: the twin map's sources found over the mesh: candidates across seams, else a rank among the sources so far
-//    (older streams are refused).
+// 5: the twin map's sources found over the mesh (candidates across seams, else a rank among the sources so far);
+//    with twins, predictions across the seams they weld; the traversal most constrained first (older streams are
+//    refused).
 constexpr uint32_t kFormatVersion = 5;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
