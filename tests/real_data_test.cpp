@@ -133,8 +133,8 @@ TEST(RealData, RateControlWeighsMostBasesOnOneTrial) {
 }
 
 // cesiumman's seams: 935 of its 3,273 vertices are copies, and its mesh falls into 311 islands. The twin map over the
-// mesh and predictions across the welded seams took it from 0.787 to 0.706 bpfv at KG 0.3; issue 14's goal for short
-// clips is 1.5x under the 1.123 it started from, 0.749.
+// mesh and the walk and predictions across the welded seams took it from 0.787 to 0.644 bpfv at KG 0.3 (format 4 to
+// 5, the traversal order included); issue 14's goal for short clips is 1.5x under the 1.123 it started from, 0.749.
 TEST(RealData, SeamHeavyCharacterMeetsTheShortClipGoal) {
   const fs::path cesiumman = data_directory() / "cesiumman" / "cesiumman";
   if (!fs::exists(cesiumman.string() + ".pc2"))

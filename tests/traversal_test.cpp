@@ -387,27 +387,27 @@ PlanQuality plan_quality(const TraversalPlan& plan, const SeamedGrid& g) {
   return q;
 }
 
-// Welded, the strips of a grid cut along every column (islands as small as cesiumman's: 311 on 3,273 vertices)
-// predict across their cuts: the same order, references only to earlier steps, and each strip after the first
-// starts from the one before instead of from the previous strip's seed.
-TEST(PlanAcrossSeams, KeepsTheOrderAndPredictsAcrossTheCuts) {
+// Welded, the strips of a grid cut along every column (islands as small as cesiumman's: 311 on 3,273 vertices) are
+// walked and predicted as one sheet: a valid plan (every vertex once, references only to earlier steps) whose twin
+// groups are coded together, a single seed where each strip had its own, more parallelograms and smaller errors.
+TEST(PlanAcrossSeams, WalksAndPredictsAcrossTheCuts) {
   std::vector<uint32_t> cuts;
   for (uint32_t c = 1; c < 59; ++c) cuts.push_back(c);
   const SeamedGrid g = seamed_grid(60, 40, cuts, 5);
   const TraversalPlan plan = plan_of(g);
   const TraversalPlan welded = plan_across_seams(plan, g.twin_of);
-  EXPECT_EQ(welded.order, plan.order);
   expect_valid_plan(welded, g.vertices);
+  std::vector<int64_t> position(g.vertices);
+  for (size_t s = 0; s < welded.order.size(); ++s) position[welded.order[s]] = int64_t(s);
+  for (uint32_t v = 0; v < g.vertices; ++v) {
+    if (g.twin_of[v] == kNoTwin) continue;
+    EXPECT_EQ(std::abs(position[v] - position[g.twin_of[v]]), 1) << "a copy beside its source";
+  }
   const PlanQuality before = plan_quality(plan, g), after = plan_quality(welded, g);
   EXPECT_EQ(before.seeds, cuts.size() + 1);
   EXPECT_EQ(after.seeds, 1u);
   EXPECT_GT(after.parallelograms, before.parallelograms);
   EXPECT_LT(after.error, 0.9 * before.error) << before.error << " -> " << after.error;
-  // Without twins nothing is welded: every step predicts as the plan does.
-  const PlanQuality unwelded = plan_quality(plan_across_seams(plan, std::vector<uint32_t>(g.vertices, kNoTwin)), g);
-  EXPECT_EQ(unwelded.parallelograms, before.parallelograms);
-  EXPECT_EQ(unwelded.seeds, before.seeds);
-  EXPECT_EQ(unwelded.error, before.error);
 }
 
 TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {

@@ -7,7 +7,7 @@
 // weights predict them best; high ones are nearly noise, where any prediction adds the neighbours' noise and zero is
 // best. The encoder picks, per index, the one whose residuals are smallest (sum of log2(1 + |r|)).
 //
-// With twins every prediction is made over the mesh welded at them (plan_across_seams.hpp), so that it crosses seams.
+// With twins the traversal and every prediction go over the mesh welded at them (plan_across_seams.hpp), across seams.
 //
 // Stream (after the caller's f64 step): the twin map (coefficient_twins.hpp: seam copies, coded once and copied),
 // varint lane count L, then per lane a varint byte count and its range-coded bytes. Lane l holds basis indices

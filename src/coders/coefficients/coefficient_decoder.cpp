@@ -14,11 +14,11 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& me
   const size_t steps = mesh_plan.order.size(), stride = bases;
   if (steps != vertices) in.fail("traversal and vertex counts differ");
   const std::vector<uint32_t> twin_of = decode_twins(in, mesh_plan.neighbours, vertices);
-  const std::vector<uint32_t> copy_from = twin_copy_steps(mesh_plan, twin_of);
-  // With twins, predictions cross the seams they weld.
+  // With twins, the walk and the predictions cross the seams they weld.
   const bool twinned = std::any_of(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; });
   const TraversalPlan welded = twinned ? plan_across_seams(mesh_plan, twin_of) : TraversalPlan();
   const TraversalPlan& plan = twinned ? welded : mesh_plan;
+  const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
   const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
   if (lanes != coefficient_lanes(bases, vertices))
     in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +

@@ -142,12 +142,12 @@ std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalP
   return values;
 }
 
-}  // namespace
-
-void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quantised, uint32_t bases, ByteWriter& out,
-                         int threads, const RoundingRequest& rounding) {
+// The values laid out step-major in `plan`'s order (the sentinel step's zeros last), each index's fit scale, the
+// fitted predictors weighed, then code_with_twins. *fractions: whether rounding by rate ran.
+std::vector<int32_t> code_over(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
+                               const RoundingRequest& rounding, const std::vector<uint32_t>& twin_of,
+                               const MeshNeighbours& mesh, ByteWriter& out, int threads, bool* fractions) {
   const size_t steps = plan.order.size(), stride = bases;
-  // Step-major values (and fractions), the sentinel step's zeros last, and each index's fit scale.
   PredictedValues p;
   p.stride = stride;
   p.values.assign((steps + 1) * stride, 0);
@@ -157,37 +157,45 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
     to_step_major(plan, rounding.fractions->data(), bases, p.fractions.data(), stride, threads);
     p.rounding = rounding.model;
   }
+  *fractions = !p.fractions.empty();
   p.exponents.resize(bases);
   for (uint32_t i = 0; i < bases; ++i) p.exponents[i] = fit_scale_exponent(p.values.data() + i, steps, stride);
-
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
   weigh_fitted(neighbourhoods, bases, p, threads);
+  return code_with_twins(plan, plan_in_steps(plan), neighbourhoods, p, bases, twin_of, mesh, out, threads);
+}
 
+}  // namespace
+
+void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quantised, uint32_t bases, ByteWriter& out,
+                         int threads, const RoundingRequest& rounding) {
+  const size_t steps = plan.order.size();
   // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
   // which on a few scattered ones (horse_gallop's 17 chance matches) is the more. Under 1% of the vertices
   // (chickenCrossing has 11 of 3,030) the second coding, a whole lane coding more per trial, is not worth trying.
-  const TraversalPlan step_plan = plan_in_steps(plan);
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
-  std::vector<int32_t> coded =
-      code_with_twins(plan, step_plan, neighbourhoods, p, bases, no_twins, plan.neighbours, plain, threads);
+  bool fractions = false;
+  std::vector<int32_t> coded = code_over(plan, quantised, bases, rounding, no_twins, plan.neighbours, plain, threads,
+                                         &fractions);
+  const TraversalPlan* coded_plan = &plan;
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
   const size_t twins = size_t(std::count_if(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
+  TraversalPlan welded;
   if (twins > 0 && twins * 100 >= steps) {
-    // With twins the decoder predicts across the seams they weld (plan_across_seams.hpp).
-    const TraversalPlan welded = plan_across_seams(plan, twin_of);
-    const FitNeighbourhoods welded_neighbourhoods = fit_neighbourhoods(welded);
-    weigh_fitted(welded_neighbourhoods, bases, p, threads);
+    // With twins the decoder walks and predicts over the mesh welded at them (plan_across_seams.hpp).
+    welded = plan_across_seams(plan, twin_of);
     ByteWriter twinned;
-    std::vector<int32_t> twinned_coded = code_with_twins(welded, plan_in_steps(welded), welded_neighbourhoods, p,
-                                                         bases, twin_of, plan.neighbours, twinned, threads);
+    std::vector<int32_t> twinned_coded =
+        code_over(welded, quantised, bases, rounding, twin_of, plan.neighbours, twinned, threads, &fractions);
     if (twinned.size() < plain.size()) {
       plain = std::move(twinned);
       coded = std::move(twinned_coded);
+      coded_plan = &welded;
     }
   }
   out.put_bytes(plain.take());
-  if (!p.fractions.empty()) from_step_major(plan, coded.data(), stride, bases, quantised.data(), threads);
+  if (fractions) from_step_major(*coded_plan, coded.data(), bases, bases, quantised.data(), threads);
 }
 
 }  // namespace cobra

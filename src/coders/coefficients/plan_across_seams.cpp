@@ -1,6 +1,9 @@
 #include "coders/coefficients/plan_across_seams.hpp"
 
 #include <algorithm>
+#include <queue>
+#include <tuple>
+#include <utility>
 
 #include "coders/coefficients/coefficient_twins.hpp"
 
@@ -33,29 +36,86 @@ WeldedMesh weld(const std::vector<Triangle>& triangles, const std::vector<uint32
   return m;
 }
 
+// The order over the welded mesh, most constrained group first as traversal_plan.cpp does on the points (the most
+// welded triangles completed, then the fewest triangles around, then the latest found), seeded at the first group
+// in the plan's order not yet reached; each group's vertices together, in the plan's order. Vertices of no
+// triangle keep their places at the end.
+std::vector<uint32_t> welded_order(const TraversalPlan& plan, const std::vector<uint32_t>& root,
+                                   const WeldedMesh& mesh) {
+  const size_t vertices = root.size();
+  std::vector<uint32_t> members_begin(vertices + 1, 0), members(plan.order.size());
+  for (uint32_t v : plan.order) ++members_begin[root[v] + 1];
+  for (size_t g = 0; g < vertices; ++g) members_begin[g + 1] += members_begin[g];
+  {
+    std::vector<uint32_t> fill(members_begin.begin(), members_begin.end() - 1);
+    for (uint32_t v : plan.order) members[fill[root[v]]++] = v;
+  }
+  auto around = [&](uint32_t g) { return std::min(mesh.begin[g + 1] - mesh.begin[g], kMaxSeamTriangles); };
+  std::vector<uint8_t> visited(vertices, 0);
+  std::vector<uint32_t> completed(vertices, 0);
+  std::vector<int64_t> found(vertices, -1);
+  std::priority_queue<std::tuple<uint32_t, int64_t, uint32_t>> front;
+  int64_t found_count = 0;
+  auto priority = [&](uint32_t g) { return completed[g] * 16 + (16 - std::min<uint32_t>(15, around(g))); };
+  std::vector<uint32_t> order;
+  order.reserve(plan.order.size());
+  auto code = [&](uint32_t g) {
+    visited[g] = 1;
+    order.insert(order.end(), members.begin() + members_begin[g], members.begin() + members_begin[g + 1]);
+    for (uint32_t k = 0; k < around(g); ++k) {
+      const Triangle& t = mesh.triangles[mesh.ids[mesh.begin[g] + k]];
+      const int corner = t[0] == g ? 0 : t[1] == g ? 1 : 2;
+      const uint32_t a = t[(corner + 1) % 3], b = t[(corner + 2) % 3];
+      for (uint32_t x : {a, b})
+        if (!visited[x] && found[x] < 0) {
+          found[x] = found_count++;
+          front.push({priority(x), found[x], x});
+        }
+      for (auto [x, y] : {std::pair<uint32_t, uint32_t>{a, b}, {b, a}})
+        if (visited[x] && !visited[y]) {
+          ++completed[y];
+          front.push({priority(y), found[y], y});
+        }
+    }
+  };
+  for (uint32_t v : plan.order) {
+    const uint32_t g = root[v];
+    if (visited[g] || mesh.begin[g + 1] == mesh.begin[g]) continue;
+    code(g);
+    while (!front.empty()) {
+      const auto [p, when, x] = front.top();
+      front.pop();
+      if (!visited[x] && p == priority(x)) code(x);
+    }
+  }
+  for (uint32_t v : plan.order)
+    if (!visited[root[v]]) order.push_back(v);  // no welded triangle: in the plan's order
+  return order;
+}
+
 }  // namespace
 
 TraversalPlan plan_across_seams(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of) {
   const size_t steps = plan.order.size();
   std::vector<uint32_t> root(twin_of.size());
   for (size_t v = 0; v < twin_of.size(); ++v) root[v] = twin_of[v] == kNoTwin ? uint32_t(v) : twin_of[v];
+  const WeldedMesh mesh = weld(plan.triangles, root);
+  TraversalPlan p;
+  p.order = welded_order(plan, root, mesh);
   constexpr uint32_t kUncoded = UINT32_MAX;
   std::vector<uint32_t> first_step(twin_of.size(), kUncoded);  // per root
   for (size_t s = 0; s < steps; ++s) {
-    uint32_t& first = first_step[root[plan.order[s]]];
+    uint32_t& first = first_step[root[p.order[s]]];
     if (first == kUncoded) first = uint32_t(s);
   }
-  const WeldedMesh mesh = weld(plan.triangles, root);
-  auto stand_in = [&](uint32_t g) { return plan.order[first_step[g]]; };
-
-  TraversalPlan p;
-  p.order = plan.order;
+  auto stand_in = [&](uint32_t g) { return p.order[first_step[g]]; };
+  uint32_t previous_seed = kUncoded;
   p.kind.reserve(steps);
   p.ref_begin.reserve(steps + 1);
   p.ref_begin.push_back(0);
   std::vector<uint32_t> seen;  // neighbours gathered for the step
   for (size_t s = 0; s < steps; ++s) {
-    const uint32_t g = root[plan.order[s]];
+    const uint32_t g = root[p.order[s]];
     auto coded = [&](uint32_t x) { return first_step[x] < s; };
     const size_t start = p.refs.size();
     PredictionKind kind = PredictionKind::kParallelogram;
@@ -87,9 +147,13 @@ TraversalPlan plan_across_seams(const TraversalPlan& plan, const std::vector<uin
         for (uint32_t x : seen) p.refs.push_back(stand_in(x));
       }
     }
-    if (p.refs.size() == start) {  // a copy, or nothing coded around it: the plan's own
-      kind = plan.kind[s];
-      p.refs.insert(p.refs.end(), plan.refs.begin() + plan.ref_begin[s], plan.refs.begin() + plan.ref_begin[s + 1]);
+    if (p.refs.size() == start) {
+      // A copy (not predicted), a seed (from the seed before) or a vertex of no triangle (from the vertex before).
+      kind = PredictionKind::kPrevious;
+      const bool seed = first_step[g] == s && mesh.begin[g + 1] > mesh.begin[g];
+      const uint32_t from = seed ? previous_seed : s > 0 ? p.order[s - 1] : kUncoded;
+      if (from != kUncoded) p.refs.push_back(from);
+      if (seed) previous_seed = p.order[s];
     }
     p.kind.push_back(kind);
     p.ref_begin.push_back(uint32_t(p.refs.size()));
