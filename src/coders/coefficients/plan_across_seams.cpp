@@ -10,8 +10,8 @@
 namespace cobra {
 namespace {
 
-// Welded triangles looked at around a vertex, both around the step's vertex and around a corner whose edge is
-// crossed: real meshes have a dozen or fewer.
+// Welded triangles looked at around a vertex, wherever the walk or a prediction looks: real meshes have a dozen or
+// fewer.
 constexpr uint32_t kMaxSeamTriangles = 32;
 
 struct WeldedMesh {

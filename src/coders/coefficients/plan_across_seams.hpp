@@ -18,8 +18,8 @@
 
 namespace cobra {
 
-// twin_of: per input vertex its source, or kNoTwin (sources are no twins). Cost O(T) time and memory; at most
-// kMaxSeamTriangles triangles around a vertex are looked at, so no mesh makes it slower than that.
+// twin_of: per input vertex its source, or kNoTwin (sources are no twins). Cost O(T log T) time, O(T) memory: at
+// most 32 triangles around a vertex are looked at, so no mesh makes it slower than that.
 TraversalPlan plan_across_seams(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of);
 
 }  // namespace cobra
