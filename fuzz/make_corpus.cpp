@@ -1,5 +1,6 @@
 // Writes seed corpora for the fuzz targets from procedural animations (never from research data):
 //   cobra_fuzz_corpus DIR  ->  DIR/decode_stream, DIR/read_pc2, DIR/read_mdd, DIR/read_obj, DIR/roundtrip
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -11,6 +12,29 @@
 
 namespace fs = std::filesystem;
 using namespace cobra;
+
+// The first sheet cut along column `cut` as exporters cut UV seams: the cells right of it use copies of that column's
+// vertices (appended after the others), so its streams carry a twin map and predictions across the seam.
+Animation with_seam(const Animation& a, uint32_t columns, uint32_t rows, uint32_t cut) {
+  Animation b = a;
+  b.vertices = a.vertices + rows;
+  b.positions.assign(size_t(a.frames) * b.vertices * 3, 0.0f);
+  for (uint32_t f = 0; f < a.frames; ++f) {
+    for (uint32_t v = 0; v < a.vertices; ++v) std::copy_n(a.vertex(f, v), 3, b.vertex(f, v));
+    for (uint32_t r = 0; r < rows; ++r) std::copy_n(a.vertex(f, r * columns + cut), 3, b.vertex(f, a.vertices + r));
+  }
+  for (Triangle& t : b.triangles) {
+    bool right_of_cut = true, on_cut = false;
+    for (uint32_t i : t) {
+      right_of_cut = right_of_cut && i < columns * rows && i % columns >= cut;
+      on_cut = on_cut || (i < columns * rows && i % columns == cut);
+    }
+    if (!right_of_cut || !on_cut) continue;
+    for (uint32_t& i : t)
+      if (i % columns == cut) i = a.vertices + i / columns;
+  }
+  return b;
+}
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
@@ -24,6 +48,7 @@ int main(int argc, char** argv) {
       o.columns = side, o.rows = side, o.frames = frames;
       o.components = 1 + n % 2, o.unreferenced = n % 3, o.degenerate = n % 2, o.bow_tie = n % 4 == 1;
       Animation a = procedural::make_sheet_animation(o);
+      if (side >= 4 && n % 2 == 0 && !o.bow_tie) a = with_seam(a, side, side, side / 2);
       const std::string name = "seed" + std::to_string(n++);
       // Some with what the optional sections carry: clips, attributes (per vertex, or per corner), parts, materials.
       if (n % 3 == 1 && frames > 1) a.clips = {{"a", 0, frames / 2 + 1, 30}, {"b", frames / 2 + 1, frames - frames / 2 - 1, 24}};
