@@ -55,8 +55,8 @@ struct PredictedValues {
 // cost about the same, and weighing every step was a sixth of a trial encode.
 constexpr size_t kChoiceBlocks = 64;
 
-// The choice blocks' residuals under the fitted weights (index 0 has none), block by block side by side. Twins
-// copy values equal to their source's, so the values and every prediction are the same with or without them.
+// The choice blocks' residuals under the weights fitted over `neighbourhoods` (index 0 has none), block by block side
+// by side: what the per-index choice of predictor weighs (code_with_twins leaves the twins' steps out).
 void weigh_fitted(const FitNeighbourhoods& neighbourhoods, uint32_t bases, PredictedValues& p, int threads) {
   const size_t steps = neighbourhoods.steps, stride = p.stride;
   const size_t spacing = std::max<size_t>(1, neighbourhoods.blocks() / kChoiceBlocks);
@@ -172,7 +172,8 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   const size_t steps = plan.order.size();
   // With twins, whichever of the two codings is smaller: a twin saves its residuals but costs its place in the map,
   // which on a few scattered ones (horse_gallop's 17 chance matches) is the more. Under 1% of the vertices
-  // (chickenCrossing has 11 of 3,030) the second coding, a whole lane coding more per trial, is not worth trying.
+  // (chickenCrossing has 11 of 3,030) the second coding (its own plan, layout, fits and lanes in every trial) is not
+  // worth trying.
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
   bool fractions = false;
