@@ -23,7 +23,7 @@ WeldedMesh weld(const std::vector<Triangle>& triangles, const std::vector<uint32
   WeldedMesh m;
   for (const Triangle& t : triangles) {
     const Triangle w = {root[t[0]], root[t[1]], root[t[2]]};
-    if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2]) m.triangles.push_back(w);
+    if (!is_degenerate(w)) m.triangles.push_back(w);
   }
   m.begin.assign(root.size() + 1, 0);
   for (const Triangle& t : m.triangles)

@@ -24,7 +24,7 @@ Mesh build_mesh(const Connectivity& c) {
   const uint32_t points = uint32_t(c.point_vertex.size());
   for (uint32_t p = 0; p < points; ++p) mesh.add_vertex(Mesh::Point(0, 0, 0));
   for (const Triangle& t : c.point_triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    if (is_degenerate(t)) continue;
     mesh.add_face(Mesh::VertexHandle(int(t[0])), Mesh::VertexHandle(int(t[1])), Mesh::VertexHandle(int(t[2])));
   }
   return mesh;
@@ -36,7 +36,7 @@ class PlanBuilder {
     plan_.ref_begin.push_back(0);
     plan_.neighbours = mesh_neighbours(c.vertices, c.triangles);
     for (const Triangle& t : c.triangles)
-      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) plan_.triangles.push_back(t);
+      if (!is_degenerate(t)) plan_.triangles.push_back(t);
   }
 
   // Most constrained first: of the points next to the coded ones, the one completing the most triangles whose other

@@ -21,6 +21,9 @@ struct Connectivity {
   std::vector<uint32_t> unreferenced;     // input vertices that no triangle uses, ascending
 };
 
+// A triangle with a repeated corner: Draco drops them, OpenMesh refuses them, predictions skip them.
+inline bool is_degenerate(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
+
 // How the section stores the mesh.
 enum class ConnectivityMethod : uint8_t {
   kEdgebreaker = 0,  // Draco edgebreaker (valence) + coded point -> vertex map

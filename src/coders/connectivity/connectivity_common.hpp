@@ -7,8 +7,6 @@
 
 namespace cobra {
 
-inline bool is_degenerate(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
-
 // Triangle corner indices as deltas from the previous corner: coherent index buffers give small symbols.
 inline std::vector<int32_t> triangle_index_deltas(const std::vector<Triangle>& triangles) {
   std::vector<int32_t> deltas;

@@ -1,19 +1,20 @@
 #include "coders/connectivity/mesh_neighbours.hpp"
 
+#include "coders/connectivity/connectivity.hpp"
+
 namespace cobra {
 
 MeshNeighbours mesh_neighbours(uint32_t vertices, const std::vector<Triangle>& triangles) {
-  auto degenerate = [](const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; };
   // Every corner's two neighbours, repeats included (an edge appears once per triangle on it), then compacted.
   std::vector<uint32_t> raw_begin(size_t(vertices) + 1, 0);
   for (const Triangle& t : triangles)
-    if (!degenerate(t))
+    if (!is_degenerate(t))
       for (uint32_t v : t) raw_begin[v + 1] += 2;
   for (uint32_t v = 0; v < vertices; ++v) raw_begin[v + 1] += raw_begin[v];
   std::vector<uint32_t> raw(raw_begin[vertices]);
   std::vector<uint32_t> fill(raw_begin.begin(), raw_begin.end() - 1);
   for (const Triangle& t : triangles) {
-    if (degenerate(t)) continue;
+    if (is_degenerate(t)) continue;
     for (int k = 0; k < 3; ++k) {
       raw[fill[t[k]]++] = t[(k + 1) % 3];
       raw[fill[t[k]]++] = t[(k + 2) % 3];
