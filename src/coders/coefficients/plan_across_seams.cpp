@@ -1,11 +1,9 @@
 #include "coders/coefficients/plan_across_seams.hpp"
 
 #include <algorithm>
-#include <queue>
-#include <tuple>
-#include <utility>
 
 #include "coders/coefficients/coefficient_twins.hpp"
+#include "coders/coefficients/constrained_front.hpp"
 
 namespace cobra {
 namespace {
@@ -36,8 +34,8 @@ WeldedMesh weld(const std::vector<Triangle>& triangles, const std::vector<uint32
   return m;
 }
 
-// The order over the welded mesh, most constrained group first as traversal_plan.cpp does on the points (the most
-// welded triangles completed, then the fewest triangles around, then the latest found), seeded at the first group
+// The order over the welded mesh, most constrained group first (constrained_front.hpp; a group's valence is its
+// welded triangles), seeded at the first group
 // in the plan's order not yet reached; each group's vertices together, in the plan's order. Vertices of no
 // triangle keep their places at the end.
 std::vector<uint32_t> welded_order(const TraversalPlan& plan, const std::vector<uint32_t>& root,
@@ -51,45 +49,31 @@ std::vector<uint32_t> welded_order(const TraversalPlan& plan, const std::vector<
     for (uint32_t v : plan.order) members[fill[root[v]]++] = v;
   }
   auto around = [&](uint32_t g) { return std::min(mesh.begin[g + 1] - mesh.begin[g], kMaxSeamTriangles); };
-  std::vector<uint8_t> visited(vertices, 0);
-  std::vector<uint32_t> completed(vertices, 0);
-  std::vector<int64_t> found(vertices, -1);
-  std::priority_queue<std::tuple<uint32_t, int64_t, uint32_t>> front;
-  int64_t found_count = 0;
-  auto priority = [&](uint32_t g) { return completed[g] * 16 + (16 - std::min<uint32_t>(15, around(g))); };
+  std::vector<uint32_t> valence(vertices);
+  for (uint32_t g = 0; g < vertices; ++g) valence[g] = around(g);
+  ConstrainedFront front(valence);
   std::vector<uint32_t> order;
   order.reserve(plan.order.size());
   auto code = [&](uint32_t g) {
-    visited[g] = 1;
+    front.visit(g);
     order.insert(order.end(), members.begin() + members_begin[g], members.begin() + members_begin[g + 1]);
     for (uint32_t k = 0; k < around(g); ++k) {
       const Triangle& t = mesh.triangles[mesh.ids[mesh.begin[g] + k]];
       const int corner = t[0] == g ? 0 : t[1] == g ? 1 : 2;
       const uint32_t a = t[(corner + 1) % 3], b = t[(corner + 2) % 3];
-      for (uint32_t x : {a, b})
-        if (!visited[x] && found[x] < 0) {
-          found[x] = found_count++;
-          front.push({priority(x), found[x], x});
-        }
-      for (auto [x, y] : {std::pair<uint32_t, uint32_t>{a, b}, {b, a}})
-        if (visited[x] && !visited[y]) {
-          ++completed[y];
-          front.push({priority(y), found[y], y});
-        }
+      front.find(a);
+      front.find(b);
+      front.complete(a, b);
     }
   };
   for (uint32_t v : plan.order) {
     const uint32_t g = root[v];
-    if (visited[g] || mesh.begin[g + 1] == mesh.begin[g]) continue;
+    if (front.visited(g) || mesh.begin[g + 1] == mesh.begin[g]) continue;
     code(g);
-    while (!front.empty()) {
-      const auto [p, when, x] = front.top();
-      front.pop();
-      if (!visited[x] && p == priority(x)) code(x);
-    }
+    for (uint32_t x = front.next(); x != ConstrainedFront::kNone; x = front.next()) code(x);
   }
   for (uint32_t v : plan.order)
-    if (!visited[root[v]]) order.push_back(v);  // no welded triangle: in the plan's order
+    if (!front.visited(root[v])) order.push_back(v);  // no welded triangle: in the plan's order
   return order;
 }
 

@@ -8,9 +8,8 @@
 #include <OpenMesh/Core/Mesh/PolyConnectivity.hh>
 #include <OpenMesh/Core/Mesh/TriConnectivity.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <algorithm>
-#include <queue>
-#include <tuple>
+
+#include "coders/coefficients/constrained_front.hpp"
 
 namespace cobra {
 namespace {
@@ -39,50 +38,30 @@ class PlanBuilder {
       if (!is_degenerate(t)) plan_.triangles.push_back(t);
   }
 
-  // Most constrained first: of the points next to the coded ones, the one completing the most triangles whose other
-  // corners are coded (each gives a parallelogram), then the one of lowest valence, then the latest found (which
-  // keeps the coded region compact). Against a breadth-first walk: 3.8% fewer coefficient bytes over the shared
-  // animations at the KG 0.3 knobs (scripts/fixed_knob_bytes.py), 3.4% at KG 0.1, none larger by more than 0.1%.
+  // Most constrained first (constrained_front.hpp). Against a breadth-first walk: 3.8% fewer coefficient bytes over
+  // the shared animations at the KG 0.3 knobs (scripts/fixed_knob_bytes.py), 3.4% at KG 0.1, none larger by more
+  // than 0.1%.
   TraversalPlan build() {
-    const size_t points = mesh_.n_vertices();
-    std::vector<uint8_t> visited(points, 0);
-    std::vector<uint32_t> completed(points, 0);
-    std::vector<int64_t> found(points, -1);
-    // (priority, when found, point); entries left behind by a later priority are skipped when they come up.
-    std::priority_queue<std::tuple<uint32_t, int64_t, int>> front;
-    int64_t found_count = 0;
-    std::vector<uint8_t> valence(points);
-    for (size_t p = 0; p < points; ++p)
-      valence[p] = uint8_t(std::min<size_t>(15, mesh_.valence(Mesh::VertexHandle(int(p)))));
-    auto priority = [&](int p) { return completed[p] * 16 + (16 - valence[p]); };
-    auto queue = [&](int p) { front.push({priority(p), found[p], p}); };
-    auto code = [&](Mesh::VertexHandle h, bool seed) {
-      visited[h.idx()] = 1;
+    const uint32_t points = uint32_t(mesh_.n_vertices());
+    std::vector<uint32_t> valence(points);
+    for (uint32_t p = 0; p < points; ++p) valence[p] = uint32_t(mesh_.valence(Mesh::VertexHandle(int(p))));
+    ConstrainedFront front(valence);
+    auto code = [&](uint32_t p, bool seed) {
+      const Mesh::VertexHandle h{int(p)};
+      front.visit(p);
       visit(h, seed);
-      for (Mesh::VertexHandle w : mesh_.vv_range(h)) {
-        if (visited[w.idx()] || found[w.idx()] >= 0) continue;
-        found[w.idx()] = found_count++;
-        queue(w.idx());
-      }
+      for (Mesh::VertexHandle w : mesh_.vv_range(h)) front.find(uint32_t(w.idx()));
       for (Mesh::FaceHandle f : mesh_.vf_range(h)) {
-        int other[2], k = 0;
+        uint32_t other[2], k = 0;
         for (Mesh::VertexHandle x : mesh_.fv_range(f))
-          if (x != h && k < 2) other[k++] = x.idx();
-        for (int j = 0; j < 2 && k == 2; ++j)
-          if (visited[other[j]] && !visited[other[1 - j]]) {
-            ++completed[other[1 - j]];
-            queue(other[1 - j]);
-          }
+          if (x != h && k < 2) other[k++] = uint32_t(x.idx());
+        if (k == 2) front.complete(other[0], other[1]);
       }
     };
     for (uint32_t seed = 0; seed < points; ++seed) {
-      if (visited[seed]) continue;
-      code(Mesh::VertexHandle(int(seed)), /*seed=*/true);
-      while (!front.empty()) {
-        const auto [p, when, point] = front.top();
-        front.pop();
-        if (!visited[point] && p == priority(point)) code(Mesh::VertexHandle(point), false);
-      }
+      if (front.visited(seed)) continue;
+      code(seed, /*seed=*/true);
+      for (uint32_t p = front.next(); p != ConstrainedFront::kNone; p = front.next()) code(p, false);
     }
     for (uint32_t v : c_.unreferenced) {
       plan_.kind.push_back(PredictionKind::kPrevious);
