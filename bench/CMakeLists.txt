@@ -22,6 +22,8 @@ cobra_bench(cobra_scaling_bench SOURCES scaling_bench.cpp LIBS cobra cobra_proce
 cobra_bench(cobra_study SOURCES study.cpp LIBS cobra_internal)
 # Decode speed of given stream files on one thread: the native side of web/bench/web_bench.js.
 cobra_bench(cobra_stream_decode_bench SOURCES stream_decode_bench.cpp LIBS cobra benchmark::benchmark)
+# Building the traversal plan (the first step of opening a stream), per shared animation.
+cobra_bench(cobra_traversal_bench SOURCES traversal_bench.cpp LIBS cobra_internal benchmark::benchmark)
 cobra_bench(cobra_coefficient_study SOURCES coefficient_study.cpp LIBS cobra_internal Eigen3::Eigen)
 # The encoder's dense kernels (OpenBLAS or Eigen) against Eigen's own: products, Gram tiles, eigen-solves.
 cobra_bench(cobra_dense_bench SOURCES dense_bench.cpp LIBS cobra_internal benchmark::benchmark)
