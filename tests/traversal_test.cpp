@@ -12,7 +12,6 @@
 #include "coders/coefficients/plan_across_seams.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
-#include "coders/connectivity/mesh_neighbours.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -343,15 +342,14 @@ SeamedGrid seamed_grid(uint32_t columns, uint32_t rows, const std::vector<uint32
 // neighbours' twins, so each costs a couple of bits where a number in the shuffled order would cost log2 V.
 TEST(CoefficientTwins, SeamCopiesAreFoundAcrossTheSeam) {
   const SeamedGrid g = seamed_grid(60, 40, {12, 30, 47}, 5);
-  const MeshNeighbours mesh = mesh_neighbours(g.vertices, g.triangles);
   const size_t twins =
       size_t(std::count_if(g.twin_of.begin(), g.twin_of.end(), [](uint32_t u) { return u != kNoTwin; }));
   ASSERT_EQ(twins, 3u * 40);
   ByteWriter out;
-  encode_twins(g.twin_of, mesh, out);
+  encode_twins(g.twin_of, g.triangles, out);
   const std::vector<uint8_t> bytes = out.take();
   ByteReader in(bytes.data(), bytes.size(), "twins");
-  EXPECT_EQ(decode_twins(in, mesh, g.vertices), g.twin_of);
+  EXPECT_EQ(decode_twins(in, g.triangles, g.vertices), g.twin_of);
   EXPECT_TRUE(in.at_end());
   // The decisions cost at most their zero-order entropy (the contexts do better), and the sources about 3 bits each.
   // Format 4 coded each source as a number from the previous one, log2 V = 11 bits: 274 bytes in all here, not 101.
@@ -415,7 +413,7 @@ TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {
   const std::vector<int32_t> q = {5, 0, 5, 0, /* index 1 */ -2, 0, -2, 0};
   const std::vector<uint32_t> twin_of = find_twins(q, 2, 4);
   EXPECT_EQ(twin_of, (std::vector<uint32_t>{kNoTwin, kNoTwin, 0, kNoTwin}));
-  const MeshNeighbours mesh = mesh_neighbours(4, {{0, 1, 2}, {1, 3, 2}});
+  const std::vector<Triangle> mesh = {{0, 1, 2}, {1, 3, 2}};
   ByteWriter out;
   encode_twins(twin_of, mesh, out);
   std::vector<uint8_t> bytes = out.take();
@@ -423,12 +421,12 @@ TEST(CoefficientTwins, AllZeroColumnsAreNoTwinsAndSourcesMustComeFirst) {
   EXPECT_EQ(decode_twins(in, mesh, 4), twin_of);
   // The same map read as one of no vertices: a count above the vertices is refused.
   ByteReader short_in(bytes.data(), bytes.size(), "twins");
-  EXPECT_THROW(decode_twins(short_in, mesh_neighbours(0, {}), 0), Error);
+  EXPECT_THROW(decode_twins(short_in, {}, 0), Error);
   // A twin's source must be an earlier vertex that is no twin.
   ByteWriter refused;
   EXPECT_THROW(encode_twins({kNoTwin, 0, 1, kNoTwin}, mesh, refused), Error);
   // Garbage maps never name a source at or after their vertex, nor one that is a twin.
-  const MeshNeighbours six = mesh_neighbours(6, {{0, 1, 2}, {1, 3, 2}, {2, 3, 4}, {3, 5, 4}});
+  const std::vector<Triangle> six = {{0, 1, 2}, {1, 3, 2}, {2, 3, 4}, {3, 5, 4}};
   std::mt19937 rng(9);
   for (int trial = 0; trial < 300; ++trial) {
     ByteWriter framed;

@@ -13,7 +13,7 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& me
                                          uint32_t vertices, int threads) {
   const size_t steps = mesh_plan.order.size(), stride = bases;
   if (steps != vertices) in.fail("traversal and vertex counts differ");
-  const std::vector<uint32_t> twin_of = decode_twins(in, mesh_plan.neighbours, vertices);
+  const std::vector<uint32_t> twin_of = decode_twins(in, mesh_plan.triangles, vertices);
   // With twins, the walk and the predictions cross the seams they weld.
   const bool twinned = std::any_of(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; });
   const TraversalPlan welded = twinned ? plan_across_seams(mesh_plan, twin_of) : TraversalPlan();

@@ -84,8 +84,8 @@ void weigh_fitted(const FitNeighbourhoods& neighbourhoods, uint32_t bases, Predi
 // with fractions); then the lanes, appended to `out` after the twin map. Returns the values coded, step-major.
 std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalPlan& step_plan,
                                      const FitNeighbourhoods& neighbourhoods, const PredictedValues& p,
-                                     uint32_t bases, const std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh,
-                                     ByteWriter& out, int threads) {
+                                     uint32_t bases, const std::vector<uint32_t>& twin_of,
+                                     const std::vector<Triangle>& mesh, ByteWriter& out, int threads) {
   const size_t steps = plan.order.size(), stride = p.stride;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
   const size_t choices = p.choice_steps.size();
@@ -146,7 +146,7 @@ std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalP
 // fitted predictors weighed, then code_with_twins. *fractions: whether rounding by rate ran.
 std::vector<int32_t> code_over(const TraversalPlan& plan, const std::vector<int32_t>& quantised, uint32_t bases,
                                const RoundingRequest& rounding, const std::vector<uint32_t>& twin_of,
-                               const MeshNeighbours& mesh, ByteWriter& out, int threads, bool* fractions) {
+                               const std::vector<Triangle>& mesh, ByteWriter& out, int threads, bool* fractions) {
   const size_t steps = plan.order.size(), stride = bases;
   PredictedValues p;
   p.stride = stride;
@@ -177,7 +177,7 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
   const std::vector<uint32_t> no_twins(steps, kNoTwin);
   ByteWriter plain;
   bool fractions = false;
-  std::vector<int32_t> coded = code_over(plan, quantised, bases, rounding, no_twins, plan.neighbours, plain, threads,
+  std::vector<int32_t> coded = code_over(plan, quantised, bases, rounding, no_twins, plan.triangles, plain, threads,
                                          &fractions);
   const TraversalPlan* coded_plan = &plan;
   const std::vector<uint32_t> twin_of = find_twins(quantised, bases, uint32_t(steps));
@@ -188,7 +188,7 @@ void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quanti
     welded = plan_across_seams(plan, twin_of);
     ByteWriter twinned;
     std::vector<int32_t> twinned_coded =
-        code_over(welded, quantised, bases, rounding, twin_of, plan.neighbours, twinned, threads, &fractions);
+        code_over(welded, quantised, bases, rounding, twin_of, plan.triangles, twinned, threads, &fractions);
     if (twinned.size() < plain.size()) {
       plain = std::move(twinned);
       coded = std::move(twinned_coded);

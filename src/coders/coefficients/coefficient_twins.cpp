@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "coders/entropy/adaptive_integer.hpp"
+#include "coders/connectivity/mesh_neighbours.hpp"
 #include "common/ranked_set.hpp"
 
 namespace cobra {
@@ -110,7 +111,6 @@ class TwinGroups {
 template <class Coder, class Fail>
 void code_twins(Coder& coder, std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh, Fail fail) {
   const uint32_t vertices = uint32_t(twin_of.size());
-  if (mesh.begin.size() != size_t(vertices) + 1) fail("twin map: the mesh has another vertex count");
   TwinContexts k;
   TwinGroups groups(mesh, vertices);
   RankedSet sources[2] = {RankedSet(vertices), RankedSet(vertices)};  // vertices that are no twin, [on a boundary]
@@ -187,25 +187,27 @@ std::vector<uint32_t> find_twins(const std::vector<int32_t>& quantised, uint32_t
   return twin_of;
 }
 
-void encode_twins(const std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh, ByteWriter& out) {
+void encode_twins(const std::vector<uint32_t>& twin_of, const std::vector<Triangle>& triangles, ByteWriter& out) {
   uint64_t count = 0;
   for (uint32_t u : twin_of) count += u != kNoTwin;
   out.put_varint(count);
   if (count == 0) return;
   RangeEncoder coder;
   std::vector<uint32_t> map = twin_of;
+  const MeshNeighbours mesh = mesh_neighbours(uint32_t(twin_of.size()), triangles);
   code_twins(coder, map, mesh, [](const std::string& message) { throw Error(ErrorCode::kInternal, message); });
   if (map != twin_of)
     throw Error(ErrorCode::kInternal, "twin map: a twin's source must be an earlier vertex that is no twin");
   out.put_blob(coder.finish());
 }
 
-std::vector<uint32_t> decode_twins(ByteReader& in, const MeshNeighbours& mesh, uint32_t vertices) {
+std::vector<uint32_t> decode_twins(ByteReader& in, const std::vector<Triangle>& triangles, uint32_t vertices) {
   std::vector<uint32_t> twin_of(vertices, kNoTwin);
   const uint64_t count = in.get_count(vertices, "twin vertex count");
   if (count == 0) return twin_of;
   ByteReader blob = in.get_blob("twin vertices");
   RangeDecoder coder(blob.cursor(), blob.remaining());
+  const MeshNeighbours mesh = mesh_neighbours(vertices, triangles);
   code_twins(coder, twin_of, mesh, [&](const std::string& message) { in.fail(message); });
   if (coder.overran()) in.fail("twin vertices are cut short");
   uint64_t decoded = 0;

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "coders/coefficients/traversal_plan.hpp"
-#include "coders/connectivity/mesh_neighbours.hpp"
 #include "common/byte_stream.hpp"
 
 namespace cobra {
@@ -26,10 +25,11 @@ constexpr uint32_t kNoTwin = UINT32_MAX;
 // Cost O(N_B V) expected (hashing).
 std::vector<uint32_t> find_twins(const std::vector<int32_t>& quantised, uint32_t bases, uint32_t vertices);
 
-// mesh: the neighbours of the input vertices (TraversalPlan::neighbours). Each twin's source must be an earlier vertex
-// that is no twin (what find_twins gives; refused otherwise).
-void encode_twins(const std::vector<uint32_t>& twin_of, const MeshNeighbours& mesh, ByteWriter& out);
-std::vector<uint32_t> decode_twins(ByteReader& in, const MeshNeighbours& mesh, uint32_t vertices);
+// triangles: the mesh over the input vertices, none degenerate (TraversalPlan::triangles); its neighbours are built
+// only when there are twins. Each twin's source must be an earlier vertex that is no twin (what find_twins gives;
+// refused otherwise).
+void encode_twins(const std::vector<uint32_t>& twin_of, const std::vector<Triangle>& triangles, ByteWriter& out);
+std::vector<uint32_t> decode_twins(ByteReader& in, const std::vector<Triangle>& triangles, uint32_t vertices);
 
 // Per traversal step the earlier step whose values it copies (the first-coded vertex of its twin group), or kNoTwin.
 std::vector<uint32_t> twin_copy_steps(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of);

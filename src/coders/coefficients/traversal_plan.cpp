@@ -33,7 +33,6 @@ class PlanBuilder {
  public:
   explicit PlanBuilder(const Connectivity& c) : c_(c), mesh_(build_mesh(c)), coded_(c.vertices, 0) {
     plan_.ref_begin.push_back(0);
-    plan_.neighbours = mesh_neighbours(c.vertices, c.triangles);
     for (const Triangle& t : c.triangles)
       if (!is_degenerate(t)) plan_.triangles.push_back(t);
   }

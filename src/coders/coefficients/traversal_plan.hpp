@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "coders/connectivity/connectivity.hpp"
-#include "coders/connectivity/mesh_neighbours.hpp"
 
 namespace cobra {
 
@@ -26,9 +25,9 @@ struct TraversalPlan {
   std::vector<PredictionKind> kind;
   std::vector<uint32_t> ref_begin;  // refs of step s are refs[ref_begin[s] .. ref_begin[s + 1])
   std::vector<uint32_t> refs;       // input vertices
-  // The mesh over input vertices, for side data and for predictions across seams (plan_across_seams.hpp).
-  MeshNeighbours neighbours;        // what the twin map predicts its sources from
-  std::vector<Triangle> triangles;  // the connectivity's, degenerate ones left out
+  // The mesh over input vertices, degenerate triangles left out: what the twin map and the predictions across seams
+  // work over (coefficient_twins.hpp, plan_across_seams.hpp).
+  std::vector<Triangle> triangles;
 };
 
 // Cost O(T) time and memory.
