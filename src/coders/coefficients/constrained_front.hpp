@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <queue>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace cobra {
@@ -32,12 +33,12 @@ class ConstrainedFront {
     queue(v);
   }
   // A triangle (the vertex just coded, a, b): whichever of a and b is unvisited completes one more triangle when the
-  // other is visited.
+  // other is visited (queued again if found already; else find() queues it with the count).
   void complete(uint32_t a, uint32_t b) {
     for (auto [x, y] : {std::pair<uint32_t, uint32_t>{a, b}, {b, a}})
       if (visited_[x] && !visited_[y]) {
         ++completed_[y];
-        queue(y);
+        if (found_[y] >= 0) queue(y);
       }
   }
   // The unvisited found vertex of highest priority, taken off the front, or kNone when there is none.

@@ -49,12 +49,13 @@ class PlanBuilder {
       const Mesh::VertexHandle h{int(p)};
       front.visit(p);
       visit(h, seed);
-      for (Mesh::VertexHandle w : mesh_.vv_range(h)) front.find(uint32_t(w.idx()));
-      for (Mesh::FaceHandle f : mesh_.vf_range(h)) {
-        uint32_t other[2], k = 0;
-        for (Mesh::VertexHandle x : mesh_.fv_range(f))
-          if (x != h && k < 2) other[k++] = uint32_t(x.idx());
-        if (k == 2) front.complete(other[0], other[1]);
+      // One circulation: each outgoing half-edge h -> a finds a (the vertex-vertex order) and, with a face
+      // (h, a, b), completes it.
+      for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) {
+        const uint32_t a = uint32_t(mesh_.to_vertex_handle(out).idx());
+        front.find(a);
+        if (mesh_.is_boundary(out)) continue;
+        front.complete(a, uint32_t(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(out)).idx()));
       }
     };
     for (uint32_t seed = 0; seed < points; ++seed) {
