@@ -24,6 +24,9 @@ set(COBRA_DECODER_SOURCES
   coders/coefficients/coefficient_decoder.cpp
   container/container.cpp
   codec/segment_model.cpp
+  codec/decoded_segment.cpp
+  coders/clusters/cluster_layout.cpp
+  coders/clusters/cluster_labels.cpp
   codec/stream_header.cpp
   codec/clip_table.cpp
   codec/mesh_parts.cpp
@@ -55,6 +58,7 @@ set(COBRA_ENCODER_SOURCES
   analysis/blocked_products.cpp
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp
+  analysis/vertex_clustering.cpp
   coders/basis/basis_encoder.cpp
   coders/attributes/attribute_encoder.cpp
   coders/connectivity/connectivity_encoder.cpp

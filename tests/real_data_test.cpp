@@ -96,7 +96,7 @@ TEST(RealData, AutomaticSegmentsBeatOnePcaWhereTheMotionChanges) {
 }
 
 // Rounding the coefficients by rate (the default) against the nearest integers, at the same KG target: horse_gallop
-// measured 10% smaller (docs/results/rounding_by_rate.md).
+// under one PCA measured 10% smaller (docs/results/rounding_by_rate.md).
 TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
   const fs::path horse = data_directory() / "horse_gallop" / "horse_gallop";
   if (!fs::exists(horse.string() + ".pc2"))
@@ -106,6 +106,7 @@ TEST(RealData, RoundingByRateCostsLessAtTheSameTarget) {
   for (CoefficientRounding rounding : {CoefficientRounding::kNearest, CoefficientRounding::kRateDistortion}) {
     EncodeOptions o;
     o.target_kg = 0.3;
+    o.clusters = 1;
     o.coefficient_rounding = rounding;
     const std::vector<uint8_t> stream = encode(a, o);
     EXPECT_LE(kg_error(a, decode(stream)), 0.3);

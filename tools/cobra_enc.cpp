@@ -25,6 +25,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   j["max_error"] = r.max_error;
   j["target_kg"] = r.target.rfind("kg<=", 0) == 0 ? o.target_kg : 0.0;  // 0: the target was another, or none
   j["bases"] = r.bases;
+  j["clusters"] = r.clusters;
   j["coefficient_step"] = r.coefficient_step;
   j["basis_step"] = r.basis_step;
   j["means_step"] = r.means_step;
@@ -112,6 +113,10 @@ int main(int argc, char** argv) {
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--clusters", options.clusters,
+                 "group the vertices into up to this many clusters, each with a PCA of its own (default: one per "
+                 "800 vertices, none when a knob is given; 1: one PCA over all vertices)")
+      ->check(CLI::Range(1u, 64u));
   std::string clips_path;
   float fps = 0;
   app.add_option("--clips", clips_path,

@@ -48,8 +48,9 @@ class COBRA_EXPORT Decoder {
   const std::string& materials() const;
 
   // Positions of one frame, V * 3 floats (xyz interleaved), in input vertex order, at O(N_B * V) cost without
-  // touching other frames. With max_bases < N_B, only the first max_bases basis vectors are used: a cheaper, coarser
-  // preview. A frame decodes to the same floats whichever call produced it.
+  // touching other frames. With max_bases < N_B, only the first max_bases basis vectors are used (with vertex
+  // clusters, of each cluster's): a cheaper, coarser preview. A frame decodes to the same floats whichever call
+  // produced it.
   void decode_frame(uint32_t frame, float* out, uint32_t max_bases = UINT32_MAX) const;
   // Frames [first, first + count) into out (count * V * 3 floats).
   void decode_frames(uint32_t first, uint32_t count, float* out, uint32_t max_bases = UINT32_MAX) const;

@@ -94,6 +94,10 @@ struct EncodeOptions {
   // eigenvalues. Any other value cuts segments of (about) that many frames.
   uint32_t segment_frames = 0;
   ClipBasis clip_basis = ClipBasis::kAuto;
+  // Vertex clusters, each with a PCA of its own in every segment (clustered PCA): vertices grouped by position and
+  // motion. 0 (the default): about one per 800 vertices (at most 64), or none when a knob is given; 1: none, one
+  // PCA over all vertices; any other value: up to that many (at most 64).
+  uint32_t clusters = 0;
   // Only frames [first_frame, first_frame + frame_count) of the input (frame_count 0: to its end), as a stream of
   // their own; the clips given (Animation::clips) are then the range's. With `whole` the statistics of the whole
   // animation, KG is relative to it, and a range that is one of encode_windows() comes out as in the whole encode.
@@ -129,7 +133,8 @@ struct EncodeReport {
   double bpfv = 0;  // 8 * total_bytes / (F * V)
   double kg_error = 0;
   double max_error = 0;
-  uint32_t bases = 0;
+  uint32_t bases = 0;     // the most of any segment (with clusters: the clusters' bases together)
+  uint32_t clusters = 1;  // vertex clusters, each with its own PCA
   double coefficient_step = 0;
   double basis_step = 0;
   double means_step = 0;

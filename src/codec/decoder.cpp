@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <mutex>
+#include <optional>
 
 #include "cobra/error.hpp"
-#include "codec/segment_model.hpp"
+#include "codec/decoded_segment.hpp"
 #include "codec/stream_sections.hpp"
 #include "common/parallel.hpp"
 #include "container/container.hpp"
@@ -19,14 +20,15 @@ struct Decoder::State {
   VertexAttributes attributes;
   std::vector<MeshPart> parts;
   std::string materials;
-  std::vector<SegmentModel> segments;
+  ClusterLayout clusters;
+  std::vector<DecodedSegment> segments;
   uint32_t bases = 0;
   int threads = 1;
-  // Each segment's coefficients as floats for segment(): int16 ones are copied on its first call (concurrent calls
-  // allowed).
-  mutable std::vector<std::vector<float>> float_copies;
-  mutable std::vector<const float*> float_coefficients;
-  std::unique_ptr<std::once_flag[]> float_coefficients_once;
+  // Each segment's view for segment(), made on its first call (concurrent calls allowed): int16 coefficients copied
+  // as floats, and with clusters the combined model.
+  mutable std::vector<SegmentViewCopy> view_copies;
+  mutable std::vector<Decoder::Segment> views;
+  std::unique_ptr<std::once_flag[]> views_once;
 };
 
 namespace {
@@ -59,6 +61,16 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   StreamPrelude prelude =
       read_prelude_header(section_reader(head_section(sections)), limits, DecodedExtent::kAllFrames);
   const Section& connectivity = find_section(sections, kConnectivityTag);
+  const Section* clusters_section = nullptr;
+  for (const Section& s : sections)
+    if (s.tag == kClustersTag) {
+      if (clusters_section) throw Error(ErrorCode::kCorrupt, "stream has a second CLUS section");
+      clusters_section = &s;
+    }
+  std::optional<ByteReader> clusters_payload;
+  if (clusters_section) clusters_payload = section_reader(*clusters_section);
+  const ByteReader* clusters = clusters_payload ? &*clusters_payload : nullptr;
+  const uint32_t cluster_total = cluster_count(clusters);
   SegmentSectionMap map(prelude.header);
   for (size_t i = 0; i < sections.size(); ++i)
     if (sections[i].tag == kBasisTag || sections[i].tag == kCoefficientsTag)
@@ -68,12 +80,12 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   // The mesh and the first segment's basis need nothing of each other: side by side on two threads (each is
   // sequential; on chickenCrossing, 4 and 3.6 ms of a 21 ms open).
   auto basis_of = [&](uint32_t i) {
-    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, limits,
+    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, cluster_total, limits,
                                 DecodedExtent::kAllFrames);
   };
-  CodedBasis first_basis;
+  std::vector<CodedBasis> first_basis;
   parallel_for(2, std::min(st.threads, 2), [&](int64_t task) {
-    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity));
+    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity), clusters);
     if (task == 1) first_basis = basis_of(0);
   });
   for (const Section& s : sections)
@@ -81,14 +93,15 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
 
   st.segments.reserve(prelude.header.segments.size());
   for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
-    const CodedBasis basis = i == 0 ? std::move(first_basis) : basis_of(i);
+    const std::vector<CodedBasis> basis = i == 0 ? std::move(first_basis) : basis_of(i);
     st.segments.push_back(
         decode_segment_coefficients(basis, section_reader(sections[map.coefficients(i)]), i, prelude, st.threads));
-    st.bases = std::max(st.bases, uint32_t(st.segments.back().bases()));
+    st.bases = std::max(st.bases, st.segments.back().view_bases());
   }
-  st.float_copies.resize(st.segments.size());
-  st.float_coefficients.resize(st.segments.size());
-  st.float_coefficients_once = std::make_unique<std::once_flag[]>(st.segments.size());
+  st.view_copies.resize(st.segments.size());
+  st.views.resize(st.segments.size());
+  st.views_once = std::make_unique<std::once_flag[]>(st.segments.size());
+  st.clusters = std::move(prelude.clusters);
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.triangles);
   st.clips = std::move(prelude.clips);
@@ -122,12 +135,11 @@ void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t
                                                  std::to_string(uint64_t(first) + count) + " of " +
                                                  std::to_string(frames()));
   const size_t frame_values = size_t(vertices()) * 3;
-  for (const SegmentModel& s : state_->segments) {
+  for (const DecodedSegment& s : state_->segments) {
     const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
     if (begin >= end) continue;
-    const Eigen::Index bases = basis_count_for(s, max_bases);
-    reconstruct_frames(s, begin - s.first_frame, end - begin, bases, out + size_t(begin - first) * frame_values,
-                       state_->threads);
+    reconstruct_segment(s, state_->clusters, vertices(), begin - s.first_frame, end - begin, max_bases,
+                        out + size_t(begin - first) * frame_values, state_->threads);
   }
 }
 
@@ -140,10 +152,10 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
     throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
                                                  std::to_string(segment_count()));
   const State& st = *state_;
-  const SegmentModel& m = st.segments[index];
-  std::call_once(st.float_coefficients_once[index],
-                 [&] { st.float_coefficients[index] = m.float_coefficients(st.float_copies[index]); });
-  return segment_view(m, st.float_coefficients[index]);
+  std::call_once(st.views_once[index], [&] {
+    st.views[index] = segment_view(st.segments[index], st.clusters, st.header.vertices, st.view_copies[index]);
+  });
+  return st.views[index];
 }
 
 Animation Decoder::decode_all() const {

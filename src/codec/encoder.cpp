@@ -11,7 +11,10 @@
 #include "codec/clip_table.hpp"
 #include "codec/encode_progress.hpp"
 #include "codec/mesh_parts.hpp"
+#include "analysis/vertex_clustering.hpp"
 #include "coders/attributes/attribute_coder.hpp"
+#include "coders/clusters/cluster_labels.hpp"
+#include "coders/clusters/cluster_layout.hpp"
 #include "codec/rate_control.hpp"
 #include "codec/segment_encoder.hpp"
 #include "codec/segment_planner.hpp"
@@ -35,6 +38,7 @@ void check_options(const EncodeOptions& o) {
   if (!(o.coefficient_step >= 0) || !std::isfinite(o.coefficient_step)) bad("coefficient step must be >= 0");
   if (!(o.basis_step >= 0) || !std::isfinite(o.basis_step)) bad("basis step must be >= 0");
   if (o.threads < 0) bad("threads must be >= 0");
+  if (o.clusters > kMaxClusters) bad("clusters must be at most " + std::to_string(kMaxClusters));
 }
 
 BasisScheme basis_scheme(const EncodeOptions& o) {
@@ -173,6 +177,109 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   return out;
 }
 
+// Clusters the encoder makes unless told: one per this many vertices. On the twelve shared animations at KG 0.3
+// the smallest streams came at 480-1,180 vertices a cluster (docs/results/clusters.md), and the rate is flat near
+// the best: 800 is within 2% of each one's best but g3d_thor_attacking's (1,003 vertices: 1 cluster, +7%).
+constexpr double kVerticesPerCluster = 800;
+
+uint32_t clusters_wanted(const EncodeOptions& o, uint32_t vertices) {
+  if (o.clusters) return o.clusters;
+  if (o.bases || o.coefficient_step > 0 || o.basis_step > 0) return 1;  // fixed knobs: as without clusters
+  return uint32_t(std::clamp(std::lround(vertices / kVerticesPerCluster), 1l, long(kMaxClusters)));
+}
+
+// Up to this many frames spread evenly over the whole input are what vertices are clustered by (the same for the
+// whole encode and for each of its frame ranges, so that their streams join).
+constexpr uint32_t kClusterFrames = 8;
+
+std::vector<float> cluster_frames(FrameSource& whole, uint32_t* count) {
+  const uint32_t F = whole.frames(), n = std::min(kClusterFrames, F);
+  const size_t frame_values = size_t(whole.vertices()) * 3;
+  std::vector<float> frames(n * frame_values);
+  for (uint32_t s = 0; s < n; ++s)
+    whole.read(n > 1 ? uint32_t(uint64_t(s) * (F - 1) / (n - 1)) : 0, 1, frames.data() + s * frame_values);
+  *count = n;
+  return frames;
+}
+
+// A segment as the sum of its vertex clusters' encodes, each over its own vertices with its share of the goal
+// (squared error and size in proportion to its vertices; a maximum error as it is): the sections hold the
+// clusters' payloads in order after the segment's index and basis count (docs/FORMAT.md).
+EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, const RateGoal& goal,
+                               const RateControlFixed& fixed, const ClusterLayout& layout, int threads,
+                               EncodeProgress& progress) {
+  const uint32_t V = where.vertices, F = where.frame_count;
+  std::vector<EncodedSegment> parts;
+  for (uint32_t k = 0; k < layout.count(); ++k) {
+    const std::vector<uint32_t>& members = layout.vertices[k];
+    const uint32_t n = uint32_t(members.size());
+    std::vector<float> own(size_t(F) * n * 3);
+    for (uint32_t f = 0; f < F; ++f)
+      for (uint32_t j = 0; j < n; ++j)
+        std::copy_n(frames + (size_t(f) * V + members[j]) * 3, 3, own.data() + (size_t(f) * n + j) * 3);
+    RateGoal share = goal;
+    if (goal.kind != RateGoal::Kind::kMaxError) share.value = goal.value * n / V;
+    const SegmentFrames part{own.data(), where.first_frame, F, n, where.index, /*cluster_part=*/true};
+    TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), F, n), threads);
+    parts.push_back(encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], threads, progress));
+  }
+  EncodedSegment whole;
+  whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
+  uint32_t bases = 0;
+  for (const EncodedSegment& p : parts) bases += p.encoding.knobs.bases;
+  ByteWriter basis, coefficients;
+  for (ByteWriter* out : {&basis, &coefficients}) {
+    out->put_varint(where.index);
+    out->put_varint(bases);
+  }
+  auto scatter = [&](std::vector<float> EncodedSegment::*field, std::vector<float>& to) {
+    to.assign(size_t(V) * 3, 0.0f);
+    for (uint32_t k = 0; k < parts.size(); ++k)
+      for (size_t j = 0; j < layout.vertices[k].size(); ++j)
+        std::copy_n((parts[k].*field).data() + j * 3, 3, to.data() + size_t(layout.vertices[k][j]) * 3);
+  };
+  std::vector<float> first_decoded, last_decoded, first_original, last_original;
+  scatter(&EncodedSegment::first_decoded, first_decoded);
+  scatter(&EncodedSegment::last_decoded, last_decoded);
+  scatter(&EncodedSegment::first_original, first_original);
+  scatter(&EncodedSegment::last_original, last_original);
+  SegmentEncoding& e = whole.encoding;
+  e.coded.means_residual_bytes = 0;
+  e.squared_error = 0;
+  e.max_error = 0;
+  whole.stats = RateControlStats();
+  whole.stats.met = true;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const SegmentEncoding& p = parts[k].encoding;
+    basis.put_bytes(p.basis_payload.data(), p.basis_payload.size());
+    coefficients.put_bytes(p.coefficient_payload.data(), p.coefficient_payload.size());
+    e.coded.means_residual_bytes += p.coded.means_residual_bytes;
+    e.squared_error += p.squared_error;
+    e.max_error = std::max(e.max_error, p.max_error);
+    for (uint32_t f = 0; k > 0 && f < F; ++f) {
+      e.frame_squared_errors[f] += p.frame_squared_errors[f];
+      e.frame_max_errors[f] = std::max(e.frame_max_errors[f], p.frame_max_errors[f]);
+    }
+    const RateControlStats& st = parts[k].stats;
+    whole.stats.trials += st.trials;
+    whole.stats.bases_tried += st.bases_tried;
+    whole.stats.bases_estimated += st.bases_estimated;
+    whole.stats.bases_out_of_reach += st.bases_out_of_reach;
+    whole.stats.start_bases += st.start_bases;
+    whole.stats.highest_bases += st.highest_bases;
+    whole.stats.met = whole.stats.met && st.met;
+  }
+  e.basis_payload = basis.take();
+  e.coefficient_payload = coefficients.take();
+  e.knobs.bases = bases;
+  e.model.vertices = V;
+  whole.first_decoded = std::move(first_decoded);
+  whole.last_decoded = std::move(last_decoded);
+  whole.first_original = std::move(first_original);
+  whole.last_original = std::move(last_original);
+  return whole;
+}
+
 // The largest change of error across a seam, per vertex: |(a^_f - a^_{f-1}) - (a_f - a_{f-1})|.
 double seam_jump(const EncodedSegment& before, const EncodedSegment& after) {
   double worst = 0;
@@ -297,8 +404,21 @@ std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices, const
   return out;
 }
 
+namespace {
+
+std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
+                                   EncodeReport* report, const std::vector<float>& clustered_by,
+                                   uint32_t clustered_frames);
+
+}  // namespace
+
 std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
                             EncodeReport* report) {
+  uint32_t sampled = 0;
+  const uint32_t clusters = clusters_wanted(options, source.vertices());
+  const std::vector<float> clustered_by =
+      clusters > 1 && source.frames() > 0 && source.vertices() > 1 ? cluster_frames(source, &sampled)
+                                                                   : std::vector<float>();
   if (options.first_frame || options.frame_count) {
     const uint64_t end = options.frame_count ? uint64_t(options.first_frame) + options.frame_count : source.frames();
     if (options.first_frame >= source.frames() || end > source.frames())
@@ -307,8 +427,19 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     FrameRangeSource range(source, options.first_frame, uint32_t(end - options.first_frame));
     EncodeOptions whole_options = options;
     whole_options.first_frame = whole_options.frame_count = 0;
-    return encode(range, mesh, whole_options, report);
+    whole_options.clusters = clusters;
+    return encode_frames(range, mesh, whole_options, report, clustered_by, sampled);
   }
+  EncodeOptions chosen = options;
+  chosen.clusters = clusters;
+  return encode_frames(source, mesh, chosen, report, clustered_by, sampled);
+}
+
+namespace {
+
+std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
+                                   EncodeReport* report, const std::vector<float>& clustered_by,
+                                   uint32_t clustered_frames) {
   check_options(options);
   const uint32_t F = source.frames(), V = source.vertices();
   const std::vector<Triangle>& triangles = mesh.triangles;
@@ -325,6 +456,18 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   ByteWriter connectivity_out;
   Connectivity connectivity = encode_connectivity(V, triangles, connectivity_out);
   TraversalPlan plan = plan_traversal(connectivity);
+  ClusterLayout clusters;
+  std::vector<uint8_t> clusters_out;
+  if (!clustered_by.empty()) {
+    uint32_t made = 0;
+    std::vector<uint8_t> labels = cluster_vertices(clustered_by.data(), clustered_frames, V, options.clusters, &made);
+    if (made > 1) {
+      ByteWriter out;
+      encode_cluster_labels(labels, made, plan, out);
+      clusters_out = out.take();
+      clusters = cluster_layout(connectivity, std::move(labels), made);
+    }
+  }
 
   StreamHeader header;
   header.frames = F;
@@ -385,7 +528,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     for (const Window& w : windows)
       count += std::max<size_t>(1, size_t(std::lround(double(w.run.frames) / segment_frames_in(w)))) + w.cuts.size();
     size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
-                               connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size());
+                         connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size()) +
+                         (clusters_out.empty() ? 0 : kSectionHeaderBytes + clusters_out.size());
     for (const auto& section : static_data) fixed_bytes += kSectionHeaderBytes + section.second.size();
     payload_bytes = double(bytes_target) - double(fixed_bytes);
     if (payload_bytes <= 0)
@@ -417,7 +561,9 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
                           p.run.frames, V, uint32_t(segments.size() + size_t(s))};
       encoded[size_t(s)] =
-          encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner, progress);
+          clusters.clustered()
+              ? encode_clusters(where.positions, where, segment_goal, fixed, clusters, inner, progress)
+              : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner, progress);
     });
     for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
   }
@@ -428,6 +574,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   ContainerWriter container;
   container.add(kHeaderTag, head);
   container.add(kConnectivityTag, connectivity_out.bytes());
+  if (!clusters_out.empty()) container.add(kClustersTag, clusters_out);
   if (!clip_table.empty()) container.add(kClipsTag, clip_table);
   for (const auto& [tag, payload] : static_data) container.add(tag, payload);
   for (const EncodedSegment& s : segments) {
@@ -445,7 +592,11 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     r.total_bytes = stream.size();
     r.section_bytes["container"] =
         kMagic.size() + 4 +
-        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + static_data.size()) * kSectionHeaderBytes;
+        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + (clusters_out.empty() ? 0 : 1) +
+         static_data.size()) *
+            kSectionHeaderBytes;
+    if (!clusters_out.empty()) r.section_bytes["clusters"] = clusters_out.size();
+    r.clusters = clusters.count();
     if (!clip_table.empty()) r.section_bytes["clips"] = clip_table.size();
     for (const auto& [tag, payload] : static_data) r.section_bytes[static_section_name(tag)] = payload.size();
     r.section_bytes["header"] = head.size();
@@ -505,4 +656,5 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   return stream;
 }
 
+}  // namespace
 }  // namespace cobra

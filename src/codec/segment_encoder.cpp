@@ -189,7 +189,7 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   SegmentEncoding e;
   e.knobs = knobs;
   ByteWriter basis_out;
-  basis_out.put_varint(input_.index);
+  if (!input_.cluster_part) basis_out.put_varint(input_.index);
   basis_out.put_varint(n);
   if (knobs.basis_method == BasisMethod::kCobra) {
     const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
@@ -213,8 +213,10 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   const bool modelled_rounding = measure == Measure::kModelled && knobs.rounding.lambda > 0;
   const std::vector<int32_t> nearest = modelled_rounding ? quantised : std::vector<int32_t>();
   ByteWriter coefficient_out;
-  coefficient_out.put_varint(input_.index);
-  coefficient_out.put_varint(n);
+  if (!input_.cluster_part) {
+    coefficient_out.put_varint(input_.index);
+    coefficient_out.put_varint(n);
+  }
   coefficient_out.put_f64(knobs.coefficient_step);
   const RoundingRequest rounding{&fractions, knobs.rounding};
   encode_coefficients(plan_, quantised, n, coefficient_out, threads_, rounding);

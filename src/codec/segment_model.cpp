@@ -39,6 +39,11 @@ inline __attribute__((always_inline)) void load_lanes(const int16_t* c, Lanes& v
 }
 #endif
 
+// The output vertex of a block's vertex v: at[v], or v itself (at null: the model's vertices are the output's).
+inline __attribute__((always_inline)) size_t output_index(const uint32_t* at, Eigen::Index v) {
+  return at ? size_t(at[v]) : size_t(v);
+}
+
 // (R is fixed at kRowsPerPass.) b holds the rows' basis values interleaved, b[i * kRowsPerPass + r], so that one
 // pointer walks them (WebAssembly has no scaled addressing). The coefficients are floats: int16 ones are converted
 // per vertex block first, once for all the rows that share them. Vector is a GCC vector of floats, its width the
@@ -46,7 +51,8 @@ inline __attribute__((always_inline)) void load_lanes(const int16_t* c, Lanes& v
 template <typename Vector>
 inline __attribute__((always_inline)) void accumulate_rows_body(float* const* out, const float* means, const float* b,
                                                                 const float* coefficients, Eigen::Index stride,
-                                                                Eigen::Index bases, Eigen::Index width) {
+                                                                Eigen::Index bases, Eigen::Index width,
+                                                                const uint32_t* at) {
   constexpr int lanes = int(sizeof(Vector) / sizeof(float));
   Eigen::Index v0 = 0;
   for (; v0 + lanes <= width; v0 += lanes) {
@@ -60,20 +66,20 @@ inline __attribute__((always_inline)) void accumulate_rows_body(float* const* ou
       for (int r = 0; r < kRowsPerPass; ++r) acc[r] += bi[r] * c;
     }
     for (int r = 0; r < kRowsPerPass; ++r)
-      for (int j = 0; j < lanes; ++j) out[r][(v0 + j) * 3] = acc[r][j];
+      for (int j = 0; j < lanes; ++j) out[r][output_index(at, v0 + j) * 3] = acc[r][j];
   }
   for (; v0 < width; ++v0)
     for (int r = 0; r < kRowsPerPass; ++r) {
       float acc = means[r];
       for (Eigen::Index i = 0; i < bases; ++i) acc += b[i * kRowsPerPass + r] * coefficients[i * stride + v0];
-      out[r][v0 * 3] = acc;
+      out[r][output_index(at, v0) * 3] = acc;
     }
 }
 
 COBRA_MULTIVERSIONED
 void accumulate_rows_in_lanes(float* const* out, const float* means, const float* b, const float* coefficients,
-                              Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
-  accumulate_rows_body<Lanes>(out, means, b, coefficients, stride, bases, width);
+                              Eigen::Index stride, Eigen::Index bases, Eigen::Index width, const uint32_t* at) {
+  accumulate_rows_body<Lanes>(out, means, b, coefficients, stride, bases, width, at);
 }
 
 #if defined(__x86_64__) && defined(__ELF__)
@@ -82,17 +88,19 @@ void accumulate_rows_in_lanes(float* const* out, const float* means, const float
 using WideLanes = float __attribute__((vector_size(64)));
 __attribute__((target("avx512f"))) void accumulate_rows_wide(float* const* out, const float* means, const float* b,
                                                              const float* coefficients, Eigen::Index stride,
-                                                             Eigen::Index bases, Eigen::Index width) {
-  accumulate_rows_body<WideLanes>(out, means, b, coefficients, stride, bases, width);
+                                                             Eigen::Index bases, Eigen::Index width,
+                                                             const uint32_t* at) {
+  accumulate_rows_body<WideLanes>(out, means, b, coefficients, stride, bases, width, at);
 }
 #endif
 
 void accumulate_rows(float* const* out, const float* means, const float* b, const float* coefficients,
-                     Eigen::Index stride, Eigen::Index bases, Eigen::Index width) {
+                     Eigen::Index stride, Eigen::Index bases, Eigen::Index width, const uint32_t* at) {
 #if defined(__x86_64__) && defined(__ELF__)
-  if (__builtin_cpu_supports("avx512f")) return accumulate_rows_wide(out, means, b, coefficients, stride, bases, width);
+  if (__builtin_cpu_supports("avx512f"))
+    return accumulate_rows_wide(out, means, b, coefficients, stride, bases, width, at);
 #endif
-  accumulate_rows_in_lanes(out, means, b, coefficients, stride, bases, width);
+  accumulate_rows_in_lanes(out, means, b, coefficients, stride, bases, width, at);
 }
 
 // The same sums for one frame (3 rows, b[i * 3 + r]): accumulators for the whole block in L1 and the coefficients
@@ -101,7 +109,8 @@ void accumulate_rows(float* const* out, const float* means, const float* b, cons
 template <typename Coefficient>
 inline __attribute__((always_inline)) void accumulate_frame_body(float* const* out, const float* means, const float* b,
                                                                  const Coefficient* coefficients, Eigen::Index stride,
-                                                                 Eigen::Index bases, Eigen::Index width) {
+                                                                 Eigen::Index bases, Eigen::Index width,
+                                                                 const uint32_t* at) {
   float acc[3][kVertexBlock];
   for (int r = 0; r < 3; ++r) std::fill(acc[r], acc[r] + width, means[r]);
   const Coefficient* c = coefficients;
@@ -132,14 +141,14 @@ inline __attribute__((always_inline)) void accumulate_frame_body(float* const* o
     }
   }
   for (int r = 0; r < 3; ++r)
-    for (Eigen::Index v = 0; v < width; ++v) out[r][v * 3] = acc[r][v];
+    for (Eigen::Index v = 0; v < width; ++v) out[r][output_index(at, v) * 3] = acc[r][v];
 }
 
 #define COBRA_FRAME_KERNEL(COEFFICIENT)                                                                      \
   COBRA_MULTIVERSIONED void accumulate_frame(float* const* out, const float* means, const float* b,           \
                                              const COEFFICIENT* coefficients, Eigen::Index stride,           \
-                                             Eigen::Index bases, Eigen::Index width) {                       \
-    accumulate_frame_body(out, means, b, coefficients, stride, bases, width);                                \
+                                             Eigen::Index bases, Eigen::Index width, const uint32_t* at) {   \
+    accumulate_frame_body(out, means, b, coefficients, stride, bases, width, at);                            \
   }
 COBRA_FRAME_KERNEL(float)
 COBRA_FRAME_KERNEL(int16_t)
@@ -174,8 +183,9 @@ SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eig
 }
 
 void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, Eigen::Index bases, float* out,
-                        int threads) {
+                        int threads, const OutputVertices& placed) {
   const Eigen::Index vertices = s.vertices, frames = s.frames;
+  const size_t frame_vertices = placed.vertices ? placed.vertices : s.vertices;
   const Eigen::Index stride = vertices;
   // Output rows in order (frame, axis), in groups of kRowsPerPass while that many remain, then of 3. A group from
   // row r0 holds its basis values at rows[r0 * bases + i * group + r] (interleaved, as the kernels walk them).
@@ -219,18 +229,20 @@ void reconstruct_frames(const SegmentModel& s, uint32_t first, uint32_t count, E
     float* targets[kRowsPerPass];
     for (Eigen::Index r0 = 0; r0 < row_count;) {
       const int group = row_count - r0 >= kRowsPerPass ? kRowsPerPass : 3;
+      // Without a vertex map a block's outputs start at its first vertex; with one, the map places each.
+      const uint32_t* at = placed.vertex ? placed.vertex + start : nullptr;
       for (int r = 0; r < group; ++r) {
         const Eigen::Index row = r0 + r, frame = row / 3, axis = row % 3;
-        targets[r] = out + (size_t(frame) * size_t(vertices) + size_t(start)) * 3 + axis;
+        targets[r] = out + (size_t(frame) * frame_vertices + (at ? 0 : size_t(start))) * 3 + axis;
       }
       const float* b_rows = rows.data() + r0 * bases;
       const float* m = means.data() + r0;
       if (group == kRowsPerPass) {
-        accumulate_rows(targets, m, b_rows, block, block_stride, bases, width);
+        accumulate_rows(targets, m, b_rows, block, block_stride, bases, width, at);
       } else if (block) {
-        accumulate_frame(targets, m, b_rows, block, block_stride, bases, width);
+        accumulate_frame(targets, m, b_rows, block, block_stride, bases, width, at);
       } else {
-        accumulate_frame(targets, m, b_rows, s.narrow_coefficients.data() + start, stride, bases, width);
+        accumulate_frame(targets, m, b_rows, s.narrow_coefficients.data() + start, stride, bases, width, at);
       }
       r0 += group;
     }

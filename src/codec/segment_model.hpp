@@ -49,6 +49,13 @@ SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eig
                                 const Eigen::VectorXd& means, const int32_t* indices, uint32_t vertices, double step,
                                 CoefficientStorage storage = CoefficientStorage::kNarrowWhenItFits);
 
+// Where reconstruct_frames writes a model's vertex v: output vertex vertex[v] (null: v) of frames `vertices` long
+// (0: the model's own count). A vertex cluster's model writes its vertices among the whole mesh's.
+struct OutputVertices {
+  const uint32_t* vertex = nullptr;
+  uint32_t vertices = 0;
+};
+
 // Frames [first, first + count) of the segment (segment-local numbering) into out, count * V * 3 floats, xyz
 // interleaved, using the first `bases` basis vectors (fewer gives a coarser preview). Each value is
 // m + sum_{i < bases} b_i c_i summed in that order in float, whatever the frame range, thread count, coefficient
@@ -56,6 +63,6 @@ SegmentModel make_segment_model(uint32_t first_frame, uint32_t frames, const Eig
 // decodes to the same floats alone or with others. Cost O(count * bases * V); vertex blocks keep the coefficients
 // in cache and are shared between up to `threads` threads.
 void reconstruct_frames(const SegmentModel& segment, uint32_t first, uint32_t count, Eigen::Index bases, float* out,
-                        int threads = 1);
+                        int threads = 1, const OutputVertices& placed = {});
 
 }  // namespace cobra

@@ -7,14 +7,15 @@
 #include "codec/clip_table.hpp"
 #include "codec/mesh_parts.hpp"
 #include "coders/attributes/attribute_coder.hpp"
+#include "coders/clusters/cluster_labels.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
 
 namespace cobra {
 
 void check_tag_known(const SectionTag& tag) {
-  if (tag != kHeaderTag && tag != kConnectivityTag && tag != kBasisTag && tag != kCoefficientsTag &&
-      !is_optional(tag))
+  if (tag != kHeaderTag && tag != kConnectivityTag && tag != kClustersTag && tag != kBasisTag &&
+      tag != kCoefficientsTag && !is_optional(tag))
     throw Error(ErrorCode::kUnsupportedVersion,
                 "stream has a required section " + tag_name(tag) + " this decoder does not know");
 }
@@ -25,17 +26,32 @@ StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, D
   return p;
 }
 
-void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity) {
+void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity, const ByteReader* clusters) {
   Connectivity c = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
   connectivity.expect_end();
   p.plan = plan_traversal(c);
+  if (clusters) {
+    ByteReader in = *clusters;
+    uint32_t count = 0;
+    std::vector<uint8_t> labels = decode_cluster_labels(in, p.plan, p.header.vertices, &count);
+    in.expect_end();
+    p.clusters = cluster_layout(c, std::move(labels), count);
+  }
   p.triangles = std::move(c.triangles);
 }
 
-StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
-                             DecodedExtent extent) {
+uint32_t cluster_count(const ByteReader* clusters) {
+  if (!clusters) return 1;
+  ByteReader in = *clusters;
+  const uint64_t n = in.get_count(kMaxClusters, "cluster count");
+  if (n < 2) in.fail("a cluster section with fewer than two clusters");
+  return uint32_t(n);
+}
+
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const ByteReader* clusters,
+                             const DecodeLimits& limits, DecodedExtent extent) {
   StreamPrelude p = read_prelude_header(head, limits, extent);
-  decode_prelude_mesh(p, connectivity);
+  decode_prelude_mesh(p, connectivity, clusters);
   return p;
 }
 
@@ -57,8 +73,8 @@ uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {
   return uint32_t(in.get_count(header.segments.size() - 1, "segment index"));
 }
 
-uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits) {
-  return uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * range.frames), "basis count"));
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits, uint32_t clusters) {
+  return uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * range.frames * clusters), "basis count"));
 }
 
 SegmentSectionMap::SegmentSectionMap(const StreamHeader& header)
@@ -78,53 +94,69 @@ void SegmentSectionMap::check_complete() const {
       throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
 }
 
-CodedBasis decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
-                                const DecodeLimits& limits, DecodedExtent extent) {
+std::vector<CodedBasis> decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
+                                             uint32_t clusters, const DecodeLimits& limits, DecodedExtent extent) {
   const SegmentRange range = h.segments[index];
   if (read_segment_index(basis_in, h) != index)
     basis_in.fail("sections of segment " + std::to_string(index) + " name another segment");
-  const uint32_t bases = read_basis_count(basis_in, range, limits);
-  const uint64_t model_floats = (3ull * range.frames + h.vertices) * bases + 3ull * range.frames;
+  const uint32_t bases = read_basis_count(basis_in, range, limits, clusters);
+  const uint64_t model_floats = (3ull * range.frames + h.vertices) * bases + 3ull * range.frames * clusters;
   if (extent == DecodedExtent::kOneSegment && model_floats > limits.max_output_values)
     throw Error(ErrorCode::kLimit, "segment " + std::to_string(index) + "'s model (" + std::to_string(model_floats) +
                                        " floats) exceeds the decoder's limit of " +
                                        std::to_string(limits.max_output_values));
-  CodedBasis basis = decode_basis(basis_in, range.frames, bases);
+  std::vector<CodedBasis> coded;
+  if (clusters == 1) {
+    coded.push_back(decode_basis(basis_in, range.frames, bases));
+  } else {
+    // Each cluster's basis count, then its basis; together they make the segment's count.
+    uint32_t left = bases;
+    for (uint32_t k = 0; k < clusters; ++k) {
+      const uint32_t n = uint32_t(basis_in.get_count(std::min<uint64_t>(left, 3ull * range.frames), "cluster basis count"));
+      left -= n;
+      coded.push_back(decode_basis(basis_in, range.frames, n));
+    }
+    if (left) basis_in.fail("the clusters' basis counts fall short of the segment's");
+  }
   basis_in.expect_end();
-  return basis;
+  return coded;
 }
 
-SegmentModel decode_segment_coefficients(const CodedBasis& basis, ByteReader coefficient_in, uint32_t index,
-                                         const StreamPrelude& prelude, int threads) {
+DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases, ByteReader coefficient_in,
+                                           uint32_t index, const StreamPrelude& prelude, int threads) {
   const StreamHeader& h = prelude.header;
   const SegmentRange range = h.segments[index];
   if (read_segment_index(coefficient_in, h) != index)
     coefficient_in.fail("sections of segment " + std::to_string(index) + " name another segment");
-  const uint32_t bases = uint32_t(basis.basis.cols());
-  if (coefficient_in.get_count(bases, "basis count") != bases) coefficient_in.fail("coefficient and basis counts differ");
-  const double step = coefficient_in.get_f64();
-  if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
-  std::vector<int32_t> q = decode_coefficients(coefficient_in, prelude.plan, bases, h.vertices, threads);
+  uint32_t total = 0;
+  for (const CodedBasis& b : bases) total += uint32_t(b.basis.cols());
+  if (coefficient_in.get_count(total, "basis count") != total) coefficient_in.fail("coefficient and basis counts differ");
+  const ClusterLayout& layout = prelude.clusters;
+  if (bases.size() != layout.count()) coefficient_in.fail("basis and cluster counts differ");
+  DecodedSegment segment;
+  segment.first_frame = range.first_frame;
+  segment.frames = range.frames;
+  for (size_t k = 0; k < bases.size(); ++k) {
+    const double step = coefficient_in.get_f64();
+    if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
+    const TraversalPlan& plan = layout.clustered() ? layout.plans[k] : prelude.plan;
+    const uint32_t vertices = layout.clustered() ? uint32_t(layout.vertices[k].size()) : h.vertices;
+    const CodedBasis& basis = bases[k];
+    const std::vector<int32_t> q =
+        decode_coefficients(coefficient_in, plan, uint32_t(basis.basis.cols()), vertices, threads);
+    segment.clusters.push_back(
+        make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), vertices, step));
+  }
   coefficient_in.expect_end();
-  return make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), h.vertices, step);
+  return segment;
 }
 
-SegmentModel decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
-                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
-                            int threads) {
-  const CodedBasis basis = decode_segment_basis(basis_in, index, prelude.header, limits, extent);
-  return decode_segment_coefficients(basis, coefficient_in, index, prelude, threads);
-}
-
-Decoder::Segment segment_view(const SegmentModel& m, const float* float_coefficients) {
-  Decoder::Segment s;
-  s.first_frame = m.first_frame;
-  s.frames = m.frames;
-  s.bases = uint32_t(m.bases());
-  s.basis = m.basis.data();
-  s.means = m.means.data();
-  s.coefficients = float_coefficients;
-  return s;
+DecodedSegment decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
+                              const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
+                              int threads) {
+  const std::vector<CodedBasis> bases =
+      decode_segment_basis(basis_in, index, prelude.header, prelude.clusters.count(), limits, extent);
+  return decode_segment_coefficients(bases, coefficient_in, index, prelude, threads);
 }
 
 }  // namespace cobra

@@ -6,9 +6,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "codec/segment_model.hpp"
+#include "codec/decoded_segment.hpp"
 #include "codec/stream_header.hpp"
 #include "coders/basis/basis_coder.hpp"
+#include "coders/clusters/cluster_layout.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "common/byte_stream.hpp"
 #include "container/stream_format.hpp"
@@ -18,24 +19,29 @@ namespace cobra {
 // Throws kUnsupportedVersion for a required tag this decoder does not know (optional ones are skipped).
 void check_tag_known(const SectionTag& tag);
 
-// What every frame needs, decoded once: the header, the triangles and the coefficient traversal, and what the
-// optional sections this decoder knows add (clips, attributes, parts, materials). O(V + T) memory.
+// What every frame needs, decoded once: the header, the triangles and the coefficient traversal, the vertex clusters
+// (each with its own traversal), and what the optional sections this decoder knows add (clips, attributes, parts,
+// materials). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
   std::vector<Triangle> triangles;
   TraversalPlan plan;
+  ClusterLayout clusters;
   std::vector<Clip> clips;
   VertexAttributes attributes;
   std::vector<MeshPart> parts;
   std::string materials;
   std::vector<SectionTag> metadata_read;  // the optional sections taken in, to refuse a second of one
 };
-StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
-                             DecodedExtent extent);
-// The same in two steps: the header alone (cheap), then the triangles and the traversal, which a caller can run
-// beside a segment's basis (decode_segment_basis needs only the header).
+// `clusters`: the CLUS section's payload, or null when the stream has none (one cluster).
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const ByteReader* clusters,
+                             const DecodeLimits& limits, DecodedExtent extent);
+// The same in two steps: the header alone (cheap), then the triangles, the traversal and the clusters, which a
+// caller can run beside a segment's basis (decode_segment_basis needs only the header and the cluster count).
 StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, DecodedExtent extent);
-void decode_prelude_mesh(StreamPrelude& prelude, ByteReader connectivity);
+void decode_prelude_mesh(StreamPrelude& prelude, ByteReader connectivity, const ByteReader* clusters);
+// The clusters a CLUS payload declares (its first varint, checked), 1 without one.
+uint32_t cluster_count(const ByteReader* clusters);
 
 // Optional sections the decoders read in full when they open a stream (others are skipped unread).
 bool is_metadata_tag(const SectionTag& tag);
@@ -46,7 +52,8 @@ void read_metadata(StreamPrelude& prelude, const SectionTag& tag, ByteReader pay
 // first 20 bytes of a payload always hold them).
 constexpr size_t kSegmentPrefixProbe = 20;
 uint32_t read_segment_index(ByteReader& in, const StreamHeader& header);
-uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits);
+// (With clusters the count is all of theirs together: up to 3F_s each.)
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits, uint32_t clusters);
 
 // Which section (by the caller's ids) holds each segment's basis and each its coefficients; refuses a second one and,
 // in check_complete, a missing one.
@@ -68,16 +75,14 @@ class SegmentSectionMap {
 // Segment `index` from the payloads of its two sections. Cost O(3F_s N_B + N_B V); with DecodedExtent::kOneSegment,
 // a model above limits.max_output_values floats is refused before it is allocated. The coefficient lanes are decoded
 // on up to `threads` threads.
-SegmentModel decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
-                            const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
-                            int threads);
-// The same in two steps: the basis (from the header alone), then the coefficients with the prelude's traversal.
-CodedBasis decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
-                                const DecodeLimits& limits, DecodedExtent extent);
-SegmentModel decode_segment_coefficients(const CodedBasis& basis, ByteReader coefficient_section, uint32_t index,
-                                         const StreamPrelude& prelude, int threads);
-
-// The public view of a decoded segment: pointers into the model, the coefficients as floats.
-Decoder::Segment segment_view(const SegmentModel& model, const float* float_coefficients);
+DecodedSegment decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
+                              const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
+                              int threads);
+// The same in two steps: the basis of each of `clusters` clusters (from the header alone), then the coefficients
+// with the prelude's traversals.
+std::vector<CodedBasis> decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
+                                             uint32_t clusters, const DecodeLimits& limits, DecodedExtent extent);
+DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases, ByteReader coefficient_section,
+                                           uint32_t index, const StreamPrelude& prelude, int threads);
 
 }  // namespace cobra

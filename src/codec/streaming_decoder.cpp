@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 #include "cobra/error.hpp"
-#include "codec/segment_model.hpp"
+#include "codec/decoded_segment.hpp"
 #include "codec/stream_sections.hpp"
 #include "common/parallel.hpp"
 #include "container/container.hpp"
@@ -31,8 +32,9 @@ struct StreamingDecoder::State {
   StreamPrelude prelude;
   std::vector<std::array<SectionLocation, 2>> segment_sections;  // per segment: BASE, COEF
   uint32_t bases = 0;  // the largest N_B of any segment
-  SegmentModel held;
-  std::vector<float> held_float_coefficients;  // for segment(), when the held model's are int16
+  DecodedSegment held;
+  SegmentViewCopy held_view;  // for segment(): int16 coefficients as floats, or the clusters' combined model
+  std::optional<Decoder::Segment> held_segment;  // the view of `held`, once asked for
   uint32_t held_index = kNoSegment;
   int threads = 1;
   uint64_t bytes_read = 0;
@@ -72,8 +74,8 @@ void StreamingDecoder::State::open() {
   // segment index).
   std::vector<SectionLocation> sections;
   std::vector<std::vector<uint8_t>> probes;
-  std::vector<uint8_t> head, connectivity;
-  SectionLocation head_at, connectivity_at;
+  std::vector<uint8_t> head, connectivity, clusters;
+  SectionLocation head_at, connectivity_at, clusters_at;
   std::vector<std::pair<SectionLocation, std::vector<uint8_t>>> metadata;
   for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
     if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
@@ -95,6 +97,10 @@ void StreamingDecoder::State::open() {
     } else if (header.tag == kConnectivityTag && connectivity.empty()) {
       connectivity = complete_section(std::move(start), at);
       connectivity_at = at;
+    } else if (header.tag == kClustersTag) {
+      if (!clusters.empty()) throw Error(ErrorCode::kCorrupt, at.name + ": a second CLUS section");
+      clusters = complete_section(std::move(start), at);
+      clusters_at = at;
     } else if (is_metadata_tag(header.tag)) {
       metadata.emplace_back(at, complete_section(std::move(start), at));
     } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
@@ -106,8 +112,9 @@ void StreamingDecoder::State::open() {
   }
   if (head.empty()) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
   if (connectivity.empty()) throw Error(ErrorCode::kCorrupt, "stream has no CONN section (truncated?)");
-  prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at), limits,
-                           DecodedExtent::kOneSegment);
+  const ByteReader clusters_payload = payload_reader(clusters, clusters_at);
+  prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at),
+                           clusters.empty() ? nullptr : &clusters_payload, limits, DecodedExtent::kOneSegment);
   for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.tag, payload_reader(bytes, at));
 
   SegmentSectionMap map(prelude.header);
@@ -116,7 +123,10 @@ void StreamingDecoder::State::open() {
     const uint32_t segment = map.add(sections[i].tag, probe, i);
     if (sections[i].tag == kBasisTag) {
       read_segment_index(probe, prelude.header);
-      bases = std::max(bases, read_basis_count(probe, prelude.header.segments[segment], limits));
+      const uint32_t clusters_held = prelude.clusters.clustered() ? prelude.clusters.count() : 0;
+      bases = std::max(bases, read_basis_count(probe, prelude.header.segments[segment], limits,
+                                               prelude.clusters.count()) +
+                                  clusters_held);
     }
   }
   map.check_complete();
@@ -127,8 +137,9 @@ void StreamingDecoder::State::open() {
 
 void StreamingDecoder::State::load(uint32_t index) {
   if (held_index == index) return;
-  held = SegmentModel();  // released first: never two models at once
-  held_float_coefficients = std::vector<float>();
+  held = DecodedSegment();  // released first: never two models at once
+  held_view = SegmentViewCopy();
+  held_segment.reset();
   held_index = kNoSegment;
   const auto& [basis_at, coefficients_at] = segment_sections[index];
   const std::vector<uint8_t> basis = complete_section({}, basis_at);
@@ -211,9 +222,8 @@ void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out,
     const uint32_t end = std::min(first + count, range.first_frame + range.frames);
     if (begin >= end) break;
     naming(*state_->source, [&] { state_->load(s); });
-    const Eigen::Index bases = basis_count_for(state_->held, max_bases);
-    reconstruct_frames(state_->held, begin - range.first_frame, end - begin, bases,
-                       out + size_t(begin - first) * frame_values, state_->threads);
+    reconstruct_segment(state_->held, state_->prelude.clusters, vertices(), begin - range.first_frame, end - begin,
+                        max_bases, out + size_t(begin - first) * frame_values, state_->threads);
   }
 }
 
@@ -221,9 +231,8 @@ Decoder::Segment StreamingDecoder::segment(uint32_t index) {
   segment_range(index);  // checks the index
   naming(*state_->source, [&] { state_->load(index); });
   State& st = *state_;
-  const float* coefficients = st.held_float_coefficients.empty() ? st.held.float_coefficients(st.held_float_coefficients)
-                                                                 : st.held_float_coefficients.data();
-  return segment_view(st.held, coefficients);
+  if (!st.held_segment) st.held_segment = segment_view(st.held, st.prelude.clusters, vertices(), st.held_view);
+  return *st.held_segment;
 }
 
 void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
@@ -235,7 +244,11 @@ size_t StreamingDecoder::resident_bytes() const {
                  plan.ref_begin.size() * 4 + plan.refs.size() * 4 +
                  st.segment_sections.size() * sizeof(st.segment_sections[0]) +
                  st.prelude.header.segments.size() * sizeof(SegmentRange);
-  bytes += st.held.bytes() + st.held_float_coefficients.size() * sizeof(float);
+  for (const TraversalPlan& p : st.prelude.clusters.plans)
+    bytes += p.order.size() * 4 + p.kind.size() + p.ref_begin.size() * 4 + p.refs.size() * 4;
+  bytes += st.prelude.clusters.label.size() + st.prelude.clusters.label.size() * 4;  // labels, vertex lists
+  bytes += st.held.bytes() + size_t(st.held_view.basis.size() + st.held_view.means.size()) * sizeof(float) +
+           st.held_view.coefficients.size() * sizeof(float);
   return bytes;
 }
 

@@ -1,0 +1,71 @@
+#include "codec/decoded_segment.hpp"
+
+#include <algorithm>
+
+namespace cobra {
+
+uint32_t DecodedSegment::view_bases() const {
+  uint32_t columns = clusters.size() > 1 ? uint32_t(clusters.size()) : 0;
+  for (const SegmentModel& m : clusters) columns += uint32_t(m.bases());
+  return columns;
+}
+
+size_t DecodedSegment::bytes() const {
+  size_t total = 0;
+  for (const SegmentModel& m : clusters) total += m.bytes();
+  return total;
+}
+
+void reconstruct_segment(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
+                         uint32_t first, uint32_t count, uint32_t max_bases, float* out, int threads) {
+  if (!layout.clustered()) {
+    const SegmentModel& m = segment.clusters.front();
+    reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads);
+    return;
+  }
+  for (size_t k = 0; k < segment.clusters.size(); ++k) {
+    const SegmentModel& m = segment.clusters[k];
+    reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads,
+                       {layout.vertices[k].data(), vertices});
+  }
+}
+
+Decoder::Segment segment_view(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
+                              SegmentViewCopy& copy) {
+  Decoder::Segment s;
+  s.first_frame = segment.first_frame;
+  s.frames = segment.frames;
+  s.bases = segment.view_bases();
+  if (!layout.clustered()) {
+    const SegmentModel& m = segment.clusters.front();
+    s.basis = m.basis.data();
+    s.means = m.means.data();
+    s.coefficients = m.float_coefficients(copy.coefficients);
+    return s;
+  }
+  const Eigen::Index rows = 3 * Eigen::Index(segment.frames);
+  const size_t clusters = segment.clusters.size();
+  copy.basis.setZero(rows, s.bases);
+  copy.means.setZero(rows);
+  copy.coefficients.assign(size_t(s.bases) * vertices, 0.0f);
+  Eigen::Index column = Eigen::Index(clusters);
+  std::vector<float> scratch;
+  for (size_t k = 0; k < clusters; ++k) {
+    const SegmentModel& m = segment.clusters[k];
+    const std::vector<uint32_t>& members = layout.vertices[k];
+    copy.basis.col(Eigen::Index(k)) = m.means;
+    for (uint32_t v : members) copy.coefficients[k * vertices + v] = 1.0f;
+    const float* c = m.float_coefficients(scratch);
+    for (Eigen::Index i = 0; i < m.bases(); ++i, ++column) {
+      copy.basis.col(column) = m.basis.col(i);
+      for (size_t j = 0; j < members.size(); ++j)
+        copy.coefficients[size_t(column) * vertices + members[j]] = c[size_t(i) * members.size() + j];
+    }
+  }
+  s.basis = copy.basis.data();
+  s.means = copy.means.data();
+  s.coefficients = copy.coefficients.data();
+  return s;
+}
+
+}  // namespace cobra

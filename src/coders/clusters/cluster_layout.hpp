@@ -1,0 +1,35 @@
+// Vertex clusters: a partition of the input vertices, each cluster with a PCA of its own (clustered PCA, as Sattler
+// et al. 2005). Body parts that move differently need, under one PCA, the union of their motions' subspaces at every
+// vertex; apart, each pays only for its own. Shared by encoder and decoder: the cluster of each vertex (coded in CLUS,
+// cluster_labels.hpp), the vertices of each, and the connectivity each cluster's coefficients are walked over.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "coders/coefficients/traversal_plan.hpp"
+#include "coders/connectivity/connectivity.hpp"
+
+namespace cobra {
+
+// At most this many clusters in a stream (each costs a basis per segment; the encoder tries far fewer).
+constexpr uint32_t kMaxClusters = 64;
+
+struct ClusterLayout {
+  std::vector<uint8_t> label;                   // cluster of each input vertex; empty: one cluster of all vertices
+  std::vector<std::vector<uint32_t>> vertices;  // per cluster, its input vertices ascending (position = local index)
+  std::vector<TraversalPlan> plans;             // per cluster, the traversal over its own local indices
+
+  uint32_t count() const { return vertices.empty() ? 1 : uint32_t(vertices.size()); }
+  bool clustered() const { return !label.empty(); }
+};
+
+// The layout of `labels` (each < count, every cluster non-empty: the caller has checked) over `connectivity`: each
+// cluster's mesh is the triangles whose corners all lie in it, over its vertices renumbered in ascending order, and
+// is walked as the whole mesh is (traversal_plan.hpp). Cost O(V + T) plus the plans'.
+ClusterLayout cluster_layout(const Connectivity& connectivity, std::vector<uint8_t> labels, uint32_t count);
+
+// The connectivity of cluster `cluster` over its local indices (points: those of the cluster's vertices, in order).
+Connectivity cluster_connectivity(const Connectivity& connectivity, const std::vector<uint8_t>& labels,
+                                  const std::vector<uint32_t>& cluster_vertices, uint32_t cluster);
+
+}  // namespace cobra
