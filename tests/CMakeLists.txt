@@ -34,6 +34,7 @@ add_executable(cobra_tests
   attributes_test.cpp
   gltf_output_test.cpp
   join_test.cpp
+  clusters_test.cpp
 )
 target_link_libraries(cobra_tests PRIVATE cobra_internal cobra_procedural cobra_bad_streams GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cobra_tests PRIVATE

@@ -122,6 +122,20 @@ std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_orde
   });
 }
 
+// The same sheet in two vertex clusters (a CLUS section; BASE and COEF with a payload per cluster).
+std::vector<uint8_t> with_clustered_parts(const std::function<void(Parts&)>& change) {
+  static const std::vector<uint8_t> stream = [] {
+    procedural::SheetOptions o;
+    o.columns = 6, o.rows = 5, o.frames = 8;
+    EncodeOptions two;
+    two.clusters = 2;
+    return encode(procedural::make_sheet_animation(o), two);
+  }();
+  Parts p = Parts::of(stream);
+  change(p);
+  return p.bytes();
+}
+
 std::vector<uint8_t> with_draco_byte_changed() {
   return with_parts([](Parts& p) {
     std::vector<uint8_t>& c = p.payload(kConnectivityTag);
@@ -277,6 +291,23 @@ const std::vector<StreamCase>& stream_cases() {
        ErrorCode::kCorrupt},
       {"PartBeyondTheVertices",
        [] { return with_parts([](Parts& p) { p.sections.push_back({kPartsTag, write_mesh_parts({{"a", 25, 6, 0, 0}})}); }); },
+       ErrorCode::kCorrupt},
+      {"ClusteredStreamIsValid", [] { return with_clustered_parts([](Parts&) {}); }, ErrorCode::kOk},
+      {"ClustersTwice",
+       [] { return with_clustered_parts([](Parts& p) { p.sections.push_back({kClustersTag, p.payload(kClustersTag)}); }); },
+       ErrorCode::kCorrupt},
+      {"ClustersRemoved", [] { return with_clustered_parts([](Parts& p) { p.remove(kClustersTag); }); },
+       ErrorCode::kCorrupt},
+      {"ClustersAdded",
+       [] {
+         std::vector<uint8_t> clusters;
+         with_clustered_parts([&](Parts& p) { clusters = p.payload(kClustersTag); });
+         return with_parts([&](Parts& p) { p.sections.insert(p.sections.begin() + 2, {kClustersTag, clusters}); });
+       },
+       ErrorCode::kCorrupt},
+      {"ClusterLabelsCutShort",
+       [] { return with_clustered_parts([](Parts& p) { p.payload(kClustersTag).resize(2); }); }, ErrorCode::kCorrupt},
+      {"OneCluster", [] { return with_clustered_parts([](Parts& p) { p.payload(kClustersTag)[0] = 1; }); },
        ErrorCode::kCorrupt},
       {"EmptyCoefficientPayload",
        [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},

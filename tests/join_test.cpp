@@ -59,6 +59,18 @@ TEST(Join, RangesAlongTheWindowsJoinIntoTheWholeEncode) {
   }
 }
 
+// With vertex clusters too: every range clusters its vertices by the same frames of the whole input, so the ranges'
+// CLUS sections agree and the join is the whole encode.
+TEST(Join, ClusteredRangesJoinIntoTheWholeEncode) {
+  const Animation& a = long_clip();
+  EncodeOptions o;
+  o.clusters = 3;
+  const std::vector<uint8_t> whole = encode(a, o);
+  const std::vector<uint8_t> joined = join_streams(encode_by_windows(a, o));
+  EXPECT_EQ(joined, whole) << joined.size() << " bytes joined, " << whole.size() << " whole";
+  EXPECT_EQ(Decoder(joined).decode_all().positions, decode(whole).positions);
+}
+
 TEST(Join, AnyRangesJoinIntoAStreamOfTheirFrames) {
   const Animation a = procedural::make_sheet_animation({10, 8, 90});
   std::vector<std::vector<uint8_t>> parts;

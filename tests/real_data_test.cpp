@@ -149,5 +149,22 @@ TEST(RealData, SeamHeavyCharacterMeetsTheShortClipGoal) {
   EXPECT_LT(bpfv, 1.123 / 1.5) << bpfv << " bpfv";
 }
 
+// Issue 14's goal for clips under 60 frames, 1.5x under 053fdf3's 1.488 bpfv at KG 0.3, met by clustered PCA:
+// horse_gallop's legs, body and head each get a PCA of their own (one PCA: 1.040 bpfv).
+TEST(RealData, ClusteredHorseMeetsTheShortClipGoal) {
+  const fs::path horse = data_directory() / "horse_gallop" / "horse_gallop";
+  if (!fs::exists(horse.string() + ".pc2"))
+    GTEST_SKIP() << "horse_gallop not in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  const Animation a = read_animation(horse.string() + ".pc2", horse.string() + ".obj");
+  EncodeOptions o;
+  o.target_kg = 0.3;
+  EncodeReport report;
+  const std::vector<uint8_t> stream = encode(a, o, &report);
+  EXPECT_GT(report.clusters, 1u);
+  EXPECT_LE(kg_error(a, decode(stream)), 0.3);
+  const double bpfv = 8.0 * double(stream.size()) / (double(a.frames) * a.vertices);
+  EXPECT_LT(bpfv, 1.488 / 1.5) << bpfv << " bpfv";
+}
+
 }  // namespace
 }  // namespace cobra

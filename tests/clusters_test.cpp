@@ -1,0 +1,218 @@
+// Vertex clusters (clustered PCA, stream format 6): each cluster's model decodes to what the encoder measured, the
+// public view evaluates to the same floats, the labels coder round-trips and refuses bad labels, and parts that move
+// apart cost less apart.
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <random>
+
+#include "cobra/cobra.hpp"
+#include "coders/clusters/cluster_labels.hpp"
+#include "coders/clusters/cluster_layout.hpp"
+#include "coders/coefficients/traversal_plan.hpp"
+#include "coders/connectivity/connectivity.hpp"
+#include "container/container.hpp"
+#include "procedural_animation.hpp"
+
+namespace cobra {
+namespace {
+
+// Two sheets side by side with unrelated motions: the second plays the first's frames backwards, slowed down.
+Animation two_parts(uint32_t frames) {
+  const Animation sheet = procedural::make_sheet_animation({16, 12, frames});
+  Animation a = sheet;
+  const uint32_t V = sheet.vertices;
+  a.vertices = 2 * V;
+  for (const Triangle& t : sheet.triangles) a.triangles.push_back({t[0] + V, t[1] + V, t[2] + V});
+  a.positions.resize(size_t(frames) * a.vertices * 3);
+  for (uint32_t f = 0; f < frames; ++f) {
+    std::copy_n(sheet.vertex(f, 0), size_t(V) * 3, a.vertex(f, 0));
+    const uint32_t other = frames - 1 - f / 2;
+    for (uint32_t v = 0; v < V; ++v) {
+      const float* p = sheet.vertex(other, v);
+      float* q = a.vertex(f, V + v);
+      q[0] = p[0] + 2.5f, q[1] = p[2], q[2] = p[1];
+    }
+  }
+  return a;
+}
+
+size_t section_count(const std::vector<uint8_t>& stream, const SectionTag& tag) {
+  size_t n = 0;
+  for (const Section& s : read_sections(stream.data(), stream.size())) n += s.tag == tag;
+  return n;
+}
+
+TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
+  const Animation a = two_parts(60);
+  EncodeOptions o;
+  o.clusters = 2;
+  o.segment_frames = 30;  // two segments, each with both clusters
+  EncodeReport report;
+  const std::vector<uint8_t> stream = encode(a, o, &report);
+  EXPECT_EQ(report.clusters, 2u);
+  EXPECT_EQ(section_count(stream, kClustersTag), 1u);
+  ASSERT_EQ(report.segments.size(), 2u);
+
+  const Decoder d(stream);
+  const Animation all = d.decode_all();
+  EXPECT_EQ(kg_error(a, all), report.kg_error);
+  EXPECT_EQ(max_vertex_error(a, all), report.max_error);
+  std::vector<float> frame(size_t(a.vertices) * 3);
+  for (uint32_t f : {0u, 29u, 30u, 59u}) {
+    d.decode_frame(f, frame.data());
+    EXPECT_TRUE(std::equal(frame.begin(), frame.end(), all.vertex(f, 0))) << "frame " << f << " alone";
+  }
+  StreamingDecoder streaming(stream_in_memory(stream.data(), stream.size(), "clusters.cobra"));
+  EXPECT_EQ(streaming.bases(), d.bases());
+  for (uint32_t f : {0u, 45u}) {
+    streaming.decode_frame(f, frame.data());
+    EXPECT_TRUE(std::equal(frame.begin(), frame.end(), all.vertex(f, 0))) << "frame " << f << " streamed";
+  }
+  // The coarse preview: at most one basis vector of each cluster, yet every vertex placed by its cluster's model
+  // (one left out would sit at the origin): far closer to the frame than the frame is to the origin.
+  d.decode_frame(40, frame.data(), 1);
+  double off = 0, size = 0;
+  for (size_t k = 0; k < frame.size(); ++k) {
+    off += std::pow(frame[k] - all.vertex(40, 0)[k], 2);
+    size += std::pow(all.vertex(40, 0)[k], 2);
+  }
+  EXPECT_LT(off, 0.05 * size);
+}
+
+// The combined view (a means column per cluster, then every cluster's vectors) evaluates, in order of i, to the
+// decoded floats at every vertex of both clusters, and its coefficients are zero off each column's cluster.
+TEST(Clusters, SegmentViewEvaluatesToTheDecodedFrames) {
+  const Animation a = two_parts(40);
+  EncodeOptions o;
+  o.clusters = 2;
+  const Decoder d(encode(a, o));
+  const Decoder::Segment s = d.segment(0);
+  const Animation all = d.decode_all();
+  const uint32_t V = d.vertices();
+  EXPECT_EQ(s.bases, d.bases());
+  for (uint32_t f : {0u, 21u, 39u})
+    for (uint32_t v = 0; v < V; v += 7)
+      for (uint32_t k = 0; k < 3; ++k) {
+        const size_t row = size_t(k) * s.frames + f;
+        float value = s.means[row];
+        for (uint32_t i = 0; i < s.bases; ++i) value += s.basis[i * 3 * size_t(s.frames) + row] * s.coefficients[i * V + v];
+        ASSERT_EQ(value, all.vertex(f, v)[k]) << "frame " << f << " vertex " << v << " axis " << k;
+      }
+  // Column 0 is the first cluster's means: coefficient 1 on its vertices, 0 on the others.
+  uint32_t ones = 0;
+  for (uint32_t v = 0; v < V; ++v) {
+    ASSERT_TRUE(s.coefficients[v] == 0.0f || s.coefficients[v] == 1.0f);
+    ones += s.coefficients[v] == 1.0f;
+  }
+  EXPECT_GT(ones, 0u);
+  EXPECT_LT(ones, V);
+}
+
+TEST(Clusters, PartsThatMoveApartCostLessApart) {
+  const Animation a = two_parts(80);
+  size_t bytes[2];
+  for (uint32_t clusters : {1u, 2u}) {
+    EncodeOptions o;
+    o.target_kg = 0.1;
+    o.clusters = clusters;
+    const std::vector<uint8_t> stream = encode(a, o);
+    EXPECT_LE(kg_error(a, decode(stream)), 0.1);
+    bytes[clusters - 1] = stream.size();
+  }
+  EXPECT_LT(double(bytes[1]), 0.85 * double(bytes[0])) << bytes[1] << " B in two clusters, " << bytes[0] << " in one";
+}
+
+// Small meshes keep one PCA unless asked, and so do fixed knobs: their streams have no CLUS section.
+TEST(Clusters, TheEncoderClustersOnlyMeshesLargeEnough) {
+  const Animation small = two_parts(20);
+  EXPECT_EQ(section_count(encode(small, EncodeOptions()), kClustersTag), 0u);
+  const Animation large = procedural::make_sheet_animation({60, 40, 20});
+  EXPECT_EQ(section_count(encode(large, EncodeOptions()), kClustersTag), 1u);
+  EncodeOptions fixed;
+  fixed.bases = 4;
+  fixed.coefficient_step = 1e-3;
+  fixed.basis_step = 1e-4;
+  EXPECT_EQ(section_count(encode(large, fixed), kClustersTag), 0u);
+  EncodeOptions too_many;
+  too_many.clusters = 65;
+  EXPECT_THROW(encode(large, too_many), Error);
+}
+
+struct LabelledMesh {
+  Connectivity connectivity;
+  TraversalPlan plan;
+  std::vector<uint8_t> labels;
+};
+
+LabelledMesh labelled_sheet(uint32_t clusters) {
+  const Animation a = procedural::make_sheet_animation({14, 9, 2, 1, 3});  // 3 unreferenced vertices
+  LabelledMesh m;
+  ByteWriter out;
+  m.connectivity = encode_connectivity(a.vertices, a.triangles, out);
+  m.plan = plan_traversal(m.connectivity);
+  std::mt19937 rng(5);
+  m.labels.resize(a.vertices);
+  for (uint32_t v = 0; v < a.vertices; ++v) m.labels[v] = uint8_t(v < clusters ? v : rng() % clusters);
+  return m;
+}
+
+TEST(Clusters, LabelsRoundTripAndBadOnesAreRefused) {
+  const LabelledMesh m = labelled_sheet(3);
+  const uint32_t V = uint32_t(m.labels.size());
+  ByteWriter out;
+  encode_cluster_labels(m.labels, 3, m.plan, out);
+  const std::vector<uint8_t> bytes = out.take();
+  ByteReader in(bytes.data(), bytes.size(), "CLUS");
+  uint32_t count = 0;
+  EXPECT_EQ(decode_cluster_labels(in, m.plan, V, &count), m.labels);
+  EXPECT_EQ(count, 3u);
+
+  auto refused = [&](std::vector<uint8_t> payload) {
+    ByteReader r(payload.data(), payload.size(), "CLUS");
+    uint32_t n = 0;
+    EXPECT_THROW(decode_cluster_labels(r, m.plan, V, &n), Error);
+  };
+  refused(std::vector<uint8_t>(bytes.begin(), bytes.begin() + 3));  // cut short
+  std::vector<uint8_t> one = bytes;
+  one[0] = 1;  // a single cluster needs no section
+  refused(one);
+  std::vector<uint8_t> empty_cluster = bytes;
+  empty_cluster[0] = 4;  // a fourth cluster nobody is in (the labels decode as before)
+  refused(empty_cluster);
+  ByteWriter w;
+  w.put_varint(V + 1);
+  w.put_blob({});
+  refused(w.take());  // more clusters than vertices
+}
+
+// A cluster's mesh: its vertices renumbered in order, only the triangles wholly inside, and a traversal over all of
+// its vertices (those whose triangles all cross into other clusters included).
+TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
+  const LabelledMesh m = labelled_sheet(3);
+  const ClusterLayout layout = cluster_layout(m.connectivity, m.labels, 3);
+  ASSERT_EQ(layout.count(), 3u);
+  size_t vertices = 0, triangles = 0;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const std::vector<uint32_t>& members = layout.vertices[k];
+    EXPECT_TRUE(std::is_sorted(members.begin(), members.end()));
+    std::vector<uint32_t> order = layout.plans[k].order;
+    std::sort(order.begin(), order.end());
+    std::vector<uint32_t> local(members.size());
+    std::iota(local.begin(), local.end(), 0u);
+    EXPECT_EQ(order, local) << "cluster " << k << "'s traversal visits each of its vertices once";
+    const Connectivity sub = cluster_connectivity(m.connectivity, m.labels, members, k);
+    for (const Triangle& t : sub.triangles)
+      for (uint32_t c : t) ASSERT_EQ(m.labels[members[c]], k);
+    vertices += members.size();
+    triangles += sub.triangles.size();
+  }
+  EXPECT_EQ(vertices, m.labels.size());
+  size_t inside = 0;
+  for (const Triangle& t : m.connectivity.triangles)
+    inside += m.labels[t[0]] == m.labels[t[1]] && m.labels[t[1]] == m.labels[t[2]];
+  EXPECT_EQ(triangles, inside);
+}
+
+}  // namespace
+}  // namespace cobra
