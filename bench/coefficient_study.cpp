@@ -37,10 +37,9 @@ Parsed parse(const std::vector<uint8_t>& stream) {
   for (const Section& s : sections) {
     p.section_bytes[tag_name(s.tag)] += s.size;
     if (s.tag == kConnectivityTag) conn = &s;
-    if (s.tag == kClustersTag) throw Error(ErrorCode::kInvalidArgument, "the study reads streams without clusters");
   }
   StreamPrelude prelude =
-      decode_prelude(reader(sections[0]), reader(*conn), nullptr, DecodeLimits(), DecodedExtent::kAllFrames);
+      decode_prelude(reader(sections[0]), reader(*conn), DecodeLimits(), DecodedExtent::kAllFrames);
   p.plan = prelude.plan;
   p.vertices = prelude.header.vertices;
   for (const Section& s : sections) {

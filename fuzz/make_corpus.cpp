@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
       EncodeOptions options;
       options.target_kg = n % 2 ? 0.5 : 0.05;
       options.segment_frames = frames == 9 && n % 2 ? 3 : 0;  // some streams of several segments
+      options.clusters = side >= 4 && n % 3 != 1 ? 2 + n % 2 : 0;  // some with vertex clusters
       const std::vector<uint8_t> stream = encode(a, options);
       write_file_atomically((root / "decode_stream" / name).string(), stream);
       // The stream written back as glTF: binary and JSON seeds for the glTF reader.
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
                             obj_bytes(a.vertex(0, 0), a.vertices, a.triangles, &a.attributes));
       // The round-trip target's own layout: F-1, V-1, T, indices, int8 positions.
       if (a.vertices <= 64 && a.frames <= 16) {
-        std::vector<uint8_t> seed = {uint8_t(a.frames - 1), uint8_t(a.vertices - 1),
+        std::vector<uint8_t> seed = {uint8_t((a.frames - 1) | (n % 4) << 4), uint8_t(a.vertices - 1),
                                      uint8_t(std::min<size_t>(a.triangles.size(), 127))};
         for (size_t t = 0; t < seed[2]; ++t)
           for (uint32_t i : a.triangles[t]) seed.push_back(uint8_t(i));

@@ -7,7 +7,7 @@
 
 namespace {
 
-// Layout: F-1 (1 byte, 0..15), V-1 (1 byte, 0..63), T (1 byte, 0..127), then 3*T index bytes, then int8 positions
+// Layout: F-1 (1 byte, 0..15; its high bits: vertex clusters - 1, 0..3), V-1 (1 byte, 0..63), T (1 byte, 0..127), then 3*T index bytes, then int8 positions
 // (as many as there are, repeated to fill F*V*3) scaled by 1/16.
 cobra::Animation animation_from_bytes(const uint8_t* data, size_t size) {
   cobra::Animation a;
@@ -32,6 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (a.frames == 0) return 0;
   cobra::EncodeOptions options;
   options.target_kg = 0.5;
+  options.clusters = 1u + (data[0] >> 4) % 4u;  // clusters of any size, however the triangles cross them
   cobra::EncodeReport report;
   std::vector<uint8_t> stream = cobra::encode(a, options, &report);
   cobra::Animation b = cobra::decode(stream);

@@ -106,7 +106,7 @@ std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_orde
   return with_parts([&](Parts& p) {
     std::vector<uint8_t>& payload = p.payload(kBasisTag);
     ByteReader in(payload.data(), payload.size(), "x");
-    uint64_t segment = in.get_varint(), bases = in.get_varint();
+    uint64_t segment = in.get_varint(), bases = in.get_varint(), clusters = in.get_varint();
     const uint8_t method = in.get_u8();
     in.get_f64(), in.get_f64(), in.get_f64();
     double means_step = in.get_f64();
@@ -114,6 +114,7 @@ std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_orde
     ByteWriter out;
     out.put_varint(segment);
     out.put_varint(bases);
+    out.put_varint(clusters);
     out.put_u8(method);
     out.put_f64(k), out.put_f64(q), out.put_f64(a), out.put_f64(means_step);
     out.put_u8(uint8_t(first_order));
@@ -122,8 +123,11 @@ std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_orde
   });
 }
 
-// The same sheet in two vertex clusters (a CLUS section; BASE and COEF with a payload per cluster).
-std::vector<uint8_t> with_clustered_parts(const std::function<void(Parts&)>& change) {
+// The same sheet in two vertex clusters (BASE: index, N_B, cluster count, labels, then a basis per cluster),
+// its BASE rebuilt by `change` from its fields and the bytes after the cluster count.
+std::vector<uint8_t> with_clustered_basis(
+    const std::function<void(ByteWriter&, uint64_t segment, uint64_t bases, uint64_t clusters, ByteReader& rest)>&
+        change) {
   static const std::vector<uint8_t> stream = [] {
     procedural::SheetOptions o;
     o.columns = 6, o.rows = 5, o.frames = 8;
@@ -132,8 +136,19 @@ std::vector<uint8_t> with_clustered_parts(const std::function<void(Parts&)>& cha
     return encode(procedural::make_sheet_animation(o), two);
   }();
   Parts p = Parts::of(stream);
-  change(p);
+  std::vector<uint8_t>& payload = p.payload(kBasisTag);
+  ByteReader in(payload.data(), payload.size(), "x");
+  const uint64_t segment = in.get_varint(), bases = in.get_varint(), clusters = in.get_varint();
+  if (clusters != 2) throw std::logic_error("the clustered stream has no clusters");
+  ByteWriter out;
+  change(out, segment, bases, clusters, in);
+  payload = out.take();
   return p.bytes();
+}
+
+void as_they_were(ByteWriter& out, uint64_t segment, uint64_t bases, uint64_t clusters, ByteReader& rest) {
+  out.put_varint(segment), out.put_varint(bases), out.put_varint(clusters);
+  out.put_bytes(rest.cursor(), rest.remaining());
 }
 
 std::vector<uint8_t> with_draco_byte_changed() {
@@ -292,22 +307,51 @@ const std::vector<StreamCase>& stream_cases() {
       {"PartBeyondTheVertices",
        [] { return with_parts([](Parts& p) { p.sections.push_back({kPartsTag, write_mesh_parts({{"a", 25, 6, 0, 0}})}); }); },
        ErrorCode::kCorrupt},
-      {"ClusteredStreamIsValid", [] { return with_clustered_parts([](Parts&) {}); }, ErrorCode::kOk},
-      {"ClustersTwice",
-       [] { return with_clustered_parts([](Parts& p) { p.sections.push_back({kClustersTag, p.payload(kClustersTag)}); }); },
-       ErrorCode::kCorrupt},
-      {"ClustersRemoved", [] { return with_clustered_parts([](Parts& p) { p.remove(kClustersTag); }); },
-       ErrorCode::kCorrupt},
-      {"ClustersAdded",
+      {"ClusteredStreamIsValid", [] { return with_clustered_basis(as_they_were); }, ErrorCode::kOk},
+      {"NoClusters",
        [] {
-         std::vector<uint8_t> clusters;
-         with_clustered_parts([&](Parts& p) { clusters = p.payload(kClustersTag); });
-         return with_parts([&](Parts& p) { p.sections.insert(p.sections.begin() + 2, {kClustersTag, clusters}); });
+         return with_clustered_basis([](ByteWriter& out, uint64_t segment, uint64_t bases, uint64_t, ByteReader& rest) {
+           as_they_were(out, segment, bases, 0, rest);
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"TooManyClusters",
+       [] {
+         return with_clustered_basis([](ByteWriter& out, uint64_t segment, uint64_t bases, uint64_t, ByteReader& rest) {
+           as_they_were(out, segment, bases, 65, rest);
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"ClusterBasisCountsFallShort",
+       [] {
+         return with_clustered_basis([](ByteWriter& out, uint64_t segment, uint64_t bases, uint64_t clusters,
+                                        ByteReader& rest) { as_they_were(out, segment, bases + 1, clusters, rest); });
        },
        ErrorCode::kCorrupt},
       {"ClusterLabelsCutShort",
-       [] { return with_clustered_parts([](Parts& p) { p.payload(kClustersTag).resize(2); }); }, ErrorCode::kCorrupt},
-      {"OneCluster", [] { return with_clustered_parts([](Parts& p) { p.payload(kClustersTag)[0] = 1; }); },
+       [] {
+         return with_clustered_basis([](ByteWriter& out, uint64_t segment, uint64_t bases, uint64_t clusters,
+                                        ByteReader& rest) {
+           out.put_varint(segment), out.put_varint(bases), out.put_varint(clusters);
+           ByteReader labels = rest.get_blob("labels");
+           out.put_blob(std::vector<uint8_t>(labels.cursor(), labels.cursor() + labels.remaining() / 2));
+           out.put_bytes(rest.cursor(), rest.remaining());
+         });
+       },
+       ErrorCode::kCorrupt},
+      {"ClustersWhereThereAreNone",
+       [] {
+         return with_parts([](Parts& p) {
+           std::vector<uint8_t>& payload = p.payload(kBasisTag);
+           ByteReader in(payload.data(), payload.size(), "x");
+           const uint64_t segment = in.get_varint(), bases = in.get_varint();
+           in.get_varint();
+           ByteWriter out;
+           out.put_varint(segment), out.put_varint(bases), out.put_varint(2);
+           out.put_bytes(in.cursor(), in.remaining());
+           payload = out.take();
+         });
+       },
        ErrorCode::kCorrupt},
       {"EmptyCoefficientPayload",
        [] { return with_parts([](Parts& p) { p.payload(kCoefficientsTag).clear(); }); }, ErrorCode::kCorrupt},

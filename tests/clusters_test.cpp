@@ -1,4 +1,4 @@
-// Vertex clusters (clustered PCA, stream format 6): each cluster's model decodes to what the encoder measured, the
+// Vertex clusters (clustered PCA, stream format 6; per segment, in BASE): each cluster's model decodes to what the encoder measured, the
 // public view evaluates to the same floats, the labels coder round-trips and refuses bad labels, and parts that move
 // apart cost less apart.
 #include <gtest/gtest.h>
@@ -11,7 +11,6 @@
 #include "coders/clusters/cluster_layout.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "coders/connectivity/connectivity.hpp"
-#include "container/container.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -37,10 +36,10 @@ Animation two_parts(uint32_t frames) {
   return a;
 }
 
-size_t section_count(const std::vector<uint8_t>& stream, const SectionTag& tag) {
-  size_t n = 0;
-  for (const Section& s : read_sections(stream.data(), stream.size())) n += s.tag == tag;
-  return n;
+uint32_t clusters_made(const Animation& a, const EncodeOptions& o) {
+  EncodeReport report;
+  encode(a, o, &report);
+  return report.clusters;
 }
 
 TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
@@ -51,7 +50,7 @@ TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
   EncodeReport report;
   const std::vector<uint8_t> stream = encode(a, o, &report);
   EXPECT_EQ(report.clusters, 2u);
-  EXPECT_EQ(section_count(stream, kClustersTag), 1u);
+  EXPECT_GT(report.section_bytes.at("clusters"), 0u);
   ASSERT_EQ(report.segments.size(), 2u);
 
   const Decoder d(stream);
@@ -123,17 +122,16 @@ TEST(Clusters, PartsThatMoveApartCostLessApart) {
   EXPECT_LT(double(bytes[1]), 0.85 * double(bytes[0])) << bytes[1] << " B in two clusters, " << bytes[0] << " in one";
 }
 
-// Small meshes keep one PCA unless asked, and so do fixed knobs: their streams have no CLUS section.
+// Small meshes keep one PCA unless asked, and so do fixed knobs.
 TEST(Clusters, TheEncoderClustersOnlyMeshesLargeEnough) {
-  const Animation small = two_parts(20);
-  EXPECT_EQ(section_count(encode(small, EncodeOptions()), kClustersTag), 0u);
+  EXPECT_EQ(clusters_made(two_parts(20), EncodeOptions()), 1u);
   const Animation large = procedural::make_sheet_animation({60, 40, 20});
-  EXPECT_EQ(section_count(encode(large, EncodeOptions()), kClustersTag), 1u);
+  EXPECT_EQ(clusters_made(large, EncodeOptions()), 3u);  // 2,400 vertices
   EncodeOptions fixed;
   fixed.bases = 4;
   fixed.coefficient_step = 1e-3;
   fixed.basis_step = 1e-4;
-  EXPECT_EQ(section_count(encode(large, fixed), kClustersTag), 0u);
+  EXPECT_EQ(clusters_made(large, fixed), 1u);
   EncodeOptions too_many;
   too_many.clusters = 65;
   EXPECT_THROW(encode(large, too_many), Error);
@@ -163,19 +161,19 @@ TEST(Clusters, LabelsRoundTripAndBadOnesAreRefused) {
   ByteWriter out;
   encode_cluster_labels(m.labels, 3, m.plan, out);
   const std::vector<uint8_t> bytes = out.take();
-  ByteReader in(bytes.data(), bytes.size(), "CLUS");
+  ByteReader in(bytes.data(), bytes.size(), "labels");
   uint32_t count = 0;
   EXPECT_EQ(decode_cluster_labels(in, m.plan, V, &count), m.labels);
   EXPECT_EQ(count, 3u);
 
   auto refused = [&](std::vector<uint8_t> payload) {
-    ByteReader r(payload.data(), payload.size(), "CLUS");
+    ByteReader r(payload.data(), payload.size(), "labels");
     uint32_t n = 0;
     EXPECT_THROW(decode_cluster_labels(r, m.plan, V, &n), Error);
   };
   refused(std::vector<uint8_t>(bytes.begin(), bytes.begin() + 3));  // cut short
   std::vector<uint8_t> one = bytes;
-  one[0] = 1;  // a single cluster needs no section
+  one[0] = 1;  // a single cluster has no labels
   refused(one);
   std::vector<uint8_t> empty_cluster = bytes;
   empty_cluster[0] = 4;  // a fourth cluster nobody is in (the labels decode as before)

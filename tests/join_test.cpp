@@ -59,8 +59,8 @@ TEST(Join, RangesAlongTheWindowsJoinIntoTheWholeEncode) {
   }
 }
 
-// With vertex clusters too: every range clusters its vertices by the same frames of the whole input, so the ranges'
-// CLUS sections agree and the join is the whole encode.
+// With vertex clusters too: each segment clusters its vertices by its own frames, so a range clusters as the whole
+// encode does and the join is the whole encode.
 TEST(Join, ClusteredRangesJoinIntoTheWholeEncode) {
   const Animation& a = long_clip();
   EncodeOptions o;

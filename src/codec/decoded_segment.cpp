@@ -11,13 +11,16 @@ uint32_t DecodedSegment::view_bases() const {
 }
 
 size_t DecodedSegment::bytes() const {
-  size_t total = 0;
+  size_t total = layout.label.size() + layout.label.size() * 4;  // labels, vertex lists
+  for (const TraversalPlan& p : layout.plans)
+    total += p.order.size() * 4 + p.kind.size() + p.ref_begin.size() * 4 + p.refs.size() * 4;
   for (const SegmentModel& m : clusters) total += m.bytes();
   return total;
 }
 
-void reconstruct_segment(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
-                         uint32_t first, uint32_t count, uint32_t max_bases, float* out, int threads) {
+void reconstruct_segment(const DecodedSegment& segment, uint32_t vertices, uint32_t first, uint32_t count,
+                         uint32_t max_bases, float* out, int threads) {
+  const ClusterLayout& layout = segment.layout;
   if (!layout.clustered()) {
     const SegmentModel& m = segment.clusters.front();
     reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads);
@@ -30,8 +33,8 @@ void reconstruct_segment(const DecodedSegment& segment, const ClusterLayout& lay
   }
 }
 
-Decoder::Segment segment_view(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
-                              SegmentViewCopy& copy) {
+Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, SegmentViewCopy& copy) {
+  const ClusterLayout& layout = segment.layout;
   Decoder::Segment s;
   s.first_frame = segment.first_frame;
   s.frames = segment.frames;

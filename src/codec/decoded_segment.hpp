@@ -1,5 +1,5 @@
 // A temporal segment as a decoder holds it: one model per vertex cluster (coders/clusters/cluster_layout.hpp), a
-// single one over every vertex when the stream has no clusters; and the public view of it.
+// single one over every vertex when the segment has no clusters; and the public view of it.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -12,6 +12,7 @@ namespace cobra {
 
 struct DecodedSegment {
   uint32_t first_frame = 0, frames = 0;
+  ClusterLayout layout;                // the segment's vertex clusters (none: one of every vertex)
   std::vector<SegmentModel> clusters;  // in cluster order
 
   // Columns of the segment's view (segment_view): N_B, or with clusters one per cluster (its means) plus all bases.
@@ -19,11 +20,11 @@ struct DecodedSegment {
   size_t bytes() const;
 };
 
-// Frames [first, first + count) of the segment (segment-local) into out (count x V x 3, V the layout's vertices),
+// Frames [first, first + count) of the segment (segment-local) into out (count x V x 3, V the mesh's vertices),
 // each cluster through its own model, with at most max_bases of each cluster's basis vectors. The same floats as
 // each cluster's reconstruct_frames over its own vertices: the encoder measured exactly these.
-void reconstruct_segment(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
-                         uint32_t first, uint32_t count, uint32_t max_bases, float* out, int threads);
+void reconstruct_segment(const DecodedSegment& segment, uint32_t vertices, uint32_t first, uint32_t count,
+                         uint32_t max_bases, float* out, int threads);
 
 // What a view needs to own: the coefficients as floats when the model holds int16, and with clusters the whole
 // combined model.
@@ -37,7 +38,6 @@ struct SegmentViewCopy {
 // clusters, a combined model over every vertex: means 0, then a column per cluster holding its means (coefficient 1
 // on its vertices, else 0), then each cluster's basis vectors in turn (coefficients 0 off its vertices). For every
 // vertex the non-zero terms are its cluster's, in its model's order, so the view evaluates to the decoded floats.
-Decoder::Segment segment_view(const DecodedSegment& segment, const ClusterLayout& layout, uint32_t vertices,
-                              SegmentViewCopy& copy);
+Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, SegmentViewCopy& copy);
 
 }  // namespace cobra

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <mutex>
-#include <optional>
 
 #include "cobra/error.hpp"
 #include "codec/decoded_segment.hpp"
@@ -20,7 +19,6 @@ struct Decoder::State {
   VertexAttributes attributes;
   std::vector<MeshPart> parts;
   std::string materials;
-  ClusterLayout clusters;
   std::vector<DecodedSegment> segments;
   uint32_t bases = 0;
   int threads = 1;
@@ -61,16 +59,6 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   StreamPrelude prelude =
       read_prelude_header(section_reader(head_section(sections)), limits, DecodedExtent::kAllFrames);
   const Section& connectivity = find_section(sections, kConnectivityTag);
-  const Section* clusters_section = nullptr;
-  for (const Section& s : sections)
-    if (s.tag == kClustersTag) {
-      if (clusters_section) throw Error(ErrorCode::kCorrupt, "stream has a second CLUS section");
-      clusters_section = &s;
-    }
-  std::optional<ByteReader> clusters_payload;
-  if (clusters_section) clusters_payload = section_reader(*clusters_section);
-  const ByteReader* clusters = clusters_payload ? &*clusters_payload : nullptr;
-  const uint32_t cluster_total = cluster_count(clusters);
   SegmentSectionMap map(prelude.header);
   for (size_t i = 0; i < sections.size(); ++i)
     if (sections[i].tag == kBasisTag || sections[i].tag == kCoefficientsTag)
@@ -80,12 +68,12 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   // The mesh and the first segment's basis need nothing of each other: side by side on two threads (each is
   // sequential; on chickenCrossing, 4 and 3.6 ms of a 21 ms open).
   auto basis_of = [&](uint32_t i) {
-    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, cluster_total, limits,
+    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, limits,
                                 DecodedExtent::kAllFrames);
   };
-  std::vector<CodedBasis> first_basis;
+  SegmentBases first_basis;
   parallel_for(2, std::min(st.threads, 2), [&](int64_t task) {
-    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity), clusters);
+    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity));
     if (task == 1) first_basis = basis_of(0);
   });
   for (const Section& s : sections)
@@ -93,7 +81,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
 
   st.segments.reserve(prelude.header.segments.size());
   for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
-    const std::vector<CodedBasis> basis = i == 0 ? std::move(first_basis) : basis_of(i);
+    const SegmentBases basis = i == 0 ? std::move(first_basis) : basis_of(i);
     st.segments.push_back(
         decode_segment_coefficients(basis, section_reader(sections[map.coefficients(i)]), i, prelude, st.threads));
     st.bases = std::max(st.bases, st.segments.back().view_bases());
@@ -101,7 +89,6 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   st.view_copies.resize(st.segments.size());
   st.views.resize(st.segments.size());
   st.views_once = std::make_unique<std::once_flag[]>(st.segments.size());
-  st.clusters = std::move(prelude.clusters);
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.triangles);
   st.clips = std::move(prelude.clips);
@@ -138,7 +125,7 @@ void Decoder::decode_frames(uint32_t first, uint32_t count, float* out, uint32_t
   for (const DecodedSegment& s : state_->segments) {
     const uint32_t begin = std::max(first, s.first_frame), end = std::min(first + count, s.first_frame + s.frames);
     if (begin >= end) continue;
-    reconstruct_segment(s, state_->clusters, vertices(), begin - s.first_frame, end - begin, max_bases,
+    reconstruct_segment(s, vertices(), begin - s.first_frame, end - begin, max_bases,
                         out + size_t(begin - first) * frame_values, state_->threads);
   }
 }
@@ -153,7 +140,7 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
                                                  std::to_string(segment_count()));
   const State& st = *state_;
   std::call_once(st.views_once[index], [&] {
-    st.views[index] = segment_view(st.segments[index], st.clusters, st.header.vertices, st.view_copies[index]);
+    st.views[index] = segment_view(st.segments[index], st.header.vertices, st.view_copies[index]);
   });
   return st.views[index];
 }

@@ -150,6 +150,8 @@ struct EncodedSegment {
   SegmentEncoding encoding;
   RateControlStats stats;
   std::vector<float> first_decoded, last_decoded, first_original, last_original;
+  uint32_t clusters = 1;
+  size_t label_bytes = 0;  // of the basis payload, the cluster labels'
 };
 
 EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, TrajectoryGram gram,
@@ -188,26 +190,12 @@ uint32_t clusters_wanted(const EncodeOptions& o, uint32_t vertices) {
   return uint32_t(std::clamp(std::lround(vertices / kVerticesPerCluster), 1l, long(kMaxClusters)));
 }
 
-// Up to this many frames spread evenly over the whole input are what vertices are clustered by (the same for the
-// whole encode and for each of its frame ranges, so that their streams join).
-constexpr uint32_t kClusterFrames = 8;
-
-std::vector<float> cluster_frames(FrameSource& whole, uint32_t* count) {
-  const uint32_t F = whole.frames(), n = std::min(kClusterFrames, F);
-  const size_t frame_values = size_t(whole.vertices()) * 3;
-  std::vector<float> frames(n * frame_values);
-  for (uint32_t s = 0; s < n; ++s)
-    whole.read(n > 1 ? uint32_t(uint64_t(s) * (F - 1) / (n - 1)) : 0, 1, frames.data() + s * frame_values);
-  *count = n;
-  return frames;
-}
-
 // A segment as the sum of its vertex clusters' encodes, each over its own vertices with its share of the goal
-// (squared error and size in proportion to its vertices; a maximum error as it is): the sections hold the
-// clusters' payloads in order after the segment's index and basis count (docs/FORMAT.md).
+// (squared error and size in proportion to its vertices; a maximum error as it is): BASE holds the labels after the
+// segment's index and basis count, then the clusters' payloads in order, as COEF does (docs/FORMAT.md).
 EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, const RateGoal& goal,
-                               const RateControlFixed& fixed, const ClusterLayout& layout, int threads,
-                               EncodeProgress& progress) {
+                               const RateControlFixed& fixed, const ClusterLayout& layout,
+                               const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
   const uint32_t V = where.vertices, F = where.frame_count;
   std::vector<EncodedSegment> parts;
   for (uint32_t k = 0; k < layout.count(); ++k) {
@@ -232,6 +220,10 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     out->put_varint(where.index);
     out->put_varint(bases);
   }
+  const size_t before_labels = basis.size();
+  encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
+  whole.label_bytes = basis.size() - before_labels;
+  whole.clusters = layout.count();
   auto scatter = [&](std::vector<float> EncodedSegment::*field, std::vector<float>& to) {
     to.assign(size_t(V) * 3, 0.0f);
     for (uint32_t k = 0; k < parts.size(); ++k)
@@ -404,21 +396,8 @@ std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices, const
   return out;
 }
 
-namespace {
-
-std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
-                                   EncodeReport* report, const std::vector<float>& clustered_by,
-                                   uint32_t clustered_frames);
-
-}  // namespace
-
 std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
                             EncodeReport* report) {
-  uint32_t sampled = 0;
-  const uint32_t clusters = clusters_wanted(options, source.vertices());
-  const std::vector<float> clustered_by =
-      clusters > 1 && source.frames() > 0 && source.vertices() > 1 ? cluster_frames(source, &sampled)
-                                                                   : std::vector<float>();
   if (options.first_frame || options.frame_count) {
     const uint64_t end = options.frame_count ? uint64_t(options.first_frame) + options.frame_count : source.frames();
     if (options.first_frame >= source.frames() || end > source.frames())
@@ -427,19 +406,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     FrameRangeSource range(source, options.first_frame, uint32_t(end - options.first_frame));
     EncodeOptions whole_options = options;
     whole_options.first_frame = whole_options.frame_count = 0;
-    whole_options.clusters = clusters;
-    return encode_frames(range, mesh, whole_options, report, clustered_by, sampled);
+    return encode(range, mesh, whole_options, report);
   }
-  EncodeOptions chosen = options;
-  chosen.clusters = clusters;
-  return encode_frames(source, mesh, chosen, report, clustered_by, sampled);
-}
-
-namespace {
-
-std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, const EncodeOptions& options,
-                                   EncodeReport* report, const std::vector<float>& clustered_by,
-                                   uint32_t clustered_frames) {
   check_options(options);
   const uint32_t F = source.frames(), V = source.vertices();
   const std::vector<Triangle>& triangles = mesh.triangles;
@@ -456,18 +424,7 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
   ByteWriter connectivity_out;
   Connectivity connectivity = encode_connectivity(V, triangles, connectivity_out);
   TraversalPlan plan = plan_traversal(connectivity);
-  ClusterLayout clusters;
-  std::vector<uint8_t> clusters_out;
-  if (!clustered_by.empty()) {
-    uint32_t made = 0;
-    std::vector<uint8_t> labels = cluster_vertices(clustered_by.data(), clustered_frames, V, options.clusters, &made);
-    if (made > 1) {
-      ByteWriter out;
-      encode_cluster_labels(labels, made, plan, out);
-      clusters_out = out.take();
-      clusters = cluster_layout(connectivity, std::move(labels), made);
-    }
-  }
+  const uint32_t clusters_asked = clusters_wanted(options, V);
 
   StreamHeader header;
   header.frames = F;
@@ -528,8 +485,7 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
     for (const Window& w : windows)
       count += std::max<size_t>(1, size_t(std::lround(double(w.run.frames) / segment_frames_in(w)))) + w.cuts.size();
     size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
-                         connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size()) +
-                         (clusters_out.empty() ? 0 : kSectionHeaderBytes + clusters_out.size());
+                         connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size());
     for (const auto& section : static_data) fixed_bytes += kSectionHeaderBytes + section.second.size();
     payload_bytes = double(bytes_target) - double(fixed_bytes);
     if (payload_bytes <= 0)
@@ -560,10 +516,16 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
       if (goal.kind == RateGoal::Kind::kBytes) segment_goal.value = payload_bytes * double(p.run.frames) / F;
       SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
                           p.run.frames, V, uint32_t(segments.size() + size_t(s))};
+      // Vertex clusters by the segment's own frames, so that a range encoded on its own clusters as in the whole.
+      uint32_t made = 1;
+      std::vector<uint8_t> labels;
+      if (clusters_asked > 1 && V > 1)
+        labels = cluster_vertices(where.positions, where.frame_count, V, clusters_asked, &made);
       encoded[size_t(s)] =
-          clusters.clustered()
-              ? encode_clusters(where.positions, where, segment_goal, fixed, clusters, inner, progress)
-              : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner, progress);
+          made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
+                                     cluster_layout(connectivity, std::move(labels), made), plan, inner, progress)
+                   : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner,
+                                    progress);
     });
     for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
   }
@@ -574,7 +536,6 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
   ContainerWriter container;
   container.add(kHeaderTag, head);
   container.add(kConnectivityTag, connectivity_out.bytes());
-  if (!clusters_out.empty()) container.add(kClustersTag, clusters_out);
   if (!clip_table.empty()) container.add(kClipsTag, clip_table);
   for (const auto& [tag, payload] : static_data) container.add(tag, payload);
   for (const EncodedSegment& s : segments) {
@@ -592,11 +553,7 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
     r.total_bytes = stream.size();
     r.section_bytes["container"] =
         kMagic.size() + 4 +
-        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + (clusters_out.empty() ? 0 : 1) +
-         static_data.size()) *
-            kSectionHeaderBytes;
-    if (!clusters_out.empty()) r.section_bytes["clusters"] = clusters_out.size();
-    r.clusters = clusters.count();
+        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + static_data.size()) * kSectionHeaderBytes;
     if (!clip_table.empty()) r.section_bytes["clips"] = clip_table.size();
     for (const auto& [tag, payload] : static_data) r.section_bytes[static_section_name(tag)] = payload.size();
     r.section_bytes["header"] = head.size();
@@ -618,6 +575,8 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
       for (double f : e.frame_squared_errors) squared_error += f;  // frame order, as kg_error adds
       r.max_error = std::max(r.max_error, e.max_error);
       r.bases = std::max(r.bases, e.knobs.bases);
+      r.clusters = std::max(r.clusters, segments[i].clusters);
+      if (segments[i].label_bytes) r.section_bytes["clusters"] += segments[i].label_bytes;
       r.trial_encodes += segments[i].stats.trials;
       r.bases_tried += segments[i].stats.bases_tried;
       r.bases_estimated += segments[i].stats.bases_estimated;
@@ -656,5 +615,4 @@ std::vector<uint8_t> encode_frames(FrameSource& source, const Animation& mesh, c
   return stream;
 }
 
-}  // namespace
 }  // namespace cobra

@@ -189,8 +189,13 @@ SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) cons
   SegmentEncoding e;
   e.knobs = knobs;
   ByteWriter basis_out;
-  if (!input_.cluster_part) basis_out.put_varint(input_.index);
-  basis_out.put_varint(n);
+  if (input_.cluster_part) {
+    basis_out.put_varint(n);
+  } else {
+    basis_out.put_varint(input_.index);
+    basis_out.put_varint(n);
+    basis_out.put_varint(1);  // one cluster: no labels
+  }
   if (knobs.basis_method == BasisMethod::kCobra) {
     const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
     e.coded = knobs.scheme.is_cobra()

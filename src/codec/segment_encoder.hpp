@@ -58,8 +58,8 @@ struct SegmentFrames {
   uint32_t vertices = 0;
   uint32_t index = 0;  // segment number in the stream
   // A vertex cluster's share of a segment (the vertices are the cluster's): the payloads leave out what the
-  // segment's sections start with (BASE: the segment index; COEF: the index and the basis count), which the
-  // encoder writes once for all its clusters.
+  // segment's sections start with (BASE: the segment index, then after the basis count the cluster count; COEF: the
+  // index and the basis count), which the encoder writes once for all its clusters.
   bool cluster_part = false;
 };
 

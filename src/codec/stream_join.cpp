@@ -14,7 +14,7 @@ namespace {
 struct Parsed {
   StreamHeader header;
   std::vector<Clip> clips;
-  std::vector<std::pair<SectionTag, std::vector<uint8_t>>> mesh;      // CONN, CLUS and the static sections, in order
+  std::vector<std::pair<SectionTag, std::vector<uint8_t>>> mesh;      // CONN and the static sections, in order
   std::vector<std::pair<SectionTag, std::vector<uint8_t>>> segments;  // BASE and COEF, in order
 };
 
@@ -35,7 +35,7 @@ Parsed parse(const std::vector<uint8_t>& stream) {
       p.clips = read_clip_table(ByteReader(s.payload, s.size, "section clip"), p.header.frames);
     } else if (s.tag == kBasisTag || s.tag == kCoefficientsTag) {
       p.segments.push_back({s.tag, std::move(payload)});
-    } else if (s.tag == kConnectivityTag || s.tag == kClustersTag || is_metadata_tag(s.tag)) {
+    } else if (s.tag == kConnectivityTag || is_metadata_tag(s.tag)) {
       p.mesh.push_back({s.tag, std::move(payload)});
     }  // other optional sections: not this decoder's to join
   }
@@ -74,7 +74,7 @@ std::vector<uint8_t> join_streams(const std::vector<std::vector<uint8_t>>& strea
     };
     if (p.header.vertices != first.header.vertices) differs("vertices");
     if (p.header.triangles != first.header.triangles) differs("triangles");
-    if (p.mesh != first.mesh) differs("connectivity, vertex clusters, attributes, parts or materials");
+    if (p.mesh != first.mesh) differs("connectivity, attributes, parts or materials");
   }
 
   StreamHeader header = parsed.front().header;
@@ -103,16 +103,15 @@ std::vector<uint8_t> join_streams(const std::vector<std::vector<uint8_t>>& strea
   if (const std::string problem = clip_table_problem(clips, header.frames); !problem.empty())
     throw Error(ErrorCode::kInvalidArgument, "the joined clip table is not valid: " + problem);
 
-  // In the encoder's order: HEAD, CONN, CLUS, clip, the static sections, then each segment's BASE and COEF.
+  // In the encoder's order: HEAD, CONN, clip, the static sections, then each segment's BASE and COEF.
   ContainerWriter out;
   out.add(kHeaderTag, write_stream_header(header));
   const auto& mesh = parsed.front().mesh;
-  for (const SectionTag& first : {kConnectivityTag, kClustersTag})
-    for (const auto& [tag, payload] : mesh)
-      if (tag == first) out.add(tag, payload);
+  for (const auto& [tag, payload] : mesh)
+    if (tag == kConnectivityTag) out.add(tag, payload);
   if (!clips.empty()) out.add(kClipsTag, write_clip_table(clips));
   for (const auto& [tag, payload] : mesh)
-    if (tag != kConnectivityTag && tag != kClustersTag) out.add(tag, payload);
+    if (tag != kConnectivityTag) out.add(tag, payload);
   for (const auto& [tag, payload] : segments) out.add(tag, payload);
   return out.finish();
 }

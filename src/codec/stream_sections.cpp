@@ -14,8 +14,8 @@
 namespace cobra {
 
 void check_tag_known(const SectionTag& tag) {
-  if (tag != kHeaderTag && tag != kConnectivityTag && tag != kClustersTag && tag != kBasisTag &&
-      tag != kCoefficientsTag && !is_optional(tag))
+  if (tag != kHeaderTag && tag != kConnectivityTag && tag != kBasisTag && tag != kCoefficientsTag &&
+      !is_optional(tag))
     throw Error(ErrorCode::kUnsupportedVersion,
                 "stream has a required section " + tag_name(tag) + " this decoder does not know");
 }
@@ -26,32 +26,17 @@ StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, D
   return p;
 }
 
-void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity, const ByteReader* clusters) {
-  Connectivity c = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
+void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity) {
+  p.mesh = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
   connectivity.expect_end();
-  p.plan = plan_traversal(c);
-  if (clusters) {
-    ByteReader in = *clusters;
-    uint32_t count = 0;
-    std::vector<uint8_t> labels = decode_cluster_labels(in, p.plan, p.header.vertices, &count);
-    in.expect_end();
-    p.clusters = cluster_layout(c, std::move(labels), count);
-  }
-  p.triangles = std::move(c.triangles);
+  p.plan = plan_traversal(p.mesh);
+  p.triangles = p.mesh.triangles;
 }
 
-uint32_t cluster_count(const ByteReader* clusters) {
-  if (!clusters) return 1;
-  ByteReader in = *clusters;
-  const uint64_t n = in.get_count(kMaxClusters, "cluster count");
-  if (n < 2) in.fail("a cluster section with fewer than two clusters");
-  return uint32_t(n);
-}
-
-StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const ByteReader* clusters,
-                             const DecodeLimits& limits, DecodedExtent extent) {
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
+                             DecodedExtent extent) {
   StreamPrelude p = read_prelude_header(head, limits, extent);
-  decode_prelude_mesh(p, connectivity, clusters);
+  decode_prelude_mesh(p, connectivity);
   return p;
 }
 
@@ -73,8 +58,18 @@ uint32_t read_segment_index(ByteReader& in, const StreamHeader& header) {
   return uint32_t(in.get_count(header.segments.size() - 1, "segment index"));
 }
 
-uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits, uint32_t clusters) {
-  return uint32_t(in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * range.frames * clusters), "basis count"));
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits) {
+  return uint32_t(
+      in.get_count(std::min<uint64_t>(limits.max_bases, 3ull * range.frames * kMaxClusters), "basis count"));
+}
+
+uint32_t read_cluster_count(ByteReader& in, const SegmentRange& range, uint32_t bases) {
+  const uint64_t clusters = in.get_count(kMaxClusters, "cluster count");
+  if (clusters == 0) in.fail("a segment of no clusters");
+  if (bases > 3ull * range.frames * clusters)
+    in.fail(std::to_string(bases) + " basis vectors in " + std::to_string(clusters) + " clusters of " +
+            std::to_string(range.frames) + " frames");
+  return uint32_t(clusters);
 }
 
 SegmentSectionMap::SegmentSectionMap(const StreamHeader& header)
@@ -94,27 +89,36 @@ void SegmentSectionMap::check_complete() const {
       throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
 }
 
-std::vector<CodedBasis> decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
-                                             uint32_t clusters, const DecodeLimits& limits, DecodedExtent extent) {
+SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
+                                  const DecodeLimits& limits, DecodedExtent extent) {
   const SegmentRange range = h.segments[index];
   if (read_segment_index(basis_in, h) != index)
     basis_in.fail("sections of segment " + std::to_string(index) + " name another segment");
-  const uint32_t bases = read_basis_count(basis_in, range, limits, clusters);
+  const uint32_t bases = read_basis_count(basis_in, range, limits);
+  const uint32_t clusters = read_cluster_count(basis_in, range, bases);
   const uint64_t model_floats = (3ull * range.frames + h.vertices) * bases + 3ull * range.frames * clusters;
   if (extent == DecodedExtent::kOneSegment && model_floats > limits.max_output_values)
     throw Error(ErrorCode::kLimit, "segment " + std::to_string(index) + "'s model (" + std::to_string(model_floats) +
                                        " floats) exceeds the decoder's limit of " +
                                        std::to_string(limits.max_output_values));
-  std::vector<CodedBasis> coded;
+  SegmentBases coded;
   if (clusters == 1) {
-    coded.push_back(decode_basis(basis_in, range.frames, bases));
+    coded.clusters.push_back(decode_basis(basis_in, range.frames, bases));
   } else {
+    // The labels are decoded with the coefficients (they need the mesh's traversal); here they are only kept.
+    ByteWriter labels;
+    labels.put_varint(clusters);
+    const ByteReader blob = basis_in.get_blob("cluster labels");
+    labels.put_varint(blob.remaining());
+    labels.put_bytes(blob.cursor(), blob.remaining());
+    coded.labels = labels.take();
     // Each cluster's basis count, then its basis; together they make the segment's count.
     uint32_t left = bases;
     for (uint32_t k = 0; k < clusters; ++k) {
-      const uint32_t n = uint32_t(basis_in.get_count(std::min<uint64_t>(left, 3ull * range.frames), "cluster basis count"));
+      const uint32_t n =
+          uint32_t(basis_in.get_count(std::min<uint64_t>(left, 3ull * range.frames), "cluster basis count"));
       left -= n;
-      coded.push_back(decode_basis(basis_in, range.frames, n));
+      coded.clusters.push_back(decode_basis(basis_in, range.frames, n));
     }
     if (left) basis_in.fail("the clusters' basis counts fall short of the segment's");
   }
@@ -122,8 +126,9 @@ std::vector<CodedBasis> decode_segment_basis(ByteReader basis_in, uint32_t index
   return coded;
 }
 
-DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases, ByteReader coefficient_in,
-                                           uint32_t index, const StreamPrelude& prelude, int threads) {
+DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader coefficient_in, uint32_t index,
+                                           const StreamPrelude& prelude, int threads) {
+  const std::vector<CodedBasis>& bases = coded.clusters;
   const StreamHeader& h = prelude.header;
   const SegmentRange range = h.segments[index];
   if (read_segment_index(coefficient_in, h) != index)
@@ -131,11 +136,16 @@ DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases,
   uint32_t total = 0;
   for (const CodedBasis& b : bases) total += uint32_t(b.basis.cols());
   if (coefficient_in.get_count(total, "basis count") != total) coefficient_in.fail("coefficient and basis counts differ");
-  const ClusterLayout& layout = prelude.clusters;
-  if (bases.size() != layout.count()) coefficient_in.fail("basis and cluster counts differ");
   DecodedSegment segment;
   segment.first_frame = range.first_frame;
   segment.frames = range.frames;
+  if (!coded.labels.empty()) {
+    ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
+    uint32_t count = 0;
+    std::vector<uint8_t> label = decode_cluster_labels(labels, prelude.plan, h.vertices, &count);
+    segment.layout = cluster_layout(prelude.mesh, std::move(label), count);
+  }
+  const ClusterLayout& layout = segment.layout;
   for (size_t k = 0; k < bases.size(); ++k) {
     const double step = coefficient_in.get_f64();
     if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
@@ -154,8 +164,7 @@ DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases,
 DecodedSegment decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
                               const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
                               int threads) {
-  const std::vector<CodedBasis> bases =
-      decode_segment_basis(basis_in, index, prelude.header, prelude.clusters.count(), limits, extent);
+  const SegmentBases bases = decode_segment_basis(basis_in, index, prelude.header, limits, extent);
   return decode_segment_coefficients(bases, coefficient_in, index, prelude, threads);
 }
 

@@ -19,41 +19,39 @@ namespace cobra {
 // Throws kUnsupportedVersion for a required tag this decoder does not know (optional ones are skipped).
 void check_tag_known(const SectionTag& tag);
 
-// What every frame needs, decoded once: the header, the triangles and the coefficient traversal, the vertex clusters
-// (each with its own traversal), and what the optional sections this decoder knows add (clips, attributes, parts,
-// materials). O(V + T) memory.
+// What every frame needs, decoded once: the header, the triangles and the coefficient traversal (and the mesh it
+// came from, which a segment's vertex clusters are cut from), and what the optional sections this decoder knows add
+// (clips, attributes, parts, materials). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
   std::vector<Triangle> triangles;
   TraversalPlan plan;
-  ClusterLayout clusters;
+  Connectivity mesh;
   std::vector<Clip> clips;
   VertexAttributes attributes;
   std::vector<MeshPart> parts;
   std::string materials;
   std::vector<SectionTag> metadata_read;  // the optional sections taken in, to refuse a second of one
 };
-// `clusters`: the CLUS section's payload, or null when the stream has none (one cluster).
-StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const ByteReader* clusters,
-                             const DecodeLimits& limits, DecodedExtent extent);
-// The same in two steps: the header alone (cheap), then the triangles, the traversal and the clusters, which a
-// caller can run beside a segment's basis (decode_segment_basis needs only the header and the cluster count).
+StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
+                             DecodedExtent extent);
+// The same in two steps: the header alone (cheap), then the triangles and the traversal, which a caller can run
+// beside a segment's basis (decode_segment_basis needs only the header).
 StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, DecodedExtent extent);
-void decode_prelude_mesh(StreamPrelude& prelude, ByteReader connectivity, const ByteReader* clusters);
-// The clusters a CLUS payload declares (its first varint, checked), 1 without one.
-uint32_t cluster_count(const ByteReader* clusters);
+void decode_prelude_mesh(StreamPrelude& prelude, ByteReader connectivity);
 
 // Optional sections the decoders read in full when they open a stream (others are skipped unread).
 bool is_metadata_tag(const SectionTag& tag);
 // Takes one of them into the prelude (after decode_prelude); refuses a second section of a tag, or a bad one.
 void read_metadata(StreamPrelude& prelude, const SectionTag& tag, ByteReader payload);
 
-// A BASE payload starts with the segment index and the basis count, a COEF payload with the index (varints: the
-// first 20 bytes of a payload always hold them).
+// A BASE payload starts with the segment index, the basis count and the cluster count, a COEF payload with the
+// index (varints: the first 20 bytes of a payload always hold them).
 constexpr size_t kSegmentPrefixProbe = 20;
 uint32_t read_segment_index(ByteReader& in, const StreamHeader& header);
 // (With clusters the count is all of theirs together: up to 3F_s each.)
-uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits, uint32_t clusters);
+uint32_t read_basis_count(ByteReader& in, const SegmentRange& range, const DecodeLimits& limits);
+uint32_t read_cluster_count(ByteReader& in, const SegmentRange& range, uint32_t bases);
 
 // Which section (by the caller's ids) holds each segment's basis and each its coefficients; refuses a second one and,
 // in check_complete, a missing one.
@@ -78,11 +76,15 @@ class SegmentSectionMap {
 DecodedSegment decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
                               const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
                               int threads);
-// The same in two steps: the basis of each of `clusters` clusters (from the header alone), then the coefficients
-// with the prelude's traversals.
-std::vector<CodedBasis> decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
-                                             uint32_t clusters, const DecodeLimits& limits, DecodedExtent extent);
-DecodedSegment decode_segment_coefficients(const std::vector<CodedBasis>& bases, ByteReader coefficient_section,
-                                           uint32_t index, const StreamPrelude& prelude, int threads);
+// The same in two steps: the basis of each cluster (from the header alone), then the labels and the coefficients
+// with the prelude's mesh and traversal.
+struct SegmentBases {
+  std::vector<CodedBasis> clusters;  // one without clusters
+  std::vector<uint8_t> labels;       // with clusters: their count and labels as coded (cluster_labels.hpp)
+};
+SegmentBases decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
+                                  const DecodeLimits& limits, DecodedExtent extent);
+DecodedSegment decode_segment_coefficients(const SegmentBases& bases, ByteReader coefficient_section, uint32_t index,
+                                           const StreamPrelude& prelude, int threads);
 
 }  // namespace cobra

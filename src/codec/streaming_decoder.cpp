@@ -74,8 +74,8 @@ void StreamingDecoder::State::open() {
   // segment index).
   std::vector<SectionLocation> sections;
   std::vector<std::vector<uint8_t>> probes;
-  std::vector<uint8_t> head, connectivity, clusters;
-  SectionLocation head_at, connectivity_at, clusters_at;
+  std::vector<uint8_t> head, connectivity;
+  SectionLocation head_at, connectivity_at;
   std::vector<std::pair<SectionLocation, std::vector<uint8_t>>> metadata;
   for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
     if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
@@ -97,10 +97,6 @@ void StreamingDecoder::State::open() {
     } else if (header.tag == kConnectivityTag && connectivity.empty()) {
       connectivity = complete_section(std::move(start), at);
       connectivity_at = at;
-    } else if (header.tag == kClustersTag) {
-      if (!clusters.empty()) throw Error(ErrorCode::kCorrupt, at.name + ": a second CLUS section");
-      clusters = complete_section(std::move(start), at);
-      clusters_at = at;
     } else if (is_metadata_tag(header.tag)) {
       metadata.emplace_back(at, complete_section(std::move(start), at));
     } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
@@ -112,9 +108,8 @@ void StreamingDecoder::State::open() {
   }
   if (head.empty()) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
   if (connectivity.empty()) throw Error(ErrorCode::kCorrupt, "stream has no CONN section (truncated?)");
-  const ByteReader clusters_payload = payload_reader(clusters, clusters_at);
-  prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at),
-                           clusters.empty() ? nullptr : &clusters_payload, limits, DecodedExtent::kOneSegment);
+  prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at), limits,
+                           DecodedExtent::kOneSegment);
   for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.tag, payload_reader(bytes, at));
 
   SegmentSectionMap map(prelude.header);
@@ -123,10 +118,10 @@ void StreamingDecoder::State::open() {
     const uint32_t segment = map.add(sections[i].tag, probe, i);
     if (sections[i].tag == kBasisTag) {
       read_segment_index(probe, prelude.header);
-      const uint32_t clusters_held = prelude.clusters.clustered() ? prelude.clusters.count() : 0;
-      bases = std::max(bases, read_basis_count(probe, prelude.header.segments[segment], limits,
-                                               prelude.clusters.count()) +
-                                  clusters_held);
+      // The view's columns: the basis vectors, and with clusters a means column each.
+      const SegmentRange& range = prelude.header.segments[segment];
+      const uint32_t n = read_basis_count(probe, range, limits), clusters = read_cluster_count(probe, range, n);
+      bases = std::max(bases, n + (clusters > 1 ? clusters : 0));
     }
   }
   map.check_complete();
@@ -222,8 +217,8 @@ void StreamingDecoder::decode_frames(uint32_t first, uint32_t count, float* out,
     const uint32_t end = std::min(first + count, range.first_frame + range.frames);
     if (begin >= end) break;
     naming(*state_->source, [&] { state_->load(s); });
-    reconstruct_segment(state_->held, state_->prelude.clusters, vertices(), begin - range.first_frame, end - begin,
-                        max_bases, out + size_t(begin - first) * frame_values, state_->threads);
+    reconstruct_segment(state_->held, vertices(), begin - range.first_frame, end - begin, max_bases,
+                        out + size_t(begin - first) * frame_values, state_->threads);
   }
 }
 
@@ -231,7 +226,7 @@ Decoder::Segment StreamingDecoder::segment(uint32_t index) {
   segment_range(index);  // checks the index
   naming(*state_->source, [&] { state_->load(index); });
   State& st = *state_;
-  if (!st.held_segment) st.held_segment = segment_view(st.held, st.prelude.clusters, vertices(), st.held_view);
+  if (!st.held_segment) st.held_segment = segment_view(st.held, vertices(), st.held_view);
   return *st.held_segment;
 }
 
@@ -244,9 +239,9 @@ size_t StreamingDecoder::resident_bytes() const {
                  plan.ref_begin.size() * 4 + plan.refs.size() * 4 +
                  st.segment_sections.size() * sizeof(st.segment_sections[0]) +
                  st.prelude.header.segments.size() * sizeof(SegmentRange);
-  for (const TraversalPlan& p : st.prelude.clusters.plans)
-    bytes += p.order.size() * 4 + p.kind.size() + p.ref_begin.size() * 4 + p.refs.size() * 4;
-  bytes += st.prelude.clusters.label.size() + st.prelude.clusters.label.size() * 4;  // labels, vertex lists
+  const Connectivity& mesh = st.prelude.mesh;
+  bytes += (mesh.point_triangles.size() + mesh.triangles.size()) * sizeof(Triangle) +
+           (mesh.point_vertex.size() + mesh.unreferenced.size()) * 4;
   bytes += st.held.bytes() + size_t(st.held_view.basis.size() + st.held_view.means.size()) * sizeof(float) +
            st.held_view.coefficients.size() * sizeof(float);
   return bytes;

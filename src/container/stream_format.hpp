@@ -16,7 +16,7 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 // 5: the twin map's sources found over the mesh (candidates across seams, else a rank among the sources so far);
 //    with twins, predictions across the seams they weld; the traversal most constrained first (older streams are
 //    refused).
-// 6: vertex clusters (CLUS), each with its own basis and coefficients within a segment's BASE and COEF.
+// 6: vertex clusters per segment (labels in BASE), each with its own basis and coefficients in BASE and COEF.
 constexpr uint32_t kFormatVersion = 6;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
@@ -24,7 +24,6 @@ constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
 using SectionTag = std::array<char, 4>;
 constexpr SectionTag kHeaderTag = {'H', 'E', 'A', 'D'};
 constexpr SectionTag kConnectivityTag = {'C', 'O', 'N', 'N'};
-constexpr SectionTag kClustersTag = {'C', 'L', 'U', 'S'};      // 0 or 1: the vertex clusters
 constexpr SectionTag kBasisTag = {'B', 'A', 'S', 'E'};         // one per temporal segment
 constexpr SectionTag kCoefficientsTag = {'C', 'O', 'E', 'F'};  // one per temporal segment
 constexpr SectionTag kClipsTag = {'c', 'l', 'i', 'p'};         // optional: the clip table

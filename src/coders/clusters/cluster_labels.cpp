@@ -44,7 +44,7 @@ void encode_cluster_labels(const std::vector<uint8_t>& labels, uint32_t count, c
 std::vector<uint8_t> decode_cluster_labels(ByteReader& in, const TraversalPlan& mesh_plan, uint32_t vertices,
                                            uint32_t* count) {
   const uint64_t n = in.get_count(kMaxClusters, "cluster count");
-  if (n < 2) in.fail("a cluster section with fewer than two clusters");
+  if (n < 2) in.fail("labels of fewer than two clusters");
   if (n > vertices) in.fail(std::to_string(n) + " clusters of " + std::to_string(vertices) + " vertices");
   if (mesh_plan.order.size() != vertices) in.fail("traversal and vertex counts differ");
   ByteReader blob = in.get_blob("cluster labels");

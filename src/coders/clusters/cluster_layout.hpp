@@ -1,6 +1,6 @@
 // Vertex clusters: a partition of the input vertices, each cluster with a PCA of its own (clustered PCA, as Sattler
 // et al. 2005). Body parts that move differently need, under one PCA, the union of their motions' subspaces at every
-// vertex; apart, each pays only for its own. Shared by encoder and decoder: the cluster of each vertex (coded in CLUS,
+// vertex; apart, each pays only for its own. Shared by encoder and decoder: the cluster of each vertex (coded in BASE,
 // cluster_labels.hpp), the vertices of each, and the connectivity each cluster's coefficients are walked over.
 #pragma once
 #include <cstdint>
