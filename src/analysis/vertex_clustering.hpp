@@ -1,6 +1,6 @@
 // Vertices grouped by where they are and how they move, for clustered PCA (coders/clusters/cluster_layout.hpp):
-// k-means (Lloyd) over each vertex's positions at a few frames spread over the run, from a deterministic start
-// (farthest-point seeds), so that the clusters depend on nothing but the input.
+// k-means (Lloyd) over each vertex's positions at a few frames spread over the segment, from a deterministic start
+// (farthest-point seeds), so that the clusters depend on nothing but the segment's frames.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -198,6 +198,8 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
                                const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
   const uint32_t V = where.vertices, F = where.frame_count;
   std::vector<EncodedSegment> parts;
+  double left = goal.value;
+  uint32_t vertices_left = V;
   for (uint32_t k = 0; k < layout.count(); ++k) {
     const std::vector<uint32_t>& members = layout.vertices[k];
     const uint32_t n = uint32_t(members.size());
@@ -205,11 +207,17 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     for (uint32_t f = 0; f < F; ++f)
       for (uint32_t j = 0; j < n; ++j)
         std::copy_n(frames + (size_t(f) * V + members[j]) * 3, 3, own.data() + (size_t(f) * n + j) * 3);
+    // Each cluster meets its share of what the clusters before it left (a trial lands just under its goal: the
+    // slack goes on to the next instead of being lost).
     RateGoal share = goal;
-    if (goal.kind != RateGoal::Kind::kMaxError) share.value = goal.value * n / V;
+    if (goal.kind != RateGoal::Kind::kMaxError) share.value = left * n / vertices_left;
+    vertices_left -= n;
     const SegmentFrames part{own.data(), where.first_frame, F, n, where.index, /*cluster_part=*/true};
     TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), F, n), threads);
     parts.push_back(encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], threads, progress));
+    const SegmentEncoding& e = parts.back().encoding;
+    if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
+    if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
   }
   EncodedSegment whole;
   whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
