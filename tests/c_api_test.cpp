@@ -75,8 +75,8 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   cobra_decoder_close(opened_on_two);
 }
 
-// Options from a caller built against an older cobra.h (no threads field) still work; the thread count never changes
-// the stream; a struct that was never initialised is refused.
+// Options from a caller built against an older cobra.h (no threads or clusters field) still work; the thread count
+// never changes the stream, the cluster count does; a struct that was never initialised is refused.
 TEST(CApi, OptionsKeepOlderCallersAndThreadsDoNotChangeTheStream) {
   CStream reference;
   auto encode_with = [&](const cobra_encode_options& options, std::vector<uint8_t>* bytes) {
@@ -99,10 +99,18 @@ TEST(CApi, OptionsKeepOlderCallersAndThreadsDoNotChangeTheStream) {
     EXPECT_EQ(bytes, std::vector<uint8_t>(reference.data, reference.data + reference.size)) << threads << " threads";
   }
   options.struct_size = offsetof(cobra_encode_options, threads);
-  options.threads = 0xdeadbeef;  // beyond an older caller's struct: must not be read
+  options.threads = options.clusters = 0xdeadbeef;  // beyond an older caller's struct: must not be read
   ASSERT_EQ(encode_with(options, &bytes), COBRA_OK) << cobra_last_error();
   EXPECT_EQ(bytes, std::vector<uint8_t>(reference.data, reference.data + reference.size));
   options.struct_size = 8;
+  EXPECT_EQ(encode_with(options, &bytes), COBRA_ERROR_INVALID_ARGUMENT);
+  // The clusters field, read when the struct has it.
+  cobra_encode_options_init(&options);
+  options.target_kg = 0.2;
+  options.clusters = 2;
+  ASSERT_EQ(encode_with(options, &bytes), COBRA_OK) << cobra_last_error();
+  EXPECT_NE(bytes, std::vector<uint8_t>(reference.data, reference.data + reference.size)) << "two clusters";
+  options.clusters = 65;
   EXPECT_EQ(encode_with(options, &bytes), COBRA_ERROR_INVALID_ARGUMENT);
 }
 

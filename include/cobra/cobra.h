@@ -65,6 +65,8 @@ typedef struct cobra_encode_options {
   double coefficient_step; /* scene units, 0 = chosen */
   double basis_step;       /* COBRA's Q, 0 = chosen */
   uint32_t threads;        /* threads the encoder may use, 0 = one per core (a later field: older callers get 0) */
+  uint32_t clusters;       /* vertex clusters, each with its own PCA: 0 = chosen by the encoder, 1 = none, N = up to N
+                              (a later field: older callers get 0) */
 } cobra_encode_options;
 
 COBRA_API void cobra_encode_options_init(cobra_encode_options* options);

@@ -57,7 +57,8 @@ _lib = _load()
 class _EncodeOptions(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("target_kg", ctypes.c_double), ("target_max_error", ctypes.c_double),
                 ("target_bpfv", ctypes.c_double), ("target_bytes", ctypes.c_uint64), ("bases", ctypes.c_uint32),
-                ("coefficient_step", ctypes.c_double), ("basis_step", ctypes.c_double), ("threads", ctypes.c_uint32)]
+                ("coefficient_step", ctypes.c_double), ("basis_step", ctypes.c_double), ("threads", ctypes.c_uint32),
+                ("clusters", ctypes.c_uint32)]
 
 
 class _EncodeReport(ctypes.Structure):
@@ -148,13 +149,14 @@ def library_version():
     return _lib.cobra_version_string().decode()
 
 
-def _options(kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0, basis_step=0.0, threads=0):
+def _options(kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0, basis_step=0.0, threads=0,
+             clusters=0):
     options = _EncodeOptions()
     _lib.cobra_encode_options_init(ctypes.byref(options))
     options.target_kg, options.bases = float(kg), int(bases)
     options.target_max_error, options.target_bpfv, options.target_bytes = float(max_error), float(bpfv), int(size)
     options.coefficient_step, options.basis_step = float(coefficient_step), float(basis_step)
-    options.threads = int(threads)
+    options.threads, options.clusters = int(threads), int(clusters)
     return options
 
 
@@ -183,17 +185,18 @@ def _taken(call, report):
 
 
 def encode(positions, triangles, kg=0.15, max_error=0.0, bpfv=0.0, size=0, bases=0, coefficient_step=0.0,
-           basis_step=0.0, report=None, whole=None, threads=0):
+           basis_step=0.0, report=None, whole=None, threads=0, clusters=0):
     """Encodes positions (F, V, 3) over triangles (T, 3) to bytes, at the lowest rate that meets one target: max_error
     (scene units), bpfv or size (bytes) if given, else kg. bases and the steps fix those knobs. If report is a dict,
     it receives bytes, bpfv, kg_error, max_error, bases and the steps. whole (from whole_statistics) makes the
     positions a range of a longer animation, encoded as its whole encode would (see join). threads: how many the
-    encoder may use (0: one per core); the stream does not depend on it."""
+    encoder may use (0: one per core); the stream does not depend on it. clusters: vertex clusters, each with a PCA
+    of its own (0: chosen by the encoder, 1: none, N: up to N)."""
     p = np.ascontiguousarray(positions, dtype=np.float32)
     if p.ndim != 3 or p.shape[2] != 3:
         raise ValueError(f"positions must have shape (frames, vertices, 3), not {p.shape}")
     t = np.ascontiguousarray(triangles, dtype=np.uint32).reshape(-1, 3) if len(triangles) else np.zeros((0, 3), np.uint32)
-    options = _options(kg, max_error, bpfv, size, bases, coefficient_step, basis_step, threads)
+    options = _options(kg, max_error, bpfv, size, bases, coefficient_step, basis_step, threads, clusters)
     return _taken(lambda out, n, rep: _lib.cobra_encode_range(
         p.ctypes.data_as(_f32p), p.shape[0], p.shape[1], t.ctypes.data_as(_u32p), t.shape[0], _whole(whole),
         ctypes.byref(options), out, n, rep), report)
@@ -206,7 +209,7 @@ def _path(p):
 def encode_file(path, mesh, first=0, count=0, whole=None, clips=None, report=None, **targets):
     """Encodes frames [first, first + count) (count 0: all) of a PC2 or MDD file, the triangles from the OBJ `mesh`,
     its clips from a clip table file `clips`; reads only those frames. whole: as in encode(). targets: kg,
-    max_error, bpfv, size, bases, coefficient_step, basis_step, and threads as in encode()."""
+    max_error, bpfv, size, bases, coefficient_step, basis_step, threads and clusters as in encode()."""
     options = _options(**targets)
     return _taken(lambda out, n, rep: _lib.cobra_encode_file(
         _path(path), _path(mesh), _path(clips), int(first), int(count), _whole(whole), ctypes.byref(options), out, n,

@@ -36,6 +36,15 @@ def test_round_trip_meets_the_target():
     assert [tuple(s) for s in d.segments] == [(0, len(d), d.bases)]
 
 
+def test_vertex_clusters_are_asked_for_by_count():
+    positions, triangles = sheet(columns=20, rows=15)
+    one, two = (cobra.encode(positions, triangles, kg=0.1, clusters=n) for n in (1, 2))
+    assert one != two
+    assert kg(positions.astype(np.float64), cobra.Decoder(two).frames(0, len(positions)).astype(np.float64)) <= 0.1
+    with pytest.raises(cobra.CobraError):
+        cobra.encode(positions, triangles, clusters=65)
+
+
 def test_max_error_and_size_targets():
     positions, triangles = sheet()
     d = cobra.Decoder(cobra.encode(positions, triangles, max_error=0.002))

@@ -52,6 +52,9 @@ def test_a_long_cache_encodes_on_the_cluster_as_on_one_machine(client, long_cach
     assert cd.encode(str(pc2), client, mesh=str(obj), kg=0.1) == local
     # Frames in memory: the same stream as cobra.encode on one machine.
     assert cd.encode(positions, client, triangles=triangles, kg=0.1) == cobra.encode(positions, triangles, kg=0.1)
+    # With vertex clusters too (each worker sees only its range's frames, and clusters by them as the whole does).
+    clustered = cobra.encode(positions, triangles, kg=0.1, clusters=3)
+    assert clustered != local and cd.encode(positions, client, triangles=triangles, kg=0.1, clusters=3) == clustered
 
 
 def test_a_worker_killed_mid_run_changes_nothing(client, long_cache):

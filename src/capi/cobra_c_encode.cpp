@@ -32,6 +32,8 @@ cobra::EncodeOptions options_of(const cobra_encode_options* options) {
   o.basis_step = options->basis_step;
   if (options->struct_size >= offsetof(cobra_encode_options, threads) + sizeof options->threads)
     o.threads = static_cast<int>(options->threads);
+  if (options->struct_size >= offsetof(cobra_encode_options, clusters) + sizeof options->clusters)
+    o.clusters = options->clusters;
   return o;
 }
 
@@ -103,6 +105,7 @@ void cobra_encode_options_init(cobra_encode_options* options) {
   options->coefficient_step = defaults.coefficient_step;
   options->basis_step = defaults.basis_step;
   options->threads = static_cast<uint32_t>(defaults.threads);
+  options->clusters = defaults.clusters;
 }
 
 cobra_status cobra_encode(const float* positions, uint32_t frames, uint32_t vertices, const uint32_t* triangles,

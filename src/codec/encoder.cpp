@@ -6,12 +6,12 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/vertex_clustering.hpp"
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
 #include "codec/clip_table.hpp"
 #include "codec/encode_progress.hpp"
 #include "codec/mesh_parts.hpp"
-#include "analysis/vertex_clustering.hpp"
 #include "coders/attributes/attribute_coder.hpp"
 #include "coders/clusters/cluster_labels.hpp"
 #include "coders/clusters/cluster_layout.hpp"
@@ -190,65 +190,39 @@ uint32_t clusters_wanted(const EncodeOptions& o, uint32_t vertices) {
   return uint32_t(std::clamp(std::lround(vertices / kVerticesPerCluster), 1l, long(kMaxClusters)));
 }
 
-// A segment as the sum of its vertex clusters' encodes, each over its own vertices with its share of the goal
-// (squared error and size in proportion to its vertices; a maximum error as it is): BASE holds the labels after the
-// segment's index and basis count, then the clusters' payloads in order, as COEF does (docs/FORMAT.md).
-EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, const RateGoal& goal,
-                               const RateControlFixed& fixed, const ClusterLayout& layout,
-                               const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
-  const uint32_t V = where.vertices, F = where.frame_count;
-  std::vector<EncodedSegment> parts;
-  double left = goal.value;
-  uint32_t vertices_left = V;
-  for (uint32_t k = 0; k < layout.count(); ++k) {
-    const std::vector<uint32_t>& members = layout.vertices[k];
-    const uint32_t n = uint32_t(members.size());
-    std::vector<float> own(size_t(F) * n * 3);
-    for (uint32_t f = 0; f < F; ++f)
-      for (uint32_t j = 0; j < n; ++j)
-        std::copy_n(frames + (size_t(f) * V + members[j]) * 3, 3, own.data() + (size_t(f) * n + j) * 3);
-    // Each cluster meets its share of what the clusters before it left (a trial lands just under its goal: the
-    // slack goes on to the next instead of being lost).
-    RateGoal share = goal;
-    if (goal.kind != RateGoal::Kind::kMaxError) share.value = left * n / vertices_left;
-    vertices_left -= n;
-    const SegmentFrames part{own.data(), where.first_frame, F, n, where.index, /*cluster_part=*/true};
-    TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), F, n), threads);
-    parts.push_back(encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], threads, progress));
-    const SegmentEncoding& e = parts.back().encoding;
-    if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
-    if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
-  }
+// The frames of a segment (F x V x 3) at some of its vertices only.
+std::vector<float> frames_at(const float* frames, uint32_t F, uint32_t V, const std::vector<uint32_t>& vertices) {
+  std::vector<float> own(size_t(F) * vertices.size() * 3);
+  float* to = own.data();
+  for (uint32_t f = 0; f < F; ++f)
+    for (uint32_t v : vertices) to = std::copy_n(frames + (size_t(f) * V + v) * 3, 3, to);
+  return own;
+}
+
+// The clusters' encodes as the segment's: BASE holds the labels after the segment's index and basis count, then
+// the clusters' payloads in order, as COEF does (docs/FORMAT.md); errors, sizes and rate-control figures added up,
+// the first and last frames put together for the seam check.
+EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames& where, const ClusterLayout& layout,
+                        const TraversalPlan& mesh_plan) {
   EncodedSegment whole;
   whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
-  uint32_t bases = 0;
-  for (const EncodedSegment& p : parts) bases += p.encoding.knobs.bases;
+  whole.clusters = layout.count();
+  SegmentEncoding& e = whole.encoding;
+  e.knobs.bases = 0;
+  for (const EncodedSegment& p : parts) e.knobs.bases += p.encoding.knobs.bases;
   ByteWriter basis, coefficients;
   for (ByteWriter* out : {&basis, &coefficients}) {
     out->put_varint(where.index);
-    out->put_varint(bases);
+    out->put_varint(e.knobs.bases);
   }
-  const size_t before_labels = basis.size();
+  const size_t prefix = basis.size();
   encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
-  whole.label_bytes = basis.size() - before_labels;
-  whole.clusters = layout.count();
-  auto scatter = [&](std::vector<float> EncodedSegment::*field, std::vector<float>& to) {
-    to.assign(size_t(V) * 3, 0.0f);
-    for (uint32_t k = 0; k < parts.size(); ++k)
-      for (size_t j = 0; j < layout.vertices[k].size(); ++j)
-        std::copy_n((parts[k].*field).data() + j * 3, 3, to.data() + size_t(layout.vertices[k][j]) * 3);
-  };
-  std::vector<float> first_decoded, last_decoded, first_original, last_original;
-  scatter(&EncodedSegment::first_decoded, first_decoded);
-  scatter(&EncodedSegment::last_decoded, last_decoded);
-  scatter(&EncodedSegment::first_original, first_original);
-  scatter(&EncodedSegment::last_original, last_original);
-  SegmentEncoding& e = whole.encoding;
+  whole.label_bytes = basis.size() - prefix;
   e.coded.means_residual_bytes = 0;
-  e.squared_error = 0;
-  e.max_error = 0;
+  e.squared_error = e.max_error = 0;
   whole.stats = RateControlStats();
-  whole.stats.met = true;
+  for (std::vector<float>* at : {&whole.first_decoded, &whole.last_decoded, &whole.first_original, &whole.last_original})
+    at->assign(size_t(where.vertices) * 3, 0.0f);
   for (size_t k = 0; k < parts.size(); ++k) {
     const SegmentEncoding& p = parts[k].encoding;
     basis.put_bytes(p.basis_payload.data(), p.basis_payload.size());
@@ -256,7 +230,7 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     e.coded.means_residual_bytes += p.coded.means_residual_bytes;
     e.squared_error += p.squared_error;
     e.max_error = std::max(e.max_error, p.max_error);
-    for (uint32_t f = 0; k > 0 && f < F; ++f) {
+    for (size_t f = 0; k > 0 && f < e.frame_squared_errors.size(); ++f) {
       e.frame_squared_errors[f] += p.frame_squared_errors[f];
       e.frame_max_errors[f] = std::max(e.frame_max_errors[f], p.frame_max_errors[f]);
     }
@@ -267,17 +241,42 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     whole.stats.bases_out_of_reach += st.bases_out_of_reach;
     whole.stats.start_bases += st.start_bases;
     whole.stats.highest_bases += st.highest_bases;
-    whole.stats.met = whole.stats.met && st.met;
+    whole.stats.met = (k == 0 || whole.stats.met) && st.met;
+    const std::vector<uint32_t>& members = layout.vertices[k];
+    for (auto field : {&EncodedSegment::first_decoded, &EncodedSegment::last_decoded, &EncodedSegment::first_original,
+                       &EncodedSegment::last_original})
+      for (size_t j = 0; j < members.size(); ++j)
+        std::copy_n((parts[k].*field).data() + j * 3, 3, (whole.*field).data() + size_t(members[j]) * 3);
   }
   e.basis_payload = basis.take();
   e.coefficient_payload = coefficients.take();
-  e.knobs.bases = bases;
-  e.model.vertices = V;
-  whole.first_decoded = std::move(first_decoded);
-  whole.last_decoded = std::move(last_decoded);
-  whole.first_original = std::move(first_original);
-  whole.last_original = std::move(last_original);
+  e.model.vertices = where.vertices;
   return whole;
+}
+
+// A segment as its vertex clusters' encodes, each over its own vertices and triangles with its share (by vertices)
+// of what the clusters before it left of the goal (a squared error or size; a maximum error as it is): a trial
+// lands just under its goal, and the slack goes on to the next cluster instead of being lost.
+EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, const RateGoal& goal,
+                               const RateControlFixed& fixed, const ClusterLayout& layout,
+                               const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
+  std::vector<EncodedSegment> parts;
+  double left = goal.value;
+  uint32_t vertices_left = where.vertices;
+  for (uint32_t k = 0; k < layout.count(); ++k) {
+    const uint32_t n = uint32_t(layout.vertices[k].size());
+    const std::vector<float> own = frames_at(frames, where.frame_count, where.vertices, layout.vertices[k]);
+    RateGoal share = goal;
+    if (goal.kind != RateGoal::Kind::kMaxError) share.value = left * n / vertices_left;
+    vertices_left -= n;
+    const SegmentFrames part{own.data(), where.first_frame, where.frame_count, n, where.index, /*cluster_part=*/true};
+    TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), where.frame_count, n), threads);
+    parts.push_back(encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], threads, progress));
+    const SegmentEncoding& e = parts.back().encoding;
+    if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
+    if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
+  }
+  return combined(parts, where, layout, mesh_plan);
 }
 
 // The largest change of error across a seam, per vertex: |(a^_f - a^_{f-1}) - (a_f - a_{f-1})|.
