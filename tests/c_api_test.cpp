@@ -58,6 +58,10 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   ASSERT_EQ(cobra_decoder_segment(d, 0, &seg), COBRA_OK);
   EXPECT_EQ(seg.frames, info.frames);
   EXPECT_EQ(seg.bases, info.bases);
+  uint32_t columns = 0;
+  ASSERT_EQ(cobra_decoder_preview_columns(d, 0, 2, &columns), COBRA_OK);
+  EXPECT_EQ(columns, std::min(2u, seg.bases)) << "a preview's leading columns";
+  EXPECT_EQ(cobra_decoder_preview_columns(d, 9, 2, &columns), COBRA_ERROR_INVALID_ARGUMENT);
   // t = B c + m by hand for vertex 3, frame 5, x: the same model the decoder evaluates.
   float x = seg.means[5];
   for (uint32_t i = 0; i < seg.bases; ++i) x += seg.basis[i * 3 * seg.frames + 5] * seg.coefficients[i * info.vertices + 3];

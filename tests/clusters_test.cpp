@@ -98,6 +98,21 @@ TEST(Clusters, SegmentViewEvaluatesToTheDecodedFrames) {
         for (uint32_t i = 0; i < s.bases; ++i) value += s.basis[i * 3 * size_t(s.frames) + row] * s.coefficients[i * V + v];
         ASSERT_EQ(value, all.vertex(f, v)[k]) << "frame " << f << " vertex " << v << " axis " << k;
       }
+  // A preview of K vectors of each cluster is the view's first preview_columns(K) columns.
+  std::vector<float> preview(size_t(V) * 3);
+  for (uint32_t K : {1u, 2u}) {
+    const uint32_t columns = d.preview_columns(0, K);
+    EXPECT_LT(columns, s.bases);
+    d.decode_frame(11, preview.data(), K);
+    for (uint32_t v = 0; v < V; v += 5)
+      for (uint32_t k = 0; k < 3; ++k) {
+        const size_t row = size_t(k) * s.frames + 11;
+        float value = s.means[row];
+        for (uint32_t i = 0; i < columns; ++i) value += s.basis[i * 3 * size_t(s.frames) + row] * s.coefficients[i * V + v];
+        ASSERT_EQ(value, preview[size_t(v) * 3 + k]) << K << " vectors, vertex " << v << " axis " << k;
+      }
+  }
+  EXPECT_EQ(d.preview_columns(0, 1000), s.bases);
   // Column 0 is the first cluster's means: coefficient 1 on its vertices, 0 on the others.
   uint32_t ones = 0;
   for (uint32_t v = 0; v < V; ++v) {

@@ -174,6 +174,11 @@ typedef struct cobra_segment {
 } cobra_segment;
 
 COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);
+/* How many leading columns of the segment's model a preview of max_bases basis vectors evaluates with, as
+ * cobra_decoder_frames does with max_bases: min(max_bases, bases) for a segment without vertex clusters; with them a
+ * means column per cluster and each cluster's first max_bases vectors. */
+COBRA_API cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_t index, uint32_t max_bases,
+                                                     uint32_t* columns);
 
 /* A named run of frames. A stream without a clip table has none (its frames are one unnamed clip). Decode a clip
  * with cobra_decoder_frames(decoder, clip.first_frame, clip.frames, ...). */

@@ -62,7 +62,9 @@ class COBRA_EXPORT Decoder {
   struct Segment {
     uint32_t first_frame = 0, frames = 0, bases = 0;
     // In float, exactly what the decoder evaluates: position = means + sum over i of basis * coefficient, summed
-    // in order of i.
+    // in order of i. A segment with vertex clusters comes as one combined model: means 0, a column per cluster with
+    // its means (coefficient 1 on its vertices), then the clusters' vectors rank by rank (coefficients 0 off a
+    // column's cluster); preview_columns() says how many leading columns a preview uses.
     const float* basis = nullptr;         // 3 * frames x bases, column-major: rows x_1..x_F, y_1..y_F, z_1..z_F;
                                           // the decoded basis already multiplied by the coefficient step
     const float* means = nullptr;         // 3 * frames
@@ -76,6 +78,10 @@ class COBRA_EXPORT Decoder {
 
   uint32_t segment_count() const;
   Segment segment(uint32_t index) const;
+  // How many leading columns of segment(index) a preview of max_bases basis vectors evaluates with (what
+  // decode_frame(s) with max_bases uses): min(max_bases, bases) without vertex clusters; with them a means column
+  // per cluster and each cluster's first max_bases vectors.
+  uint32_t preview_columns(uint32_t index, uint32_t max_bases) const;
 
  private:
   struct State;

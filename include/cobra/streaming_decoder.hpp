@@ -76,6 +76,10 @@ class COBRA_EXPORT StreamingDecoder {
   // int16 coefficients is made on the first call for the held segment). The pointers stay valid until another
   // segment is loaded.
   Decoder::Segment segment(uint32_t index);
+  // How many leading columns of segment(index) a preview of max_bases basis vectors evaluates with (what
+  // decode_frame(s) with max_bases uses): min(max_bases, bases) without vertex clusters; with them a means column
+  // per cluster and each cluster's first max_bases vectors.
+  uint32_t preview_columns(uint32_t index, uint32_t max_bases);
 
   // Threads for loading a segment (its coefficient lanes) and for the reconstruction (default 1, 0 = every core; the
   // floats do not depend on it).

@@ -188,6 +188,15 @@ cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index,
   return guarded([&] { return copy_segment(decoder, index, segment); });
 }
 
+cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_t index, uint32_t max_bases,
+                                           uint32_t* columns) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && columns, "decoder and columns are required")) return s;
+    *columns = decoder->decoder.preview_columns(index, max_bases);
+    return COBRA_OK;
+  });
+}
+
 cobra_status cobra_decoder_clip_count(const cobra_decoder* decoder, uint32_t* count) {
   return guarded([&] { return clip_count(decoder, count); });
 }

@@ -10,6 +10,13 @@ uint32_t DecodedSegment::view_bases() const {
   return columns;
 }
 
+uint32_t DecodedSegment::preview_columns(uint32_t max_bases) const {
+  if (clusters.size() == 1) return uint32_t(basis_count_for(clusters.front(), max_bases));
+  uint32_t columns = uint32_t(clusters.size());
+  for (const SegmentModel& m : clusters) columns += uint32_t(basis_count_for(m, max_bases));
+  return columns;
+}
+
 size_t DecodedSegment::bytes() const {
   size_t total = layout.label.size() + layout.label.size() * 4;  // labels, vertex lists
   for (const TraversalPlan& p : layout.plans)
@@ -51,20 +58,27 @@ Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, 
   copy.basis.setZero(rows, s.bases);
   copy.means.setZero(rows);
   copy.coefficients.assign(size_t(s.bases) * vertices, 0.0f);
-  Eigen::Index column = Eigen::Index(clusters);
-  std::vector<float> scratch;
+  std::vector<std::vector<float>> scratch(clusters);
+  std::vector<const float*> coefficients(clusters);
+  Eigen::Index most = 0;
   for (size_t k = 0; k < clusters; ++k) {
     const SegmentModel& m = segment.clusters[k];
-    const std::vector<uint32_t>& members = layout.vertices[k];
     copy.basis.col(Eigen::Index(k)) = m.means;
-    for (uint32_t v : members) copy.coefficients[k * vertices + v] = 1.0f;
-    const float* c = m.float_coefficients(scratch);
-    for (Eigen::Index i = 0; i < m.bases(); ++i, ++column) {
+    for (uint32_t v : layout.vertices[k]) copy.coefficients[k * vertices + v] = 1.0f;
+    coefficients[k] = m.float_coefficients(scratch[k]);
+    most = std::max(most, m.bases());
+  }
+  Eigen::Index column = Eigen::Index(clusters);
+  for (Eigen::Index i = 0; i < most; ++i)
+    for (size_t k = 0; k < clusters; ++k) {
+      const SegmentModel& m = segment.clusters[k];
+      if (i >= m.bases()) continue;
+      const std::vector<uint32_t>& members = layout.vertices[k];
       copy.basis.col(column) = m.basis.col(i);
       for (size_t j = 0; j < members.size(); ++j)
-        copy.coefficients[size_t(column) * vertices + members[j]] = c[size_t(i) * members.size() + j];
+        copy.coefficients[size_t(column) * vertices + members[j]] = coefficients[k][size_t(i) * members.size() + j];
+      ++column;
     }
-  }
   s.basis = copy.basis.data();
   s.means = copy.means.data();
   s.coefficients = copy.coefficients.data();

@@ -17,6 +17,8 @@ struct DecodedSegment {
 
   // Columns of the segment's view (segment_view): N_B, or with clusters one per cluster (its means) plus all bases.
   uint32_t view_bases() const;
+  // The leading columns of the view that a preview of max_bases vectors (of each cluster's) evaluates with.
+  uint32_t preview_columns(uint32_t max_bases) const;
   size_t bytes() const;
 };
 
@@ -36,8 +38,9 @@ struct SegmentViewCopy {
 
 // The public view (Decoder::Segment): t = m + sum_i b_i c_i in order of i. Without clusters, the model itself. With
 // clusters, a combined model over every vertex: means 0, then a column per cluster holding its means (coefficient 1
-// on its vertices, else 0), then each cluster's basis vectors in turn (coefficients 0 off its vertices). For every
-// vertex the non-zero terms are its cluster's, in its model's order, so the view evaluates to the decoded floats.
+// on its vertices, else 0), then the clusters' basis vectors rank by rank (every cluster's first, then every
+// second, ...; coefficients 0 off a column's cluster). For every vertex the non-zero terms are its cluster's, in its
+// model's order, so the view evaluates to the decoded floats; and a preview's columns (preview_columns) lead.
 Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, SegmentViewCopy& copy);
 
 }  // namespace cobra

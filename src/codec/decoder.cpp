@@ -145,6 +145,13 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
   return st.views[index];
 }
 
+uint32_t Decoder::preview_columns(uint32_t index, uint32_t max_bases) const {
+  if (index >= segment_count())
+    throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
+                                                 std::to_string(segment_count()));
+  return state_->segments[index].preview_columns(max_bases);
+}
+
 Animation Decoder::decode_all() const {
   Animation a;
   a.frames = frames();

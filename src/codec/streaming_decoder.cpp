@@ -230,6 +230,12 @@ Decoder::Segment StreamingDecoder::segment(uint32_t index) {
   return *st.held_segment;
 }
 
+uint32_t StreamingDecoder::preview_columns(uint32_t index, uint32_t max_bases) {
+  segment_range(index);  // checks the index
+  naming(*state_->source, [&] { state_->load(index); });
+  return state_->held.preview_columns(max_bases);
+}
+
 void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
 
 size_t StreamingDecoder::resident_bytes() const {

@@ -31,6 +31,9 @@ export interface CobraSegment {
   means: Float32Array;
   /** N_B x V, row-major, integer-valued. */
   coefficients: Float32Array;
+  /** [K]: the leading columns a preview of K basis vectors evaluates with (with vertex clusters: each cluster's means
+   * column and its first K vectors); [0]: all of them. */
+  previewColumns: Uint32Array;
 }
 
 /** A named run of frames. */

@@ -289,6 +289,8 @@ export class CobraDecoder {
    * evaluates. basis: 3F x N_B column-major (rows x_1..x_F, y_1..y_F, z_1..z_F, scaled by the coefficient step);
    * means: 3F; coefficients: N_B x V row-major, integer-valued. A frame's position of vertex v, axis k, is
    * means[k F + f] + sum over i of basis[i 3F + k F + f] * coefficients[i V + v], summed in order of i.
+   * previewColumns[K]: how many leading columns a preview of K basis vectors uses (with vertex clusters, K of each
+   * cluster's and its means column).
    */
   segment(index) {
     const s = this.#segmentPointers(index);
@@ -301,7 +303,23 @@ export class CobraDecoder {
       basis: view(s.basis, rows * s.bases),
       means: view(s.means, rows),
       coefficients: view(s.coefficients, s.bases * this.vertexCount),
+      previewColumns: this.#previewColumns(index, s.bases),
     };
+  }
+
+  // [K]: the leading columns a preview of K basis vectors evaluates with, as frames(..., K) does ([0]: all of them).
+  #previewColumns(index, bases) {
+    const m = this.module, at = m._malloc(4), columns = new Uint32Array(bases + 1);
+    try {
+      columns[0] = bases;
+      for (let k = 1; k <= bases; ++k) {
+        this.#check(m._cobra_decoder_preview_columns(this.#live(), index, k, at));
+        columns[k] = m.HEAPU32[at >> 2];
+      }
+    } finally {
+      m._free(at);
+    }
+    return columns;
   }
 
   /** Frees the decoder's memory in the module; the object is unusable afterwards. Calling it twice is harmless. */

@@ -14,7 +14,7 @@ uniform highp sampler2D cobraCoefficients;
 uniform highp sampler2D cobraBasis;
 uniform int cobraFrame;            // within the segment
 uniform int cobraGroups;           // G = ceil(N_B / 4) of the segment
-uniform int cobraBases;            // basis vectors used (a preview uses the first K)
+uniform int cobraBases;            // columns used (a preview: its leading columns, CobraSegment.previewColumns)
 uniform int cobraCoefficientWidth; // texels per row of cobraCoefficients
 
 vec3 cobraPosition(int vertex) {
@@ -51,6 +51,7 @@ export class GpuSegment {
     this.frameCount = frames;
     this.bases = bases;
     this.groups = groups;
+    this.previewColumns = segment.previewColumns;
 
     const texels = vertexCount * groups;
     this.coefficientWidth = Math.min(MAX_WIDTH, Math.max(1, texels));
@@ -79,7 +80,7 @@ export class GpuSegment {
     uniforms.cobraBasis.value = this.basis;
     uniforms.cobraFrame.value = frame - this.firstFrame;
     uniforms.cobraGroups.value = this.groups;
-    uniforms.cobraBases.value = maxBases > 0 ? Math.min(maxBases, this.bases) : this.bases;
+    uniforms.cobraBases.value = maxBases > 0 ? this.previewColumns[Math.min(maxBases, this.bases)] : this.bases;
     uniforms.cobraCoefficientWidth.value = this.coefficientWidth;
   }
 
