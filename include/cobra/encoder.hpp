@@ -95,8 +95,8 @@ struct EncodeOptions {
   uint32_t segment_frames = 0;
   ClipBasis clip_basis = ClipBasis::kAuto;
   // Vertex clusters, each with a PCA of its own in every segment (clustered PCA): vertices grouped by position and
-  // motion. 0 (the default): about one per 800 vertices (at most 64), or none when a knob is given; 1: none, one
-  // PCA over all vertices; any other value: up to that many (at most 64).
+  // motion. 0 (the default): about one per 800 vertices (at most 64), or none when a knob is given or the basis is
+  // stored raw; 1: none, one PCA over all vertices; any other value: up to that many (at most 64).
   uint32_t clusters = 0;
   // Only frames [first_frame, first_frame + frame_count) of the input (frame_count 0: to its end), as a stream of
   // their own; the clips given (Animation::clips) are then the range's. With `whole` the statistics of the whole

@@ -187,6 +187,8 @@ constexpr double kVerticesPerCluster = 800;
 uint32_t clusters_wanted(const EncodeOptions& o, uint32_t vertices) {
   if (o.clusters) return o.clusters;
   if (o.bases || o.coefficient_step > 0 || o.basis_step > 0) return 1;  // fixed knobs: as without clusters
+  // A raw float basis costs 32 or 64 bits a value, not COBRA's 4-5: a basis per cluster seldom pays for itself.
+  if (o.basis_coding != BasisCoding::kCobra) return 1;
   return uint32_t(std::clamp(std::lround(vertices / kVerticesPerCluster), 1l, long(kMaxClusters)));
 }
 
