@@ -576,7 +576,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     bool met = true;
     for (size_t i = 0; i < segments.size(); ++i) {
       const SegmentEncoding& e = segments[i].encoding;
-      r.section_bytes["basis"] += e.basis_payload.size();
+      r.section_bytes["basis"] += e.basis_payload.size() - segments[i].label_bytes;  // the labels apart
       r.section_bytes["coefficients"] += e.coefficient_payload.size();
       r.means_bytes += e.coded.means_residual_bytes;
       double segment_error = 0;
