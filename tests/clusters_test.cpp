@@ -177,26 +177,16 @@ TEST(Clusters, LabelsRoundTripAndBadOnesAreRefused) {
   encode_cluster_labels(m.labels, 3, m.plan, out);
   const std::vector<uint8_t> bytes = out.take();
   ByteReader in(bytes.data(), bytes.size(), "labels");
-  uint32_t count = 0;
-  EXPECT_EQ(decode_cluster_labels(in, m.plan, V, &count), m.labels);
-  EXPECT_EQ(count, 3u);
+  const ByteReader blob = in.get_blob("labels");
+  EXPECT_EQ(decode_cluster_labels(blob, 3, m.plan, V), m.labels);
 
-  auto refused = [&](std::vector<uint8_t> payload) {
-    ByteReader r(payload.data(), payload.size(), "labels");
-    uint32_t n = 0;
-    EXPECT_THROW(decode_cluster_labels(r, m.plan, V, &n), Error);
+  auto refused = [&](const ByteReader& labels, uint32_t count) {
+    EXPECT_THROW(decode_cluster_labels(labels, count, m.plan, V), Error) << count << " clusters";
   };
-  refused(std::vector<uint8_t>(bytes.begin(), bytes.begin() + 3));  // cut short
-  std::vector<uint8_t> one = bytes;
-  one[0] = 1;  // a single cluster has no labels
-  refused(one);
-  std::vector<uint8_t> empty_cluster = bytes;
-  empty_cluster[0] = 4;  // a fourth cluster nobody is in (the labels decode as before)
-  refused(empty_cluster);
-  ByteWriter w;
-  w.put_varint(V + 1);
-  w.put_blob({});
-  refused(w.take());  // more clusters than vertices
+  refused(ByteReader(blob.cursor(), blob.remaining() / 2, "labels"), 3);  // cut short
+  refused(blob, 1);      // a single cluster has no labels
+  refused(blob, 4);      // a fourth cluster nobody is in (the labels decode as before)
+  refused(blob, V + 1);  // more clusters than vertices
 }
 
 // A cluster's mesh: its vertices renumbered in order, only the triangles wholly inside, and a traversal over all of

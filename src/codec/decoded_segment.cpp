@@ -4,23 +4,15 @@
 
 namespace cobra {
 
-uint32_t DecodedSegment::view_bases() const {
-  uint32_t columns = clusters.size() > 1 ? uint32_t(clusters.size()) : 0;
-  for (const SegmentModel& m : clusters) columns += uint32_t(m.bases());
-  return columns;
-}
-
 uint32_t DecodedSegment::preview_columns(uint32_t max_bases) const {
-  if (clusters.size() == 1) return uint32_t(basis_count_for(clusters.front(), max_bases));
-  uint32_t columns = uint32_t(clusters.size());
+  uint32_t columns = clusters.size() > 1 ? uint32_t(clusters.size()) : 0;  // the clusters' means columns
   for (const SegmentModel& m : clusters) columns += uint32_t(basis_count_for(m, max_bases));
   return columns;
 }
 
 size_t DecodedSegment::bytes() const {
   size_t total = layout.label.size() + layout.label.size() * 4;  // labels, vertex lists
-  for (const TraversalPlan& p : layout.plans)
-    total += p.order.size() * 4 + p.kind.size() + p.ref_begin.size() * 4 + p.refs.size() * 4;
+  for (const TraversalPlan& p : layout.plans) total += plan_bytes(p);
   for (const SegmentModel& m : clusters) total += m.bytes();
   return total;
 }
@@ -28,15 +20,11 @@ size_t DecodedSegment::bytes() const {
 void reconstruct_segment(const DecodedSegment& segment, uint32_t vertices, uint32_t first, uint32_t count,
                          uint32_t max_bases, float* out, int threads) {
   const ClusterLayout& layout = segment.layout;
-  if (!layout.clustered()) {
-    const SegmentModel& m = segment.clusters.front();
-    reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads);
-    return;
-  }
   for (size_t k = 0; k < segment.clusters.size(); ++k) {
     const SegmentModel& m = segment.clusters[k];
-    reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads,
-                       {layout.vertices[k].data(), vertices});
+    const OutputVertices placed = layout.clustered() ? OutputVertices{layout.vertices[k].data(), vertices}
+                                                     : OutputVertices{};  // one model of every vertex
+    reconstruct_frames(m, first, count, basis_count_for(m, max_bases), out, threads, placed);
   }
 }
 

@@ -15,10 +15,10 @@ struct DecodedSegment {
   ClusterLayout layout;                // the segment's vertex clusters (none: one of every vertex)
   std::vector<SegmentModel> clusters;  // in cluster order
 
-  // Columns of the segment's view (segment_view): N_B, or with clusters one per cluster (its means) plus all bases.
-  uint32_t view_bases() const;
-  // The leading columns of the view that a preview of max_bases vectors (of each cluster's) evaluates with.
+  // The leading columns of the view (segment_view) that a preview of max_bases vectors (of each cluster's)
+  // evaluates with: N_B or fewer, or with clusters one per cluster (its means) plus the vectors used.
   uint32_t preview_columns(uint32_t max_bases) const;
+  uint32_t view_bases() const { return preview_columns(UINT32_MAX); }  // all the view's columns
   size_t bytes() const;
 };
 

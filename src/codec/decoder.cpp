@@ -27,6 +27,9 @@ struct Decoder::State {
   mutable std::vector<SegmentViewCopy> view_copies;
   mutable std::vector<Decoder::Segment> views;
   std::unique_ptr<std::once_flag[]> views_once;
+
+  // Segment `index`, or kInvalidArgument naming the count.
+  const DecodedSegment& segment(uint32_t index) const;
 };
 
 namespace {
@@ -90,7 +93,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   st.views.resize(st.segments.size());
   st.views_once = std::make_unique<std::once_flag[]>(st.segments.size());
   st.header = std::move(prelude.header);
-  st.triangles = std::move(prelude.triangles);
+  st.triangles = std::move(prelude.mesh.triangles);
   st.clips = std::move(prelude.clips);
   st.attributes = std::move(prelude.attributes);
   st.parts = std::move(prelude.parts);
@@ -134,11 +137,16 @@ void Decoder::set_threads(int threads) { state_->threads = resolve_thread_count(
 
 uint32_t Decoder::segment_count() const { return uint32_t(state_->segments.size()); }
 
-Decoder::Segment Decoder::segment(uint32_t index) const {
-  if (index >= segment_count())
+const DecodedSegment& Decoder::State::segment(uint32_t index) const {
+  if (index >= segments.size())
     throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
-                                                 std::to_string(segment_count()));
+                                                 std::to_string(segments.size()));
+  return segments[index];
+}
+
+Decoder::Segment Decoder::segment(uint32_t index) const {
   const State& st = *state_;
+  st.segment(index);  // checks the index
   std::call_once(st.views_once[index], [&] {
     st.views[index] = segment_view(st.segments[index], st.header.vertices, st.view_copies[index]);
   });
@@ -146,10 +154,7 @@ Decoder::Segment Decoder::segment(uint32_t index) const {
 }
 
 uint32_t Decoder::preview_columns(uint32_t index, uint32_t max_bases) const {
-  if (index >= segment_count())
-    throw Error(ErrorCode::kInvalidArgument, "segment " + std::to_string(index) + " of " +
-                                                 std::to_string(segment_count()));
-  return state_->segments[index].preview_columns(max_bases);
+  return state_->segment(index).preview_columns(max_bases);
 }
 
 Animation Decoder::decode_all() const {

@@ -181,7 +181,8 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
 
 // Clusters the encoder makes unless told: one per this many vertices. On the twelve shared animations at KG 0.3
 // the smallest streams came at 480-1,180 vertices a cluster (docs/results/clusters.md), and the rate is flat near
-// the best: 800 is within 2% of each one's best but g3d_thor_attacking's (1,003 vertices: 1 cluster, +7%).
+// the best: 800 is within 2% of each one's best but g3d_thor_attacking's (1,003 vertices: 1 cluster, +7%) and
+// pdance's (9 clusters, +5%).
 constexpr double kVerticesPerCluster = 800;
 
 uint32_t clusters_wanted(const EncodeOptions& o, uint32_t vertices) {
@@ -217,12 +218,16 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
     out->put_varint(where.index);
     out->put_varint(e.knobs.bases);
   }
+  basis.put_varint(layout.count());
   const size_t prefix = basis.size();
   encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
   whole.label_bytes = basis.size() - prefix;
   e.coded.means_residual_bytes = 0;
   e.squared_error = e.max_error = 0;
+  std::fill(e.frame_squared_errors.begin(), e.frame_squared_errors.end(), 0.0);
+  std::fill(e.frame_max_errors.begin(), e.frame_max_errors.end(), 0.0);
   whole.stats = RateControlStats();
+  whole.stats.met = true;
   for (std::vector<float>* at : {&whole.first_decoded, &whole.last_decoded, &whole.first_original, &whole.last_original})
     at->assign(size_t(where.vertices) * 3, 0.0f);
   for (size_t k = 0; k < parts.size(); ++k) {
@@ -232,7 +237,7 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
     e.coded.means_residual_bytes += p.coded.means_residual_bytes;
     e.squared_error += p.squared_error;
     e.max_error = std::max(e.max_error, p.max_error);
-    for (size_t f = 0; k > 0 && f < e.frame_squared_errors.size(); ++f) {
+    for (size_t f = 0; f < e.frame_squared_errors.size(); ++f) {
       e.frame_squared_errors[f] += p.frame_squared_errors[f];
       e.frame_max_errors[f] = std::max(e.frame_max_errors[f], p.frame_max_errors[f]);
     }
@@ -243,7 +248,7 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
     whole.stats.bases_out_of_reach += st.bases_out_of_reach;
     whole.stats.start_bases += st.start_bases;
     whole.stats.highest_bases += st.highest_bases;
-    whole.stats.met = (k == 0 || whole.stats.met) && st.met;
+    whole.stats.met = whole.stats.met && st.met;
     const std::vector<uint32_t>& members = layout.vertices[k];
     for (auto field : {&EncodedSegment::first_decoded, &EncodedSegment::last_decoded, &EncodedSegment::first_original,
                        &EncodedSegment::last_original})

@@ -30,7 +30,6 @@ void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity) {
   p.mesh = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
   connectivity.expect_end();
   p.plan = plan_traversal(p.mesh);
-  p.triangles = p.mesh.triangles;
 }
 
 StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
@@ -49,7 +48,7 @@ void read_metadata(StreamPrelude& p, const SectionTag& tag, ByteReader payload) 
     payload.fail("a second " + tag_name(tag) + " section");
   p.metadata_read.push_back(tag);
   if (tag == kClipsTag) p.clips = read_clip_table(payload, p.header.frames);
-  if (tag == kAttributesTag) p.attributes = decode_attributes(payload, p.header.vertices, p.triangles.size());
+  if (tag == kAttributesTag) p.attributes = decode_attributes(payload, p.header.vertices, p.mesh.triangles.size());
   if (tag == kPartsTag) p.parts = read_mesh_parts(payload, p.header.vertices);
   if (tag == kMaterialsTag) p.materials.assign(reinterpret_cast<const char*>(payload.cursor()), payload.remaining());
 }
@@ -106,12 +105,8 @@ SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const Str
     coded.clusters.push_back(decode_basis(basis_in, range.frames, bases));
   } else {
     // The labels are decoded with the coefficients (they need the mesh's traversal); here they are only kept.
-    ByteWriter labels;
-    labels.put_varint(clusters);
     const ByteReader blob = basis_in.get_blob("cluster labels");
-    labels.put_varint(blob.remaining());
-    labels.put_bytes(blob.cursor(), blob.remaining());
-    coded.labels = labels.take();
+    coded.labels.assign(blob.cursor(), blob.cursor() + blob.remaining());
     // Each cluster's basis count, then its basis; together they make the segment's count.
     uint32_t left = bases;
     for (uint32_t k = 0; k < clusters; ++k) {
@@ -139,11 +134,11 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
   DecodedSegment segment;
   segment.first_frame = range.first_frame;
   segment.frames = range.frames;
-  if (!coded.labels.empty()) {
-    ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
-    uint32_t count = 0;
-    std::vector<uint8_t> label = decode_cluster_labels(labels, prelude.plan, h.vertices, &count);
-    segment.layout = cluster_layout(prelude.mesh, std::move(label), count);
+  if (bases.size() > 1) {
+    const ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
+    const uint32_t count = uint32_t(bases.size());
+    segment.layout =
+        cluster_layout(prelude.mesh, decode_cluster_labels(labels, count, prelude.plan, h.vertices), count);
   }
   const ClusterLayout& layout = segment.layout;
   for (size_t k = 0; k < bases.size(); ++k) {

@@ -24,9 +24,8 @@ void check_tag_known(const SectionTag& tag);
 // (clips, attributes, parts, materials). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
-  std::vector<Triangle> triangles;
+  Connectivity mesh;  // its `triangles` are the output triangles
   TraversalPlan plan;
-  Connectivity mesh;
   std::vector<Clip> clips;
   VertexAttributes attributes;
   std::vector<MeshPart> parts;
@@ -80,7 +79,7 @@ DecodedSegment decode_segment(ByteReader basis_section, ByteReader coefficient_s
 // with the prelude's mesh and traversal.
 struct SegmentBases {
   std::vector<CodedBasis> clusters;  // one without clusters
-  std::vector<uint8_t> labels;       // with clusters: their count and labels as coded (cluster_labels.hpp)
+  std::vector<uint8_t> labels;       // with clusters: their labels as coded (cluster_labels.hpp)
 };
 SegmentBases decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
                                   const DecodeLimits& limits, DecodedExtent extent);

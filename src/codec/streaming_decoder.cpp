@@ -175,7 +175,7 @@ uint32_t StreamingDecoder::frames() const { return state_->prelude.header.frames
 uint32_t StreamingDecoder::vertices() const { return state_->prelude.header.vertices; }
 float StreamingDecoder::start_frame() const { return state_->prelude.header.start_frame; }
 float StreamingDecoder::sample_rate() const { return state_->prelude.header.sample_rate; }
-const std::vector<Triangle>& StreamingDecoder::triangles() const { return state_->prelude.triangles; }
+const std::vector<Triangle>& StreamingDecoder::triangles() const { return state_->prelude.mesh.triangles; }
 const std::vector<Clip>& StreamingDecoder::clips() const { return state_->prelude.clips; }
 const VertexAttributes& StreamingDecoder::attributes() const { return state_->prelude.attributes; }
 const std::vector<MeshPart>& StreamingDecoder::parts() const { return state_->prelude.parts; }
@@ -241,11 +241,9 @@ void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thre
 size_t StreamingDecoder::resident_bytes() const {
   const State& st = *state_;
   const TraversalPlan& plan = st.prelude.plan;
-  size_t bytes = st.prelude.triangles.size() * sizeof(Triangle) + plan.order.size() * 4 + plan.kind.size() +
-                 plan.ref_begin.size() * 4 + plan.refs.size() * 4 +
-                 st.segment_sections.size() * sizeof(st.segment_sections[0]) +
+  size_t bytes = plan_bytes(plan) + st.segment_sections.size() * sizeof(st.segment_sections[0]) +
                  st.prelude.header.segments.size() * sizeof(SegmentRange);
-  const Connectivity& mesh = st.prelude.mesh;
+  const Connectivity& mesh = st.prelude.mesh;  // the output triangles among it
   bytes += (mesh.point_triangles.size() + mesh.triangles.size()) * sizeof(Triangle) +
            (mesh.point_vertex.size() + mesh.unreferenced.size()) * 4;
   bytes += st.held.bytes() + size_t(st.held_view.basis.size() + st.held_view.means.size()) * sizeof(float) +

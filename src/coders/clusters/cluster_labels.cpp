@@ -1,6 +1,5 @@
 #include "coders/clusters/cluster_labels.hpp"
 
-#include "coders/clusters/cluster_layout.hpp"
 #include "coders/entropy/adaptive_integer.hpp"
 
 namespace cobra {
@@ -34,32 +33,28 @@ void code_labels(Coder& coder, uint8_t* labels, uint32_t count, const TraversalP
 
 void encode_cluster_labels(const std::vector<uint8_t>& labels, uint32_t count, const TraversalPlan& mesh_plan,
                            ByteWriter& out) {
-  out.put_varint(count);
   RangeEncoder coder;
   std::vector<uint8_t> copy = labels;
   code_labels(coder, copy.data(), count, mesh_plan);
   out.put_blob(coder.finish());
 }
 
-std::vector<uint8_t> decode_cluster_labels(ByteReader& in, const TraversalPlan& mesh_plan, uint32_t vertices,
-                                           uint32_t* count) {
-  const uint64_t n = in.get_count(kMaxClusters, "cluster count");
-  if (n < 2) in.fail("labels of fewer than two clusters");
-  if (n > vertices) in.fail(std::to_string(n) + " clusters of " + std::to_string(vertices) + " vertices");
-  if (mesh_plan.order.size() != vertices) in.fail("traversal and vertex counts differ");
-  ByteReader blob = in.get_blob("cluster labels");
+std::vector<uint8_t> decode_cluster_labels(const ByteReader& blob, uint32_t count, const TraversalPlan& mesh_plan,
+                                           uint32_t vertices) {
+  if (count < 2) blob.fail("labels of fewer than two clusters");
+  if (count > vertices) blob.fail(std::to_string(count) + " clusters of " + std::to_string(vertices) + " vertices");
+  if (mesh_plan.order.size() != vertices) blob.fail("traversal and vertex counts differ");
   RangeDecoder coder(blob.cursor(), blob.remaining());
   std::vector<uint8_t> labels(vertices, 0);
-  code_labels(coder, labels.data(), uint32_t(n), mesh_plan);
-  if (coder.overran()) in.fail("cluster labels are cut short");
-  std::vector<uint32_t> members(size_t(n), 0);
+  code_labels(coder, labels.data(), count, mesh_plan);
+  if (coder.overran()) blob.fail("cluster labels are cut short");
+  std::vector<uint32_t> members(count, 0);
   for (uint8_t l : labels) {
-    if (l >= n) in.fail("cluster label out of range");
+    if (l >= count) blob.fail("cluster label out of range");
     ++members[l];
   }
-  for (uint32_t k = 0; k < n; ++k)
-    if (!members[k]) in.fail("cluster " + std::to_string(k) + " has no vertex");
-  *count = uint32_t(n);
+  for (uint32_t k = 0; k < count; ++k)
+    if (!members[k]) blob.fail("cluster " + std::to_string(k) + " has no vertex");
   return labels;
 }
 

@@ -12,12 +12,13 @@
 
 namespace cobra {
 
-// varint count (2..kMaxClusters), then the range-coded labels as a blob. Every cluster must have a vertex.
-// (A segment of one cluster has the count 1 and no labels: written by the caller.)
+// The labels of `count` clusters (the caller writes the count, BASE's C) as a blob (varint length, range-coded
+// bytes). Every cluster must have a vertex.
 void encode_cluster_labels(const std::vector<uint8_t>& labels, uint32_t count, const TraversalPlan& mesh_plan,
                            ByteWriter& out);
-// Refuses a count out of range, an empty cluster, or labels that need bytes past the blob.
-std::vector<uint8_t> decode_cluster_labels(ByteReader& in, const TraversalPlan& mesh_plan, uint32_t vertices,
-                                           uint32_t* count);
+// From the blob's bytes; refuses fewer than 2 or more than `vertices` clusters, an empty cluster, or labels that need
+// bytes past the blob.
+std::vector<uint8_t> decode_cluster_labels(const ByteReader& blob, uint32_t count, const TraversalPlan& mesh_plan,
+                                           uint32_t vertices);
 
 }  // namespace cobra

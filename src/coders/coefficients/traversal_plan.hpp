@@ -33,6 +33,11 @@ struct TraversalPlan {
 // Cost O(T) time and memory.
 TraversalPlan plan_traversal(const Connectivity& connectivity);
 
+// What a plan holds in memory (but its triangles), for a decoder's resident_bytes().
+inline size_t plan_bytes(const TraversalPlan& p) {
+  return p.order.size() * 4 + p.kind.size() + p.ref_begin.size() * 4 + p.refs.size() * 4;
+}
+
 // round(sum / count) with ties up, exact on integers: what every prediction divides with.
 inline int64_t rounded_mean(int64_t sum, int64_t count) {
   int64_t twice = 2 * sum + count, den = 2 * count;
