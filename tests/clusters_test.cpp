@@ -36,6 +36,19 @@ Animation two_parts(uint32_t frames) {
   return a;
 }
 
+// The same animation with the two parts' vertices alternating (0 of the first, 0 of the second, 1 of the first, ...):
+// each cluster's vertices are then spread over the whole vertex order, as on real meshes.
+Animation interleaved(const Animation& a) {
+  const uint32_t half = a.vertices / 2;
+  auto to = [half](uint32_t v) { return v < half ? 2 * v : 2 * (v - half) + 1; };
+  Animation b = a;
+  for (Triangle& t : b.triangles)
+    for (uint32_t& corner : t) corner = to(corner);
+  for (uint32_t f = 0; f < a.frames; ++f)
+    for (uint32_t v = 0; v < a.vertices; ++v) std::copy_n(a.vertex(f, v), 3, b.vertex(f, to(v)));
+  return b;
+}
+
 uint32_t clusters_made(const Animation& a, const EncodeOptions& o) {
   EncodeReport report;
   encode(a, o, &report);
@@ -43,7 +56,7 @@ uint32_t clusters_made(const Animation& a, const EncodeOptions& o) {
 }
 
 TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
-  const Animation a = two_parts(60);
+  const Animation a = interleaved(two_parts(60));
   EncodeOptions o;
   o.clusters = 2;
   o.segment_frames = 30;  // two segments, each with both clusters
@@ -81,6 +94,20 @@ TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
 
 // The combined view (a means column per cluster, then every cluster's vectors) evaluates, in order of i, to the
 // decoded floats at every vertex of both clusters, and its coefficients are zero off each column's cluster.
+// The report's errors are those kg_error and max_vertex_error give on the decoded frames, to the bit: summed over
+// the whole mesh in vertex order, not cluster by cluster. The example tool's sheet, with its default clusters.
+TEST(Clusters, ReportedErrorsAreThoseOfTheDecodedFrames) {
+  procedural::SheetOptions sheet;
+  sheet.columns = 60, sheet.rows = 40, sheet.frames = 120, sheet.components = 2;
+  const Animation a = procedural::make_sheet_animation(sheet);
+  EncodeReport report;
+  const std::vector<uint8_t> stream = encode(a, EncodeOptions(), &report);
+  EXPECT_GT(report.clusters, 2u);
+  const Animation all = Decoder(stream).decode_all();
+  EXPECT_EQ(kg_error(a, all), report.kg_error);
+  EXPECT_EQ(max_vertex_error(a, all), report.max_error);
+}
+
 TEST(Clusters, SegmentViewEvaluatesToTheDecodedFrames) {
   const Animation a = two_parts(40);
   EncodeOptions o;

@@ -175,7 +175,8 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   reconstruct_frames(out.encoding.model, last, 1, bases, out.last_decoded.data());
   out.first_original.assign(frames, frames + frame_values);
   out.last_original.assign(frames + last * frame_values, frames + (last + 1) * frame_values);
-  out.encoding.model.release_coefficients();  // the rest of the model is not needed again
+  // The rest of the model is not needed again (a cluster's, until the segment's frames are measured whole).
+  if (!where.cluster_part) out.encoding.model.release_coefficients();
   return out;
 }
 
@@ -202,13 +203,50 @@ std::vector<float> frames_at(const float* frames, uint32_t F, uint32_t V, const 
   return own;
 }
 
+// The segment's errors per frame as the decoder's frames give them: each frame put together from the clusters'
+// models, then measured over the whole mesh in vertex order, as kg_error and max_vertex_error add, so the report
+// agrees with them to the bit (the clusters' own sums, added cluster by cluster, differ in the last bits). Also the
+// first and last frames, both ways, for the seam check.
+void measure_whole_frames(const std::vector<EncodedSegment>& parts, const SegmentFrames& where,
+                          const ClusterLayout& layout, int threads, EncodedSegment& whole) {
+  SegmentEncoding& e = whole.encoding;
+  const size_t frame_values = size_t(where.vertices) * 3;
+  const uint32_t last = where.frame_count - 1;
+  e.frame_squared_errors.assign(where.frame_count, 0.0);
+  e.frame_max_errors.assign(where.frame_count, 0.0);
+  whole.first_decoded.resize(frame_values);
+  whole.last_decoded.resize(frame_values);
+  parallel_for(where.frame_count, threads, [&](int64_t f) {
+    std::vector<float> scratch;
+    float* frame = f == 0 ? whole.first_decoded.data() : f == last ? whole.last_decoded.data()
+                                                                    : (scratch.resize(frame_values), scratch.data());
+    for (size_t k = 0; k < parts.size(); ++k) {
+      const SegmentModel& m = parts[k].encoding.model;
+      reconstruct_frames(m, uint32_t(f), 1, m.bases(), frame, 1,
+                         OutputVertices{layout.vertices[k].data(), where.vertices});
+    }
+    const float* original = where.positions + size_t(f) * frame_values;
+    e.frame_squared_errors[size_t(f)] = frame_squared_error(original, frame, where.vertices);
+    e.frame_max_errors[size_t(f)] = frame_max_vertex_error(original, frame, where.vertices);
+  });
+  e.squared_error = e.max_error = 0;
+  for (uint32_t f = 0; f < where.frame_count; ++f) {
+    e.squared_error += e.frame_squared_errors[f];
+    e.max_error = std::max(e.max_error, e.frame_max_errors[f]);
+  }
+  if (last == 0) whole.last_decoded = whole.first_decoded;
+  whole.first_original.assign(where.positions, where.positions + frame_values);
+  whole.last_original.assign(where.positions + last * frame_values, where.positions + (last + 1) * frame_values);
+}
+
 // The clusters' encodes as the segment's: BASE holds the labels after the segment's index and basis count, then
-// the clusters' payloads in order, as COEF does (docs/FORMAT.md); errors, sizes and rate-control figures added up,
-// the first and last frames put together for the seam check.
+// the clusters' payloads in order, as COEF does (docs/FORMAT.md); errors measured over the whole frames, sizes and
+// rate-control figures added up, the first and last frames put together for the seam check.
 EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames& where, const ClusterLayout& layout,
-                        const TraversalPlan& mesh_plan) {
+                        const TraversalPlan& mesh_plan, int threads) {
   EncodedSegment whole;
   whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
+  whole.encoding.model.release_coefficients();
   whole.clusters = layout.count();
   SegmentEncoding& e = whole.encoding;
   e.knobs.bases = 0;
@@ -223,24 +261,14 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
   encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
   whole.label_bytes = basis.size() - prefix;
   e.coded.means_residual_bytes = 0;
-  e.squared_error = e.max_error = 0;
-  std::fill(e.frame_squared_errors.begin(), e.frame_squared_errors.end(), 0.0);
-  std::fill(e.frame_max_errors.begin(), e.frame_max_errors.end(), 0.0);
+  measure_whole_frames(parts, where, layout, threads, whole);
   whole.stats = RateControlStats();
   whole.stats.met = true;
-  for (std::vector<float>* at : {&whole.first_decoded, &whole.last_decoded, &whole.first_original, &whole.last_original})
-    at->assign(size_t(where.vertices) * 3, 0.0f);
   for (size_t k = 0; k < parts.size(); ++k) {
     const SegmentEncoding& p = parts[k].encoding;
     basis.put_bytes(p.basis_payload.data(), p.basis_payload.size());
     coefficients.put_bytes(p.coefficient_payload.data(), p.coefficient_payload.size());
     e.coded.means_residual_bytes += p.coded.means_residual_bytes;
-    e.squared_error += p.squared_error;
-    e.max_error = std::max(e.max_error, p.max_error);
-    for (size_t f = 0; f < e.frame_squared_errors.size(); ++f) {
-      e.frame_squared_errors[f] += p.frame_squared_errors[f];
-      e.frame_max_errors[f] = std::max(e.frame_max_errors[f], p.frame_max_errors[f]);
-    }
     const RateControlStats& st = parts[k].stats;
     whole.stats.trials += st.trials;
     whole.stats.bases_tried += st.bases_tried;
@@ -249,11 +277,7 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
     whole.stats.start_bases += st.start_bases;
     whole.stats.highest_bases += st.highest_bases;
     whole.stats.met = whole.stats.met && st.met;
-    const std::vector<uint32_t>& members = layout.vertices[k];
-    for (auto field : {&EncodedSegment::first_decoded, &EncodedSegment::last_decoded, &EncodedSegment::first_original,
-                       &EncodedSegment::last_original})
-      for (size_t j = 0; j < members.size(); ++j)
-        std::copy_n((parts[k].*field).data() + j * 3, 3, (whole.*field).data() + size_t(members[j]) * 3);
+    parts[k].encoding.model.release_coefficients();
   }
   e.basis_payload = basis.take();
   e.coefficient_payload = coefficients.take();
@@ -283,7 +307,7 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
     if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
   }
-  return combined(parts, where, layout, mesh_plan);
+  return combined(parts, where, layout, mesh_plan, threads);
 }
 
 // The largest change of error across a seam, per vertex: |(a^_f - a^_{f-1}) - (a_f - a_{f-1})|.
