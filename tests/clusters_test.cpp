@@ -70,6 +70,8 @@ TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
   const Animation all = d.decode_all();
   EXPECT_EQ(kg_error(a, all), report.kg_error);
   EXPECT_EQ(max_vertex_error(a, all), report.max_error);
+  // Opened on two threads, the clusters are decoded side by side: the same floats.
+  EXPECT_EQ(Decoder(stream, DecodeLimits(), 2).decode_all().positions, all.positions);
   std::vector<float> frame(size_t(a.vertices) * 3);
   for (uint32_t f : {0u, 29u, 30u, 59u}) {
     d.decode_frame(f, frame.data());

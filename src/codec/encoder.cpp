@@ -561,7 +561,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
         labels = cluster_vertices(where.positions, where.frame_count, V, clusters_asked, &made);
       encoded[size_t(s)] =
           made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
-                                     cluster_layout(connectivity, std::move(labels), made), plan, inner, progress)
+                                     cluster_layout(connectivity, std::move(labels), made, inner), plan, inner, progress)
                    : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner,
                                     progress);
     });

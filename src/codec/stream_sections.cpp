@@ -10,6 +10,7 @@
 #include "coders/clusters/cluster_labels.hpp"
 #include "coders/coefficients/coefficient_coder.hpp"
 #include "coders/connectivity/connectivity.hpp"
+#include "common/parallel.hpp"
 
 namespace cobra {
 
@@ -121,6 +122,15 @@ SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const Str
   return coded;
 }
 
+namespace {
+
+// The vertices of cluster k: the mesh's when the segment has one cluster.
+uint32_t vertices_of_cluster(const ClusterLayout& layout, size_t k, const StreamHeader& h) {
+  return layout.clustered() ? uint32_t(layout.vertices[k].size()) : h.vertices;
+}
+
+}  // namespace
+
 DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader coefficient_in, uint32_t index,
                                            const StreamPrelude& prelude, int threads) {
   const std::vector<CodedBasis>& bases = coded.clusters;
@@ -138,21 +148,32 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
     const ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
     const uint32_t count = uint32_t(bases.size());
     segment.layout =
-        cluster_layout(prelude.mesh, decode_cluster_labels(labels, count, prelude.plan, h.vertices), count);
+        cluster_layout(prelude.mesh, decode_cluster_labels(labels, count, prelude.plan, h.vertices), count, threads);
   }
   const ClusterLayout& layout = segment.layout;
+  // Each cluster's step and bytes in turn, then the clusters decoded side by side (a cluster is mostly one lane,
+  // so its own decode is sequential).
+  std::vector<double> steps;
+  std::vector<CoefficientBytes> cluster_bytes;
   for (size_t k = 0; k < bases.size(); ++k) {
     const double step = coefficient_in.get_f64();
     if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
-    const TraversalPlan& plan = layout.clustered() ? layout.plans[k] : prelude.plan;
-    const uint32_t vertices = layout.clustered() ? uint32_t(layout.vertices[k].size()) : h.vertices;
-    const CodedBasis& basis = bases[k];
-    const std::vector<int32_t> q =
-        decode_coefficients(coefficient_in, plan, uint32_t(basis.basis.cols()), vertices, threads);
-    segment.clusters.push_back(
-        make_segment_model(range.first_frame, range.frames, basis.basis, basis.means, q.data(), vertices, step));
+    steps.push_back(step);
+    cluster_bytes.push_back(
+        read_coefficient_bytes(coefficient_in, uint32_t(bases[k].basis.cols()), vertices_of_cluster(layout, k, h)));
   }
   coefficient_in.expect_end();
+  segment.clusters.resize(bases.size());
+  const int inner_threads = bases.size() > 1 ? 1 : threads;
+  parallel_for(int64_t(bases.size()), threads, [&](int64_t k) {
+    const TraversalPlan& plan = layout.clustered() ? layout.plans[size_t(k)] : prelude.plan;
+    const uint32_t vertices = vertices_of_cluster(layout, size_t(k), h);
+    const CodedBasis& basis = bases[size_t(k)];
+    const std::vector<int32_t> q = decode_coefficients(cluster_bytes[size_t(k)], plan, uint32_t(basis.basis.cols()),
+                                                       vertices, inner_threads);
+    segment.clusters[size_t(k)] = make_segment_model(range.first_frame, range.frames, basis.basis, basis.means,
+                                                     q.data(), vertices, steps[size_t(k)]);
+  });
   return segment;
 }
 

@@ -1,5 +1,7 @@
 #include "coders/clusters/cluster_layout.hpp"
 
+#include "common/parallel.hpp"
+
 namespace cobra {
 
 Connectivity cluster_connectivity(const Connectivity& c, const std::vector<uint8_t>& labels,
@@ -30,12 +32,14 @@ Connectivity cluster_connectivity(const Connectivity& c, const std::vector<uint8
   return sub;
 }
 
-ClusterLayout cluster_layout(const Connectivity& c, std::vector<uint8_t> labels, uint32_t count) {
+ClusterLayout cluster_layout(const Connectivity& c, std::vector<uint8_t> labels, uint32_t count, int threads) {
   ClusterLayout layout;
   layout.vertices.resize(count);
   for (uint32_t v = 0; v < labels.size(); ++v) layout.vertices[labels[v]].push_back(v);
-  for (uint32_t k = 0; k < count; ++k)
-    layout.plans.push_back(plan_traversal(cluster_connectivity(c, labels, layout.vertices[k], k)));
+  layout.plans.resize(count);
+  parallel_for(count, threads, [&](int64_t k) {
+    layout.plans[size_t(k)] = plan_traversal(cluster_connectivity(c, labels, layout.vertices[size_t(k)], uint32_t(k)));
+  });
   layout.label = std::move(labels);
   return layout;
 }

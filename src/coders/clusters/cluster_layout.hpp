@@ -25,8 +25,10 @@ struct ClusterLayout {
 
 // The layout of `labels` (each < count, every cluster non-empty: the caller has checked) over `connectivity`: each
 // cluster's mesh is the triangles whose corners all lie in it, over its vertices renumbered in ascending order, and
-// is walked as the whole mesh is (traversal_plan.hpp). Cost O(V + T) plus the plans'.
-ClusterLayout cluster_layout(const Connectivity& connectivity, std::vector<uint8_t> labels, uint32_t count);
+// is walked as the whole mesh is (traversal_plan.hpp). Cost O(V + T) plus the plans', which are built side by side
+// on up to `threads` threads.
+ClusterLayout cluster_layout(const Connectivity& connectivity, std::vector<uint8_t> labels, uint32_t count,
+                             int threads = 1);
 
 // The connectivity of cluster `cluster` over its local indices (points: those of the cluster's vertices, in order).
 Connectivity cluster_connectivity(const Connectivity& connectivity, const std::vector<uint8_t>& labels,

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "coders/coefficients/coefficient_twins.hpp"
 #include "coders/coefficients/rate_distortion_rounding.hpp"
 #include "coders/coefficients/traversal_plan.hpp"
 #include "common/byte_stream.hpp"
@@ -59,6 +60,17 @@ struct RoundingRequest {
 void encode_coefficients(const TraversalPlan& plan, std::vector<int32_t>& quantised, uint32_t bases, ByteWriter& out,
                          int threads = 1, const RoundingRequest& rounding = {});
 std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
+                                         uint32_t vertices, int threads = 1);
+
+// The coded coefficients' bytes cut out of the stream (counts checked, nothing decoded): a caller with several
+// (a segment's vertex clusters) finds each one's bytes first, then decodes them side by side.
+struct CoefficientBytes {
+  ByteReader where{nullptr, 0, "coefficients"};  // the stream they were read from, to name it in errors
+  TwinBytes twins;
+  std::vector<ByteReader> lanes;
+};
+CoefficientBytes read_coefficient_bytes(ByteReader& in, uint32_t bases, uint32_t vertices);
+std::vector<int32_t> decode_coefficients(const CoefficientBytes& bytes, const TraversalPlan& plan, uint32_t bases,
                                          uint32_t vertices, int threads = 1);
 
 }  // namespace cobra

@@ -9,22 +9,36 @@
 
 namespace cobra {
 
-std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& mesh_plan, uint32_t bases,
+CoefficientBytes read_coefficient_bytes(ByteReader& in, uint32_t bases, uint32_t vertices) {
+  CoefficientBytes bytes;
+  bytes.where = in;
+  bytes.twins = read_twin_bytes(in, vertices);
+  const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
+  if (lanes != coefficient_lanes(bases, vertices))
+    in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +
+            " belong");
+  for (uint32_t l = 0; l < lanes; ++l) bytes.lanes.push_back(in.get_blob("coefficient lane " + std::to_string(l)));
+  return bytes;
+}
+
+std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& plan, uint32_t bases,
                                          uint32_t vertices, int threads) {
+  return decode_coefficients(read_coefficient_bytes(in, bases, vertices), plan, bases, vertices, threads);
+}
+
+std::vector<int32_t> decode_coefficients(const CoefficientBytes& bytes, const TraversalPlan& mesh_plan,
+                                         uint32_t bases, uint32_t vertices, int threads) {
   const size_t steps = mesh_plan.order.size(), stride = bases;
+  const ByteReader& in = bytes.where;
   if (steps != vertices) in.fail("traversal and vertex counts differ");
-  const std::vector<uint32_t> twin_of = decode_twins(in, mesh_plan.triangles, vertices);
+  const std::vector<uint32_t> twin_of = decode_twins(bytes.twins, mesh_plan.triangles, vertices);
   // With twins, the walk and the predictions cross the seams they weld.
   const bool twinned = std::any_of(twin_of.begin(), twin_of.end(), [](uint32_t u) { return u != kNoTwin; });
   const TraversalPlan welded = twinned ? plan_across_seams(mesh_plan, twin_of) : TraversalPlan();
   const TraversalPlan& plan = twinned ? welded : mesh_plan;
   const std::vector<uint32_t> copy_from = twin_copy_steps(plan, twin_of);
-  const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
-  if (lanes != coefficient_lanes(bases, vertices))
-    in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +
-            " belong");
-  std::vector<ByteReader> lane_in;
-  for (uint32_t l = 0; l < lanes; ++l) lane_in.push_back(in.get_blob("coefficient lane " + std::to_string(l)));
+  const uint32_t lanes = uint32_t(bytes.lanes.size());
+  const std::vector<ByteReader>& lane_in = bytes.lanes;
 
   // The lanes' residuals ([index][step]), predictors and fit scales, lane by lane side by side.
   const FitNeighbourhoods neighbourhoods = fit_neighbourhoods(plan);
@@ -32,15 +46,15 @@ std::vector<int32_t> decode_coefficients(ByteReader& in, const TraversalPlan& me
   std::vector<CoefficientPredictor> predictors(bases);
   std::vector<int> exponents(bases);
   parallel_for(lanes, threads, [&](int64_t l) {
-    const ByteReader& bytes = lane_in[size_t(l)];
-    RangeDecoder coder(bytes.cursor(), bytes.remaining());
+    const ByteReader& lane_bytes = lane_in[size_t(l)];
+    RangeDecoder coder(lane_bytes.cursor(), lane_bytes.remaining());
     CoefficientLane<RangeDecoder> lane(coder, plan);
     const uint32_t end = lane_first_index(uint32_t(l) + 1, lanes, bases);
     for (uint32_t i = lane_first_index(uint32_t(l), lanes, bases); i < end; ++i) {
       lane.code_index_header(predictors[i], exponents[i]);
       lane.code_residuals(residuals.data() + size_t(i) * steps, copy_from.data());
     }
-    if (coder.overran()) bytes.fail("range-coded lane ends early");
+    if (coder.overran()) lane_bytes.fail("range-coded lane ends early");
   });
   if (bases > 0 && predictors[0] == CoefficientPredictor::kFitted)
     in.fail("basis index 0 has no coded indices to fit weights on");

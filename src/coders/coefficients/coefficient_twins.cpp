@@ -201,19 +201,30 @@ void encode_twins(const std::vector<uint32_t>& twin_of, const std::vector<Triang
   out.put_blob(coder.finish());
 }
 
-std::vector<uint32_t> decode_twins(ByteReader& in, const std::vector<Triangle>& triangles, uint32_t vertices) {
+TwinBytes read_twin_bytes(ByteReader& in, uint32_t vertices) {
+  TwinBytes bytes;
+  bytes.count = in.get_count(vertices, "twin vertex count");
+  if (bytes.count > 0) bytes.blob = in.get_blob("twin vertices");
+  return bytes;
+}
+
+std::vector<uint32_t> decode_twins(const TwinBytes& bytes, const std::vector<Triangle>& triangles, uint32_t vertices) {
   std::vector<uint32_t> twin_of(vertices, kNoTwin);
-  const uint64_t count = in.get_count(vertices, "twin vertex count");
-  if (count == 0) return twin_of;
-  ByteReader blob = in.get_blob("twin vertices");
+  if (bytes.count == 0) return twin_of;
+  const ByteReader& blob = bytes.blob;
   RangeDecoder coder(blob.cursor(), blob.remaining());
   const MeshNeighbours mesh = mesh_neighbours(vertices, triangles);
-  code_twins(coder, twin_of, mesh, [&](const std::string& message) { in.fail(message); });
-  if (coder.overran()) in.fail("twin vertices are cut short");
+  code_twins(coder, twin_of, mesh, [&](const std::string& message) { blob.fail(message); });
+  if (coder.overran()) blob.fail("twin vertices are cut short");
   uint64_t decoded = 0;
   for (uint32_t u : twin_of) decoded += u != kNoTwin;
-  if (decoded != count) in.fail(std::to_string(decoded) + " twin vertices where " + std::to_string(count) + " belong");
+  if (decoded != bytes.count)
+    blob.fail(std::to_string(decoded) + " twin vertices where " + std::to_string(bytes.count) + " belong");
   return twin_of;
+}
+
+std::vector<uint32_t> decode_twins(ByteReader& in, const std::vector<Triangle>& triangles, uint32_t vertices) {
+  return decode_twins(read_twin_bytes(in, vertices), triangles, vertices);
 }
 
 std::vector<uint32_t> twin_copy_steps(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of) {

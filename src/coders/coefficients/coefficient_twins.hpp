@@ -31,6 +31,15 @@ std::vector<uint32_t> find_twins(const std::vector<int32_t>& quantised, uint32_t
 void encode_twins(const std::vector<uint32_t>& twin_of, const std::vector<Triangle>& triangles, ByteWriter& out);
 std::vector<uint32_t> decode_twins(ByteReader& in, const std::vector<Triangle>& triangles, uint32_t vertices);
 
+// The map's bytes cut out of the stream (the count checked against `vertices`), to be decoded later, e.g. on
+// another thread: decode_twins(in, ...) is decode_twins(read_twin_bytes(in, vertices), ...).
+struct TwinBytes {
+  uint64_t count = 0;
+  ByteReader blob{nullptr, 0, "twin vertices"};  // empty when count is 0
+};
+TwinBytes read_twin_bytes(ByteReader& in, uint32_t vertices);
+std::vector<uint32_t> decode_twins(const TwinBytes& bytes, const std::vector<Triangle>& triangles, uint32_t vertices);
+
 // Per traversal step the earlier step whose values it copies (the first-coded vertex of its twin group), or kNoTwin.
 std::vector<uint32_t> twin_copy_steps(const TraversalPlan& plan, const std::vector<uint32_t>& twin_of);
 
