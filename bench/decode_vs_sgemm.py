@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Full decode (open + every frame into a caller's buffer) against OpenBLAS sgemm of the same shapes, in one run.
 
-sgemm here is numpy's float32 matmul (OpenBLAS), per segment (3 F_s x N_B) . (N_B x V) into a preallocated output:
-the bare arithmetic of t = B c, with no entropy decoding. Both sides use every core (OpenBLAS's own threads; the
+sgemm here is numpy's float32 matmul (OpenBLAS), per vertex cluster of each segment (3 F_s x N_k) . (N_k x V_k) into
+a preallocated output: the bare arithmetic of t = B c, with no entropy decoding. Both sides use every core (OpenBLAS's own threads; the
 decoder opened and run with threads=0). Streams: chickenCrossing and pjump at --kg 0.1 from COBRA_DATA, and the
 scaling bench's 1000 x 35k clip (pdance x5 side by side, 37 frames apart, looped back and forth; cobra_scaling_bench
 builds the same).
@@ -73,10 +73,12 @@ def measure(name, stream, repeats):
     open_s = best_of(repeats, lambda: cobra.Decoder(stream, threads=0).close())
     full_s = best_of(repeats, full_decode)
     rng = np.random.default_rng(1)
-    shapes = [(3 * s.frames, s.bases) for s in decoder.segments]
-    products = [(rng.standard_normal(shape, dtype=np.float32),
-                 rng.standard_normal((shape[1], vertices), dtype=np.float32),
-                 np.empty((shape[0], vertices), dtype=np.float32)) for shape in shapes]
+    segments = decoder.segments
+    # One product per vertex cluster of each segment: (3 F_s x N_k) . (N_k x V_k), the arithmetic the decoder does.
+    shapes = [(3 * s.frames, c.bases, c.vertices) for i, s in enumerate(segments) for c in decoder.clusters(i)]
+    products = [(rng.standard_normal((rows, bases), dtype=np.float32),
+                 rng.standard_normal((bases, columns), dtype=np.float32),
+                 np.empty((rows, columns), dtype=np.float32)) for rows, bases, columns in shapes]
     for a, b, c in products:
         np.matmul(a, b, out=c)
 
@@ -85,10 +87,11 @@ def measure(name, stream, repeats):
             np.matmul(a, b, out=c)
 
     sgemm_s = best_of(repeats, sgemm)
-    coefficients = sum(s.bases for s in decoder.segments) * vertices
-    return {"name": name, "frames": frames, "vertices": vertices, "segments": len(shapes),
-            "bases": "/".join(str(s.bases) for s in decoder.segments), "bytes": len(stream), "open": open_s,
-            "full": full_s, "sgemm": sgemm_s, "coefficients": coefficients}
+    coefficients = sum(bases * columns for _, bases, columns in shapes)
+    per_segment = [decoder.clusters(i) for i in range(len(segments))]
+    return {"name": name, "frames": frames, "vertices": vertices, "segments": len(segments),
+            "bases": "/".join(f"{sum(c.bases for c in cs)} in {len(cs)}" for cs in per_segment), "bytes": len(stream),
+            "open": open_s, "full": full_s, "sgemm": sgemm_s, "coefficients": coefficients}
 
 
 def main():
@@ -109,7 +112,7 @@ def main():
         rows.append(measure(name, stream, args.repeats))
         print(f"{name}: done", file=sys.stderr)
     print(f"{os.cpu_count()} cores; numpy {np.__version__}; best of {args.repeats}\n")
-    print("| stream | F × V | N_B (segments) | open ms | M coefficients/s | full decode ms | sgemm ms | "
+    print("| stream | F × V | N_B in clusters, per segment | open ms | M coefficients/s | full decode ms | sgemm ms | "
           "decode rate / sgemm rate |")
     print("|---|---|---|---|---|---|---|---|")
     for r in rows:

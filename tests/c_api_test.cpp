@@ -18,10 +18,11 @@ struct CStream {
   uint8_t* data = nullptr;
   size_t size = 0;
   cobra_encode_report report{};
-  CStream() {
+  explicit CStream(uint32_t clusters = 0) {
     cobra_encode_options options;
     cobra_encode_options_init(&options);
     options.target_kg = 0.2;
+    options.clusters = clusters;
     EXPECT_EQ(cobra_encode(animation.positions.data(), animation.frames, animation.vertices,
                            animation.triangles.front().data(), uint32_t(animation.triangles.size()), &options, &data,
                            &size, &report),
@@ -77,6 +78,40 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   ASSERT_EQ(cobra_decoder_frames(opened_on_two, 0, info.frames, 0, threaded.data(), threaded.size()), COBRA_OK);
   EXPECT_EQ(threaded, all) << "opened on two threads";
   cobra_decoder_close(opened_on_two);
+}
+
+// Each cluster is a model of its own vertices: t = B c + m by hand for each cluster's last vertex gives the decoded
+// floats there; a segment without clusters is one cluster of every vertex.
+TEST(CApi, ClustersAreEachTheirOwnModel) {
+  for (uint32_t asked : {3u, 1u}) {
+    CStream s(asked);
+    cobra_decoder* d = nullptr;
+    ASSERT_EQ(cobra_decoder_open(s.data, s.size, &d), COBRA_OK);
+    const uint32_t V = s.animation.vertices, F = s.animation.frames;
+    std::vector<float> all(size_t(F) * V * 3);
+    ASSERT_EQ(cobra_decoder_frames(d, 0, F, 0, all.data(), all.size()), COBRA_OK);
+    uint32_t count = 0;
+    ASSERT_EQ(cobra_decoder_cluster_count(d, 0, &count), COBRA_OK);
+    EXPECT_EQ(count, asked);
+    uint32_t vertices = 0, bases = 0;
+    for (uint32_t k = 0; k < count; ++k) {
+      cobra_cluster c;
+      ASSERT_EQ(cobra_decoder_cluster(d, 0, k, &c), COBRA_OK);
+      vertices += c.vertices;
+      bases += c.bases;
+      EXPECT_EQ(c.vertex == nullptr, count == 1);
+      const uint32_t j = c.vertices - 1, v = c.vertex ? c.vertex[j] : j;
+      float x = c.means[5];
+      for (uint32_t i = 0; i < c.bases; ++i) x += c.basis[i * 3 * F + 5] * c.coefficients[i * c.vertices + j];
+      EXPECT_EQ(x, all[(size_t(5) * V + v) * 3]) << "cluster " << k;
+    }
+    EXPECT_EQ(vertices, V);
+    EXPECT_EQ(bases, s.report.bases) << "the segment's N_B is its clusters'";
+    cobra_cluster c;
+    EXPECT_EQ(cobra_decoder_cluster(d, 0, count, &c), COBRA_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(cobra_decoder_cluster_count(d, 1, &count), COBRA_ERROR_INVALID_ARGUMENT);
+    cobra_decoder_close(d);
+  }
 }
 
 // Options from a caller built against an older cobra.h (no threads or clusters field) still work; the thread count

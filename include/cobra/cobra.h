@@ -180,6 +180,21 @@ COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint3
 COBRA_API cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_t index, uint32_t max_bases,
                                                      uint32_t* columns);
 
+/* A segment's vertex clusters, each its own PCA model over some of the mesh's vertices (a segment without clusters
+ * has one, of every vertex): what cobra_decoder_frames evaluates, model by model, without cobra_segment's zero
+ * columns, for a renderer that uploads each vertex's own coefficients only. Pointers stay valid until close. */
+typedef struct cobra_cluster {
+  uint32_t vertices, bases;
+  const uint32_t* vertex;    /* the mesh vertex of each of the cluster's, ascending; NULL: vertex i is i */
+  const float* basis;        /* 3 * frames x bases, as cobra_segment's */
+  const float* means;        /* 3 * frames */
+  const float* coefficients; /* bases x vertices (the cluster's), row-major, integer-valued */
+} cobra_cluster;
+
+COBRA_API cobra_status cobra_decoder_cluster_count(const cobra_decoder* decoder, uint32_t segment, uint32_t* count);
+COBRA_API cobra_status cobra_decoder_cluster(const cobra_decoder* decoder, uint32_t segment, uint32_t index,
+                                             cobra_cluster* cluster);
+
 /* A named run of frames. A stream without a clip table has none (its frames are one unnamed clip). Decode a clip
  * with cobra_decoder_frames(decoder, clip.first_frame, clip.frames, ...). */
 typedef struct cobra_clip {

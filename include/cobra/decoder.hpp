@@ -83,6 +83,20 @@ class COBRA_EXPORT Decoder {
   // per cluster and each cluster's first max_bases vectors.
   uint32_t preview_columns(uint32_t index, uint32_t max_bases) const;
 
+  // A segment's vertex clusters, each its own PCA model over some of the mesh's vertices (a segment without
+  // clusters has one, of every vertex): what decode_frames evaluates, model by model, without segment()'s zero
+  // columns, so a renderer can upload each vertex's own coefficients only. Pointers stay valid while the Decoder lives.
+  struct Cluster {
+    uint32_t vertices = 0, bases = 0;
+    const uint32_t* vertex = nullptr;     // the mesh vertex of each of the cluster's, ascending (null: i is i)
+    const float* basis = nullptr;         // 3 * frames x bases, as Segment::basis
+    const float* means = nullptr;         // 3 * frames
+    const float* coefficients = nullptr;  // bases x vertices (the cluster's), row-major, integer-valued (a float
+                                          // copy, made on the first cluster() call of the segment)
+  };
+  uint32_t cluster_count(uint32_t segment) const;
+  Cluster cluster(uint32_t segment, uint32_t index) const;
+
  private:
   struct State;
   std::unique_ptr<State> state_;

@@ -20,12 +20,15 @@ import numpy as np
 from cobra.point_cache import read_pc2, write_pc2
 
 __all__ = ["encode", "encode_file", "encode_windows", "scan_file", "scan_frames", "whole_statistics", "point_cache_info", "join",
-           "Decoder", "StreamingDecoder", "Clip", "Segment", "CobraError", "library_version", "read_pc2", "write_pc2"]
+           "Decoder", "StreamingDecoder", "Clip", "Segment", "Cluster", "CobraError", "library_version", "read_pc2", "write_pc2"]
 
 Clip = namedtuple("Clip", "name first_frame frames frame_rate")
 Clip.__doc__ = "A named run of frames; frame_rate is frames per second, 0 when unknown."
 Segment = namedtuple("Segment", "first_frame frames bases")
 Segment.__doc__ = "A temporal segment: its frames share one PCA model of `bases` basis vectors."
+Cluster = namedtuple("Cluster", "vertices bases vertex")
+Cluster.__doc__ = ("A segment's vertex cluster: a PCA model of its own, of `bases` basis vectors, over `vertices` of "
+                   "the mesh's (`vertex`, an array of their indices).")
 
 
 class CobraError(Exception):
@@ -83,6 +86,11 @@ class _Segment(ctypes.Structure):
                 ("basis", ctypes.c_void_p), ("means", ctypes.c_void_p), ("coefficients", ctypes.c_void_p)]
 
 
+class _Cluster(ctypes.Structure):
+    _fields_ = [("vertices", ctypes.c_uint32), ("bases", ctypes.c_uint32), ("vertex", ctypes.POINTER(ctypes.c_uint32)),
+                ("basis", ctypes.c_void_p), ("means", ctypes.c_void_p), ("coefficients", ctypes.c_void_p)]
+
+
 class _Whole(ctypes.Structure):
     _fields_ = [("frames", ctypes.c_uint32), ("spread", ctypes.c_double), ("box_min", ctypes.c_double * 3),
                 ("box_max", ctypes.c_double * 3)]
@@ -112,6 +120,8 @@ _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
 _lib.cobra_decoder_segment.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Segment)]
+_lib.cobra_decoder_cluster_count.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(ctypes.c_uint32)]
+_lib.cobra_decoder_cluster.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.POINTER(_Cluster)]
 for _prefix in ("cobra_decoder", "cobra_stream_decoder"):
     getattr(_lib, f"{_prefix}_clip_count").argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint32)]
     getattr(_lib, f"{_prefix}_clip").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Clip)]
@@ -385,6 +395,20 @@ class Decoder(_Opened):
             s = _Segment()
             _check(_lib.cobra_decoder_segment(self._handle, i, ctypes.byref(s)))
             out.append(Segment(s.first_frame, s.frames, s.bases))
+        return out
+
+    def clusters(self, segment):
+        """The vertex clusters of temporal segment `segment`, a list of Cluster (one of every vertex when the
+        segment has none)."""
+        count = ctypes.c_uint32()
+        _check(_lib.cobra_decoder_cluster_count(self._handle, segment, ctypes.byref(count)))
+        out = []
+        for k in range(count.value):
+            c = _Cluster()
+            _check(_lib.cobra_decoder_cluster(self._handle, segment, k, ctypes.byref(c)))
+            vertex = (np.ctypeslib.as_array(c.vertex, (c.vertices,)).copy() if c.vertex
+                      else np.arange(c.vertices, dtype=np.uint32))
+            out.append(Cluster(c.vertices, c.bases, vertex))
         return out
 
 

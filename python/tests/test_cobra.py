@@ -43,6 +43,13 @@ def test_vertex_clusters_are_asked_for_by_count():
     assert kg(positions.astype(np.float64), cobra.Decoder(two).frames(0, len(positions)).astype(np.float64)) <= 0.1
     with pytest.raises(cobra.CobraError):
         cobra.encode(positions, triangles, clusters=65)
+    clusters = cobra.Decoder(two).clusters(0)
+    assert len(clusters) == 2 and len(cobra.Decoder(one).clusters(0)) == 1
+    assert sorted(np.concatenate([c.vertex for c in clusters])) == list(range(positions.shape[1]))
+    # (the segment's combined model adds a means column per cluster)
+    assert sum(c.bases for c in clusters) + len(clusters) == cobra.Decoder(two).segments[0].bases
+    with pytest.raises(cobra.CobraError):
+        cobra.Decoder(two).clusters(1)
 
 
 def test_max_error_and_size_targets():

@@ -197,6 +197,24 @@ cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_
   });
 }
 
+cobra_status cobra_decoder_cluster_count(const cobra_decoder* decoder, uint32_t segment, uint32_t* count) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && count, "decoder and count are required")) return s;
+    *count = decoder->decoder.cluster_count(segment);
+    return COBRA_OK;
+  });
+}
+
+cobra_status cobra_decoder_cluster(const cobra_decoder* decoder, uint32_t segment, uint32_t index,
+                                   cobra_cluster* cluster) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && cluster, "decoder and cluster are required")) return s;
+    const cobra::Decoder::Cluster c = decoder->decoder.cluster(segment, index);
+    *cluster = {c.vertices, c.bases, c.vertex, c.basis, c.means, c.coefficients};
+    return COBRA_OK;
+  });
+}
+
 cobra_status cobra_decoder_clip_count(const cobra_decoder* decoder, uint32_t* count) {
   return guarded([&] { return clip_count(decoder, count); });
 }
