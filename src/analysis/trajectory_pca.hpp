@@ -68,7 +68,10 @@ struct PcaRequest {
 // The leading eigenvectors of the Gram. Small Grams (n <= kFullSolveSize) get a full self-adjoint solve,
 // O(n^3); larger ones a partial Lanczos solve of only the vectors needed (Spectra), O(n^2 k) per restart, with k
 // doubled until the request holds. Through X^T X the vectors are mapped back by u = X w and re-orthonormalised.
-constexpr Eigen::Index kFullSolveSize = 900;
+// Vertex clusters of ~800 vertices make Grams of 300-900 where tens of vectors are wanted: Lanczos there took the
+// twelve shared animations' encodes at KG 0.3 from 6.6-6.9 to 5.0-5.2 s (pjump 2.4-2.6 -> 1.6-1.7 s) against a
+// full solve from 900 down; 150 was no faster than 300.
+constexpr Eigen::Index kFullSolveSize = 300;
 constexpr Eigen::Index kFirstPartialCount = 48;  // Lanczos starts with this many vectors, doubling as needed
 // Sets gram.leading_eigenvalues: at least `count` of them (every one for a small Gram), and with a partial solve
 // their vectors, which trajectory_pca then uses instead of solving again when they are enough. Lanczos's products run
