@@ -7,7 +7,8 @@ target_link_libraries(cobra_decoder_wasm PRIVATE cobra_decoder)
 set(cobra_wasm_exports
   _malloc _free _cobra_version_string _cobra_status_name _cobra_last_error
   _cobra_decoder_open _cobra_decoder_close _cobra_decoder_info _cobra_decoder_triangles _cobra_decoder_frames
-  _cobra_decoder_segment _cobra_decoder_preview_columns _cobra_decoder_clip_count _cobra_decoder_clip _cobra_decoder_find_clip
+  _cobra_decoder_segment _cobra_decoder_preview_columns _cobra_decoder_cluster_count _cobra_decoder_cluster
+  _cobra_decoder_clip_count _cobra_decoder_clip _cobra_decoder_find_clip
   _cobra_decoder_texcoord_sets _cobra_decoder_attribute
   _cobra_wasm_heap_in_use)
 string(REPLACE ";" "," cobra_wasm_exports "${cobra_wasm_exports}")

@@ -36,6 +36,20 @@ export interface CobraSegment {
   previewColumns: Uint32Array;
 }
 
+/** One vertex cluster of a temporal segment: a PCA model of its own over some of the mesh's vertices. */
+export interface CobraCluster {
+  vertices: number;
+  bases: number;
+  /** The mesh vertex of each of the cluster's, ascending; null: vertex j is j (a segment without clusters). */
+  vertex: Uint32Array | null;
+  /** 3F x bases, as CobraSegment's. */
+  basis: Float32Array;
+  /** 3F. */
+  means: Float32Array;
+  /** bases x vertices (the cluster's), row-major, integer-valued. */
+  coefficients: Float32Array;
+}
+
 /** A named run of frames. */
 export interface CobraClip {
   readonly name: string;
@@ -92,7 +106,11 @@ export class CobraDecoder {
   /** A static per-vertex attribute if the stream carries it, else null. */
   attribute(name: 'uv' | 'color' | 'normal', set?: number): Float32Array | null;
   segment(index: number): CobraSegment;
+  /** The segment's vertex clusters (one of every vertex when it has none), without segment()'s zero columns. */
+  clusters(index: number): CobraCluster[];
   segmentOf(frame: number): number;
+  /** The frames of segment `index`. */
+  segmentRange(index: number): { firstFrame: number; frameCount: number };
   /** Frees the decoder's memory in the module. */
   dispose(): void;
 }

@@ -8,6 +8,7 @@ const defaultWasmUrl = new URL('../dist/cobra_decoder.wasm', import.meta.url);
 const STREAM_INFO_BYTES = 28; // frames, vertices, triangles, bases, segments, start_frame, sample_rate
 const SEGMENT_BYTES = 24; // first_frame, frames, bases, basis*, means*, coefficients*
 const CLIP_BYTES = 16; // name*, first_frame, frames, frame_rate
+const CLUSTER_BYTES = 24; // vertices, bases, vertex*, basis*, means*, coefficients*
 // frames() decodes through a scratch buffer of at most this many floats (64 MB) at a time.
 const CHUNK_FLOATS = 16 << 20;
 // Streams that record no frame rate (PC2 caches carry none) play at this one.
@@ -248,6 +249,13 @@ export class CobraDecoder {
     return this.frames(index, 1, out, options);
   }
 
+  /** The frames of temporal segment `index`: { firstFrame, frameCount }. */
+  segmentRange(index) {
+    const ranges = this.#segmentRanges();
+    if (!(index >= 0 && index < ranges.length)) throw new RangeError(`cobra: segment ${index} of ${ranges.length}`);
+    return { ...ranges[index] };
+  }
+
   /** The temporal segment that holds a frame. */
   segmentOf(frame) {
     if (!(frame >= 0 && frame < this.frameCount)) throw new RangeError(`cobra: frame ${frame} of ${this.frameCount}`);
@@ -305,6 +313,39 @@ export class CobraDecoder {
       coefficients: view(s.coefficients, s.bases * this.vertexCount),
       previewColumns: this.#previewColumns(index, s.bases),
     };
+  }
+
+  /**
+   * The vertex clusters of one temporal segment, each a PCA model of its own over some of the vertices (a segment
+   * without clusters has one, of every vertex): copies of exactly what the decoder evaluates, without segment()'s
+   * zero columns. Cluster k: vertices, bases (N_k), vertex (the mesh vertex of each of its, ascending; null: vertex j
+   * is j), basis 3F x N_k and means 3F as in segment(), coefficients N_k x vertices row-major. Vertex vertex[j]'s
+   * position, axis a, frame f: means[a F + f] + sum over i of basis[i 3F + a F + f] * coefficients[i vertices + j],
+   * summed in order of i; a preview of K vectors sums the first min(K, N_k).
+   */
+  clusters(index) {
+    const m = this.module, at = m._malloc(CLUSTER_BYTES), count = m._malloc(4);
+    try {
+      this.#check(m._cobra_decoder_cluster_count(this.#live(), index, count));  // checks the index
+      const rows = 3 * this.#segmentRanges()[index].frameCount, clusters = [];
+      for (let k = 0, n = m.HEAPU32[count >> 2]; k < n; ++k) {
+        this.#check(m._cobra_decoder_cluster(this.#live(), index, k, at));
+        const u32 = m.HEAPU32, f32 = m.HEAPF32, i = at >> 2;
+        const vertices = u32[i], bases = u32[i + 1], vertex = u32[i + 2];
+        const floats = (pointer, length) => f32.slice(pointer >> 2, (pointer >> 2) + length);
+        clusters.push({
+          vertices, bases,
+          vertex: vertex ? u32.slice(vertex >> 2, (vertex >> 2) + vertices) : null,
+          basis: floats(u32[i + 3], rows * bases),
+          means: floats(u32[i + 4], rows),
+          coefficients: floats(u32[i + 5], bases * vertices),
+        });
+      }
+      return clusters;
+    } finally {
+      m._free(at);
+      m._free(count);
+    }
   }
 
   // [K]: the leading columns a preview of K basis vectors evaluates with, as frames(..., K) does ([0]: all of them).

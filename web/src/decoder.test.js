@@ -126,6 +126,39 @@ describe('the model of a segment', () => {
   });
 });
 
+describe('the vertex clusters of a segment', () => {
+  test('each evaluates to the decoded frames at its own vertices', async () => {
+    const stream = join(work.dir, 'clusters.cobra');
+    encode(proceduralExample(work.dir), stream, ['--segment-frames', '40', '--clusters', '3']);
+    const d = await CobraDecoder.open(readFileSync(stream), { module });
+    try {
+      for (let index = 0; index < d.segmentCount; ++index) {
+        const { firstFrame, frameCount } = d.segmentRange(index), clusters = d.clusters(index), rows = 3 * frameCount;
+        assert.equal(clusters.length, 3);
+        const covered = new Uint8Array(d.vertexCount);
+        for (const c of clusters) for (const v of c.vertex) covered[v] += 1;
+        assert.ok(covered.every((n) => n === 1), 'every vertex in one cluster');
+        for (const f of [0, frameCount - 1]) {
+          const frame = d.frame(firstFrame + f), mine = new Float32Array(d.vertexCount * 3);
+          for (const c of clusters)
+            for (let j = 0; j < c.vertices; ++j)
+              for (let k = 0; k < 3; ++k) {
+                let p = c.means[k * frameCount + f];
+                for (let i = 0; i < c.bases; ++i)
+                  p = Math.fround(p + Math.fround(c.basis[i * rows + k * frameCount + f] * c.coefficients[i * c.vertices + j]));
+                mine[c.vertex[j] * 3 + k] = p;
+              }
+          sameBits(mine, frame, `segment ${index}, frame ${f}`);
+        }
+      }
+      assert.throws(() => d.clusters(d.segmentCount), (e) => e.category === 'invalid argument');
+      assert.throws(() => d.segmentRange(d.segmentCount), RangeError);
+    } finally {
+      d.dispose();
+    }
+  });
+});
+
 describe('bad streams', () => {
   test('each is refused with the category the C library gives', async () => {
     const folder = join(work.dir, 'bad');

@@ -134,7 +134,7 @@ export class CobraPlayer {
   gpuSegment(index) {
     let s = this.#segments.get(index);
     if (!s) {
-      s = new GpuSegment(this.decoder.segment(index), this.decoder.vertexCount);
+      s = new GpuSegment(this.decoder, index);
       this.#segments.set(index, s);
     }
     return s;

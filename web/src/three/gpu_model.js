@@ -1,32 +1,43 @@
-// A temporal segment's PCA model as WebGL textures, and the GLSL that evaluates a vertex's position from them:
-// t = m + sum over i of B[f][i] c[v][i], summed in order of i as the CPU decoder sums it.
+// A temporal segment's PCA models (one per vertex cluster) as WebGL textures, and the GLSL that evaluates a vertex's
+// position from them: t = m + sum over i of B[f][i] c[v][i], with its own cluster's model, summed in order of i as the
+// CPU decoder sums it.
 //
-// Coefficients: one RGBA32F texel holds four basis indices of one vertex; vertex v's group g is texel v * G + g
-// (G = ceil(N_B / 4)), laid out row by row in a texture `width` texels wide. Uploaded once per segment.
-// Basis: one row per frame of the segment; texel 3g + k holds basis indices 4g..4g+3 of axis k (x, y, z), texel 3G
-// the means. Changing frame changes one uniform; nothing is decoded or uploaded.
+// Coefficients: every vertex has `stride` RGBA32F texels (vertex v's texel j is v * stride + j), laid out row by row
+// in a texture `width` texels wide: texel 0 holds where its cluster's basis starts in the basis texture and its
+// cluster's N_k; texel 1 + g basis indices 4g..4g+3 (G_k = ceil(N_k / 4) groups; stride = 1 + the largest G_k).
+// Only a vertex's own cluster's coefficients are stored: no zero columns for the other clusters'.
+// Basis: one row per frame of the segment; cluster k's block starts at texel b_k: texel b_k + 3g + a holds its basis
+// indices 4g..4g+3 of axis a (x, y, z), texel b_k + 3 G_k its means. Uploaded once per segment; changing frame
+// changes one uniform, nothing is decoded or uploaded.
 import { DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
 
 const MAX_WIDTH = 4096;
+const ALL_BASES = 1 << 30;
 
 export const COBRA_POSITION_GLSL = /* glsl */ `
 uniform highp sampler2D cobraCoefficients;
 uniform highp sampler2D cobraBasis;
 uniform int cobraFrame;            // within the segment
-uniform int cobraGroups;           // G = ceil(N_B / 4) of the segment
-uniform int cobraBases;            // columns used (a preview: its leading columns, CobraSegment.previewColumns)
+uniform int cobraStride;           // texels per vertex in cobraCoefficients
+uniform int cobraMaxBases;         // each cluster's first K basis vectors (a preview), or all of them
 uniform int cobraCoefficientWidth; // texels per row of cobraCoefficients
 
+vec4 cobraCoefficientTexel(int t) {
+  return texelFetch(cobraCoefficients, ivec2(t % cobraCoefficientWidth, t / cobraCoefficientWidth), 0);
+}
+
 vec3 cobraPosition(int vertex) {
-  vec3 p = texelFetch(cobraBasis, ivec2(3 * cobraGroups, cobraFrame), 0).xyz;
-  int used = (cobraBases + 3) / 4;
-  for (int g = 0; g < used; ++g) {
-    int t = vertex * cobraGroups + g;
-    vec4 c = texelFetch(cobraCoefficients, ivec2(t % cobraCoefficientWidth, t / cobraCoefficientWidth), 0);
-    c *= vec4(lessThan(ivec4(4 * g) + ivec4(0, 1, 2, 3), ivec4(cobraBases)));
-    vec4 bx = texelFetch(cobraBasis, ivec2(3 * g, cobraFrame), 0);
-    vec4 by = texelFetch(cobraBasis, ivec2(3 * g + 1, cobraFrame), 0);
-    vec4 bz = texelFetch(cobraBasis, ivec2(3 * g + 2, cobraFrame), 0);
+  int first = vertex * cobraStride;
+  vec4 cluster = cobraCoefficientTexel(first);
+  int base = int(cluster.x), bases = int(cluster.y), groups = (bases + 3) / 4;
+  int used = min(bases, cobraMaxBases);
+  vec3 p = texelFetch(cobraBasis, ivec2(base + 3 * groups, cobraFrame), 0).xyz;
+  for (int g = 0; g < (used + 3) / 4; ++g) {
+    vec4 c = cobraCoefficientTexel(first + 1 + g);
+    c *= vec4(lessThan(ivec4(4 * g) + ivec4(0, 1, 2, 3), ivec4(used)));
+    vec4 bx = texelFetch(cobraBasis, ivec2(base + 3 * g, cobraFrame), 0);
+    vec4 by = texelFetch(cobraBasis, ivec2(base + 3 * g + 1, cobraFrame), 0);
+    vec4 bz = texelFetch(cobraBasis, ivec2(base + 3 * g + 2, cobraFrame), 0);
     for (int j = 0; j < 4; ++j) p += vec3(bx[j], by[j], bz[j]) * c[j];
   }
   return p;
@@ -42,45 +53,52 @@ function floatTexture(data, width, height) {
   return texture;
 }
 
-/** The textures of one segment (from CobraDecoder.segment()). Dispose them with dispose(). */
+/** The textures of temporal segment `index` of a CobraDecoder (from its clusters()). Dispose them with dispose(). */
 export class GpuSegment {
-  constructor(segment, vertexCount) {
-    const { frameCount: frames, bases } = segment;
-    const groups = Math.max(1, Math.ceil(bases / 4));
-    this.firstFrame = segment.firstFrame;
+  constructor(decoder, index) {
+    const clusters = decoder.clusters(index), range = decoder.segmentRange(index);
+    const frames = range.frameCount, vertexCount = decoder.vertexCount;
+    const groupsOf = (cluster) => Math.ceil(cluster.bases / 4);
+    this.firstFrame = range.firstFrame;
     this.frameCount = frames;
-    this.bases = bases;
-    this.groups = groups;
-    this.previewColumns = segment.previewColumns;
+    this.clusterCount = clusters.length;
+    this.stride = 1 + Math.max(0, ...clusters.map(groupsOf));
 
-    const texels = vertexCount * groups;
+    const texels = vertexCount * this.stride;
     this.coefficientWidth = Math.min(MAX_WIDTH, Math.max(1, texels));
     const rows = Math.ceil(texels / this.coefficientWidth);
     const coefficients = new Float32Array(this.coefficientWidth * rows * 4);
-    for (let i = 0; i < bases; ++i) {
-      const source = segment.coefficients.subarray(i * vertexCount, (i + 1) * vertexCount);
-      const g = i >> 2, lane = i & 3;
-      for (let v = 0; v < vertexCount; ++v) coefficients[(v * groups + g) * 4 + lane] = source[v];
+    const basisWidth = clusters.reduce((width, c) => width + 3 * groupsOf(c) + 1, 0);
+    const basis = new Float32Array(basisWidth * frames * 4), column = 3 * frames;
+    let base = 0;
+    for (const c of clusters) {
+      const groups = groupsOf(c);
+      for (let j = 0; j < c.vertices; ++j) {
+        const first = (c.vertex ? c.vertex[j] : j) * this.stride * 4;
+        coefficients[first] = base;
+        coefficients[first + 1] = c.bases;
+        for (let i = 0; i < c.bases; ++i) coefficients[first + 4 * (1 + (i >> 2)) + (i & 3)] = c.coefficients[i * c.vertices + j];
+      }
+      for (let f = 0; f < frames; ++f) {
+        const row = (f * basisWidth + base) * 4;
+        for (let i = 0; i < c.bases; ++i)
+          for (let k = 0; k < 3; ++k) basis[row + (3 * (i >> 2) + k) * 4 + (i & 3)] = c.basis[i * column + k * frames + f];
+        for (let k = 0; k < 3; ++k) basis[row + 3 * groups * 4 + k] = c.means[k * frames + f];
+      }
+      base += 3 * groups + 1;
     }
     this.coefficients = floatTexture(coefficients, this.coefficientWidth, rows);
-
-    const width = 3 * groups + 1, basis = new Float32Array(width * frames * 4), column = 3 * frames;
-    for (let f = 0; f < frames; ++f) {
-      const row = f * width * 4;
-      for (let i = 0; i < bases; ++i)
-        for (let k = 0; k < 3; ++k) basis[row + (3 * (i >> 2) + k) * 4 + (i & 3)] = segment.basis[i * column + k * frames + f];
-      for (let k = 0; k < 3; ++k) basis[row + 3 * groups * 4 + k] = segment.means[k * frames + f];
-    }
-    this.basis = floatTexture(basis, width, frames);
+    this.basis = floatTexture(basis, basisWidth, frames);
   }
 
-  /** Points the uniforms at this segment, frame `frame` of the whole stream, with at most maxBases vectors. */
+  /** Points the uniforms at this segment, frame `frame` of the whole stream, with at most maxBases vectors of each
+   * cluster (0: all). */
   bind(uniforms, frame, maxBases) {
     uniforms.cobraCoefficients.value = this.coefficients;
     uniforms.cobraBasis.value = this.basis;
     uniforms.cobraFrame.value = frame - this.firstFrame;
-    uniforms.cobraGroups.value = this.groups;
-    uniforms.cobraBases.value = maxBases > 0 ? this.previewColumns[Math.min(maxBases, this.bases)] : this.bases;
+    uniforms.cobraStride.value = this.stride;
+    uniforms.cobraMaxBases.value = maxBases > 0 ? maxBases : ALL_BASES;
     uniforms.cobraCoefficientWidth.value = this.coefficientWidth;
   }
 
@@ -96,8 +114,8 @@ export function cobraUniforms() {
     cobraCoefficients: { value: null },
     cobraBasis: { value: null },
     cobraFrame: { value: 0 },
-    cobraGroups: { value: 1 },
-    cobraBases: { value: 0 },
+    cobraStride: { value: 1 },
+    cobraMaxBases: { value: ALL_BASES },
     cobraCoefficientWidth: { value: 1 },
   };
 }

@@ -1,6 +1,6 @@
 import type { BufferGeometry, Loader, LoadingManager, Material, Mesh, Texture, WebGLRenderer } from 'three';
 
-import type { CobraClip, CobraDecoder, CobraSegment } from '../decoder.js';
+import type { CobraClip, CobraDecoder } from '../decoder.js';
 
 /** The geometry of an open stream: frame 0, the triangles, and the decoder in userData.cobra. */
 export function cobraGeometry(decoder: CobraDecoder): BufferGeometry;
@@ -53,8 +53,8 @@ export interface CobraUniforms {
   cobraCoefficients: { value: Texture | null };
   cobraBasis: { value: Texture | null };
   cobraFrame: { value: number };
-  cobraGroups: { value: number };
-  cobraBases: { value: number };
+  cobraStride: { value: number };
+  cobraMaxBases: { value: number };
   cobraCoefficientWidth: { value: number };
 }
 
@@ -62,11 +62,15 @@ export interface CobraUniforms {
 export const COBRA_POSITION_GLSL: string;
 export function cobraUniforms(): CobraUniforms;
 
+/** Segment `index`'s models (one per vertex cluster) as textures: a vertex's texels hold its own cluster's
+ * coefficients only. */
 export class GpuSegment {
-  constructor(segment: CobraSegment, vertexCount: number);
+  constructor(decoder: CobraDecoder, index: number);
   readonly firstFrame: number;
   readonly frameCount: number;
-  readonly bases: number;
+  readonly clusterCount: number;
+  /** Texels per vertex in `coefficients`: its cluster's place in `basis` and N_k, then its coefficients. */
+  readonly stride: number;
   readonly coefficients: Texture;
   readonly basis: Texture;
   bind(uniforms: CobraUniforms, frame: number, maxBases: number): void;

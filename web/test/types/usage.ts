@@ -9,8 +9,11 @@ export async function play(url: string, renderer: THREE.WebGLRenderer, scene: TH
   const decoder: CobraDecoder = await CobraDecoder.open(fetch(url), { module });
   const frame: Float32Array = decoder.frame(0, undefined, { maxBases: 4 });
   const all: Float32Array = decoder.frames(0, decoder.frameCount);
-  const segment = decoder.segment(decoder.segmentOf(decoder.frameCount - 1));
-  const gpu = new GpuSegment(segment, decoder.vertexCount);
+  const last = decoder.segmentOf(decoder.frameCount - 1);
+  const segment = decoder.segment(last);
+  const bases: number = decoder.clusters(last).reduce((n, c) => n + c.bases, 0);
+  const gpu = new GpuSegment(decoder, last);
+  const frames: number = gpu.frameCount + decoder.segmentRange(last).firstFrame + segment.bases + bases;
   gpu.dispose();
   decoder.dispose();
 
@@ -27,5 +30,5 @@ export async function play(url: string, renderer: THREE.WebGLRenderer, scene: TH
   } catch (e) {
     if (e instanceof CobraError) console.log(e.category, e.detail);
   }
-  return frame.length + all.length + positions.length + heapInUse(module) + DEFAULT_FRAME_RATE + COBRA_POSITION_GLSL.length;
+  return frames + frame.length + all.length + positions.length + heapInUse(module) + DEFAULT_FRAME_RATE + COBRA_POSITION_GLSL.length;
 }
