@@ -140,7 +140,7 @@ try {
   try {
     const { page, errors } = await openPage(browser,
       `http://127.0.0.1:${server.address().port}/demo/?src=/streams/sheet35k.cobra`, { width: 1280, height: 800 });
-    await page.evaluate(() => window.cobraDemo.ready);
+    await page.evaluate(async () => { await window.cobraDemo.ready; }); // not the player: it would be copied out
     const renderer = await page.evaluate(() => {
       const gl = window.cobraDemo.renderer.getContext();
       const info = gl.getExtension('WEBGL_debug_renderer_info');

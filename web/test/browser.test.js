@@ -67,7 +67,7 @@ test('the demo plays the default stream on both paths, and the GPU positions mat
   skip: existsSync(chromiumPath) ? false : `no Chromium at ${chromiumPath} (scripts/install-deps.sh installs it)`,
 }, async () => {
   const { page, errors } = await openPage(browser, `${base}/demo/`);
-  await page.evaluate(() => window.cobraDemo.ready);
+  await page.evaluate(async () => { await window.cobraDemo.ready; }); // not the player: it would be copied out
 
   const info = await page.evaluate(() => {
     const d = window.cobraDemo.player.decoder;
@@ -116,7 +116,7 @@ test('segment changes and previews on a stream of several segments', {
   skip: existsSync(chromiumPath) ? false : `no Chromium at ${chromiumPath}`,
 }, async () => {
   const { page, errors } = await openPage(browser, `${base}/demo/?src=/streams/segments.cobra`);
-  await page.evaluate(() => window.cobraDemo.ready);
+  await page.evaluate(async () => { await window.cobraDemo.ready; }); // not the player: it would be copied out
   const frames = [0, 29, 30, 31, 59, 60, 89, 90, 119, 0];
   const full = await comparePaths(page, frames, 0);
   assert.ok(full.segments >= 4, `${full.segments} segments`);
@@ -143,7 +143,7 @@ test('a clip plays and loops within its frames, picked in the page', {
   skip: existsSync(chromiumPath) ? false : `no Chromium at ${chromiumPath}`,
 }, async () => {
   const { page, errors } = await openPage(browser, `${base}/demo/?src=/streams/clips.cobra`);
-  await page.evaluate(() => window.cobraDemo.ready);
+  await page.evaluate(async () => { await window.cobraDemo.ready; }); // not the player: it would be copied out
   assert.equal(await page.isVisible('#clip'), true, 'the clip menu shows');
   await page.selectOption('#clip', '1');
   const seen = await page.evaluate(async () => {
