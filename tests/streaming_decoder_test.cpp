@@ -209,5 +209,48 @@ TEST(StreamingDecoder, CAbiReadsThroughACallback) {
   EXPECT_EQ(cobra_stream_decoder_open_file("/nonexistent/clip.cobra", &d), COBRA_ERROR_IO);
 }
 
+// A segment's vertex clusters as the Decoder gives them (the same models, floats and vertices), for clustered
+// segments and for one-cluster ones, through the C ABI too.
+TEST(StreamingDecoder, ClustersEqualTheDecoders) {
+  for (uint32_t asked : {3u, 1u}) {
+    const Animation input = procedural::make_sheet_animation({18, 14, 80});
+    EncodeOptions o;
+    o.segment_frames = 40;
+    o.clusters = asked;
+    const std::vector<uint8_t> bytes = encode(input, o);
+    const Decoder whole(bytes);
+    StreamingDecoder streaming(memory_source(bytes));
+    for (uint32_t i : {1u, 0u}) {
+      ASSERT_EQ(streaming.cluster_count(i), asked);
+      ASSERT_EQ(whole.cluster_count(i), asked);
+      const uint32_t rows = 3 * streaming.segment_range(i).frames;
+      for (uint32_t k = 0; k < asked; ++k) {
+        const Decoder::Cluster a = whole.cluster(i, k), b = streaming.cluster(i, k);
+        ASSERT_EQ(a.vertices, b.vertices);
+        ASSERT_EQ(a.bases, b.bases);
+        EXPECT_EQ(a.vertex == nullptr, asked == 1);
+        if (a.vertex) EXPECT_TRUE(std::equal(a.vertex, a.vertex + a.vertices, b.vertex));
+        EXPECT_TRUE(std::equal(a.basis, a.basis + size_t(rows) * a.bases, b.basis));
+        EXPECT_TRUE(std::equal(a.means, a.means + rows, b.means));
+        EXPECT_TRUE(std::equal(a.coefficients, a.coefficients + size_t(a.bases) * a.vertices, b.coefficients));
+      }
+      EXPECT_THROW(streaming.cluster(i, asked), Error);
+    }
+    EXPECT_THROW(streaming.cluster_count(2), Error);
+
+    Bytes source{&bytes};
+    cobra_stream_decoder* c = nullptr;
+    ASSERT_EQ(cobra_stream_decoder_open_reader(read_bytes, &source, bytes.size(), &c), COBRA_OK) << cobra_last_error();
+    uint32_t count = 0;
+    ASSERT_EQ(cobra_stream_decoder_cluster_count(c, 1, &count), COBRA_OK);
+    EXPECT_EQ(count, asked);
+    cobra_cluster cluster;
+    ASSERT_EQ(cobra_stream_decoder_cluster(c, 1, count - 1, &cluster), COBRA_OK);
+    EXPECT_EQ(cluster.vertices, whole.cluster(1, count - 1).vertices);
+    EXPECT_EQ(cobra_stream_decoder_cluster(c, 1, count, &cluster), COBRA_ERROR_INVALID_ARGUMENT);
+    cobra_stream_decoder_close(c);
+  }
+}
+
 }  // namespace
 }  // namespace cobra

@@ -241,6 +241,11 @@ COBRA_API cobra_status cobra_stream_decoder_frames(cobra_stream_decoder* decoder
 /* Loads segment `index`; its pointers stay valid until another segment is loaded or the handle is closed. */
 COBRA_API cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_t index,
                                                     cobra_segment* segment);
+/* Loads segment `segment`; its clusters' pointers stay valid until another segment is loaded or the handle closed. */
+COBRA_API cobra_status cobra_stream_decoder_cluster_count(cobra_stream_decoder* decoder, uint32_t segment,
+                                                          uint32_t* count);
+COBRA_API cobra_status cobra_stream_decoder_cluster(cobra_stream_decoder* decoder, uint32_t segment, uint32_t index,
+                                                    cobra_cluster* cluster);
 COBRA_API cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads);
 COBRA_API cobra_status cobra_stream_decoder_clip_count(const cobra_stream_decoder* decoder, uint32_t* count);
 COBRA_API cobra_status cobra_stream_decoder_clip(const cobra_stream_decoder* decoder, uint32_t index, cobra_clip* clip);

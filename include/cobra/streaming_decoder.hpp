@@ -80,6 +80,10 @@ class COBRA_EXPORT StreamingDecoder {
   // decode_frame(s) with max_bases uses): min(max_bases, bases) without vertex clusters; with them a means column
   // per cluster and each cluster's first max_bases vectors.
   uint32_t preview_columns(uint32_t index, uint32_t max_bases);
+  // Loads segment `index` and gives its vertex clusters, as Decoder::cluster_count() / cluster(); the pointers stay
+  // valid until another segment is loaded.
+  uint32_t cluster_count(uint32_t index);
+  Decoder::Cluster cluster(uint32_t index, uint32_t cluster);
 
   // Threads for loading a segment (its coefficient lanes) and for the reconstruction (default 1, 0 = every core; the
   // floats do not depend on it).

@@ -120,12 +120,13 @@ _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
 _lib.cobra_decoder_segment.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Segment)]
-_lib.cobra_decoder_cluster_count.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(ctypes.c_uint32)]
-_lib.cobra_decoder_cluster.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.POINTER(_Cluster)]
 for _prefix in ("cobra_decoder", "cobra_stream_decoder"):
     getattr(_lib, f"{_prefix}_clip_count").argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint32)]
     getattr(_lib, f"{_prefix}_clip").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Clip)]
     getattr(_lib, f"{_prefix}_find_clip").argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.POINTER(ctypes.c_uint32)]
+    getattr(_lib, f"{_prefix}_cluster_count").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(ctypes.c_uint32)]
+    getattr(_lib, f"{_prefix}_cluster").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32,
+                                                     ctypes.POINTER(_Cluster)]
 _lib.cobra_stream_decoder_open_file.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p)]
 _lib.cobra_stream_decoder_close.argtypes = [ctypes.c_void_p]
 _lib.cobra_stream_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)]
@@ -357,6 +358,20 @@ class _Opened:
         c = self.clips[index.value]
         return self.frames(c.first_frame, c.first_frame + c.frames, bases)
 
+    def clusters(self, segment):
+        """The vertex clusters of temporal segment `segment`, a list of Cluster (one of every vertex when the
+        segment has none)."""
+        count = ctypes.c_uint32()
+        _check(self._calls.cluster_count(self._handle, segment, ctypes.byref(count)))
+        out = []
+        for k in range(count.value):
+            c = _Cluster()
+            _check(self._calls.cluster(self._handle, segment, k, ctypes.byref(c)))
+            vertex = (np.ctypeslib.as_array(c.vertex, (c.vertices,)).copy() if c.vertex
+                      else np.arange(c.vertices, dtype=np.uint32))
+            out.append(Cluster(c.vertices, c.bases, vertex))
+        return out
+
     def frame(self, index, bases=0):
         """Frame `index` as an array (V, 3)."""
         if index < 0:
@@ -368,7 +383,8 @@ class _Opened:
 
 class _Calls:
     def __init__(self, prefix):
-        for name in ("close", "info", "triangles", "frames", "clip_count", "clip", "find_clip"):
+        for name in ("close", "info", "triangles", "frames", "clip_count", "clip", "find_clip", "cluster_count",
+                     "cluster"):
             setattr(self, name, getattr(_lib, f"{prefix}_{name}"))
 
 
@@ -395,20 +411,6 @@ class Decoder(_Opened):
             s = _Segment()
             _check(_lib.cobra_decoder_segment(self._handle, i, ctypes.byref(s)))
             out.append(Segment(s.first_frame, s.frames, s.bases))
-        return out
-
-    def clusters(self, segment):
-        """The vertex clusters of temporal segment `segment`, a list of Cluster (one of every vertex when the
-        segment has none)."""
-        count = ctypes.c_uint32()
-        _check(_lib.cobra_decoder_cluster_count(self._handle, segment, ctypes.byref(count)))
-        out = []
-        for k in range(count.value):
-            c = _Cluster()
-            _check(_lib.cobra_decoder_cluster(self._handle, segment, k, ctypes.byref(c)))
-            vertex = (np.ctypeslib.as_array(c.vertex, (c.vertices,)).copy() if c.vertex
-                      else np.arange(c.vertices, dtype=np.uint32))
-            out.append(Cluster(c.vertices, c.bases, vertex))
         return out
 
 

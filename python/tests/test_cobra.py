@@ -116,6 +116,8 @@ def test_streaming_decoder_plays_a_file_as_the_decoder(tmp_path):
         for index in (29, 0, 14):
             assert np.array_equal(streaming.frame(index), whole.frame(index))
         assert np.array_equal(streaming.frames(3, 27), whole.frames(3, 27))
+        assert [(c.vertices, c.bases) for c in streaming.clusters(0)] == [(c.vertices, c.bases)
+                                                                          for c in whole.clusters(0)]
     path.write_bytes(data[: len(data) // 2])
     with pytest.raises(cobra.CobraError) as error:
         cobra.StreamingDecoder(path)

@@ -75,6 +75,21 @@ cobra_status copy_segment(Handle* decoder, uint32_t index, cobra_segment* segmen
 }
 
 template <typename Handle>
+cobra_status cluster_count(Handle* decoder, uint32_t segment, uint32_t* count) {
+  if (cobra_status s = need(decoder && count, "decoder and count are required")) return s;
+  *count = decoder->decoder.cluster_count(segment);
+  return COBRA_OK;
+}
+
+template <typename Handle>
+cobra_status copy_cluster(Handle* decoder, uint32_t segment, uint32_t index, cobra_cluster* cluster) {
+  if (cobra_status s = need(decoder && cluster, "decoder and cluster are required")) return s;
+  const cobra::Decoder::Cluster c = decoder->decoder.cluster(segment, index);
+  *cluster = {c.vertices, c.bases, c.vertex, c.basis, c.means, c.coefficients};
+  return COBRA_OK;
+}
+
+template <typename Handle>
 cobra_status set_threads(Handle* decoder, int threads) {
   if (cobra_status s = need(decoder, "decoder is required")) return s;
   decoder->decoder.set_threads(threads);
@@ -198,21 +213,12 @@ cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_
 }
 
 cobra_status cobra_decoder_cluster_count(const cobra_decoder* decoder, uint32_t segment, uint32_t* count) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder && count, "decoder and count are required")) return s;
-    *count = decoder->decoder.cluster_count(segment);
-    return COBRA_OK;
-  });
+  return guarded([&] { return cluster_count(decoder, segment, count); });
 }
 
 cobra_status cobra_decoder_cluster(const cobra_decoder* decoder, uint32_t segment, uint32_t index,
                                    cobra_cluster* cluster) {
-  return guarded([&] {
-    if (cobra_status s = need(decoder && cluster, "decoder and cluster are required")) return s;
-    const cobra::Decoder::Cluster c = decoder->decoder.cluster(segment, index);
-    *cluster = {c.vertices, c.bases, c.vertex, c.basis, c.means, c.coefficients};
-    return COBRA_OK;
-  });
+  return guarded([&] { return copy_cluster(decoder, segment, index, cluster); });
 }
 
 cobra_status cobra_decoder_clip_count(const cobra_decoder* decoder, uint32_t* count) {
@@ -290,6 +296,15 @@ cobra_status cobra_stream_decoder_frames(cobra_stream_decoder* decoder, uint32_t
 
 cobra_status cobra_stream_decoder_segment(cobra_stream_decoder* decoder, uint32_t index, cobra_segment* segment) {
   return guarded([&] { return copy_segment(decoder, index, segment); });
+}
+
+cobra_status cobra_stream_decoder_cluster_count(cobra_stream_decoder* decoder, uint32_t segment, uint32_t* count) {
+  return guarded([&] { return cluster_count(decoder, segment, count); });
+}
+
+cobra_status cobra_stream_decoder_cluster(cobra_stream_decoder* decoder, uint32_t segment, uint32_t index,
+                                          cobra_cluster* cluster) {
+  return guarded([&] { return copy_cluster(decoder, segment, index, cluster); });
 }
 
 cobra_status cobra_stream_decoder_set_threads(cobra_stream_decoder* decoder, int threads) {

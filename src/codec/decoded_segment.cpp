@@ -1,6 +1,9 @@
 #include "codec/decoded_segment.hpp"
 
 #include <algorithm>
+#include <string>
+
+#include "cobra/error.hpp"
 
 namespace cobra {
 
@@ -71,6 +74,33 @@ Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, 
   s.means = copy.means.data();
   s.coefficients = copy.coefficients.data();
   return s;
+}
+
+void make_cluster_floats(const DecodedSegment& segment, ClusterViewCopy& copy) {
+  if (!segment.layout.clustered()) return;
+  copy.scratch.resize(segment.clusters.size());
+  for (size_t k = 0; k < segment.clusters.size(); ++k)
+    copy.coefficients.push_back(segment.clusters[k].float_coefficients(copy.scratch[k]));
+}
+
+Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy,
+                              const float* whole_coefficients) {
+  const SegmentModel& m = segment.clusters[index];
+  Decoder::Cluster c;
+  c.vertices = m.vertices;
+  c.bases = uint32_t(m.bases());
+  c.basis = m.basis.data();
+  c.means = m.means.data();
+  c.vertex = segment.layout.clustered() ? segment.layout.vertices[index].data() : nullptr;
+  c.coefficients = segment.layout.clustered() ? copy.coefficients[index] : whole_coefficients;
+  return c;
+}
+
+void check_cluster_index(const DecodedSegment& segment, uint32_t segment_index, uint32_t index) {
+  if (index >= segment.clusters.size())
+    throw Error(ErrorCode::kInvalidArgument, "cluster " + std::to_string(index) + " of segment " +
+                                                 std::to_string(segment_index) + "'s " +
+                                                 std::to_string(segment.clusters.size()));
 }
 
 }  // namespace cobra

@@ -43,4 +43,21 @@ struct SegmentViewCopy {
 // model's order, so the view evaluates to the decoded floats; and a preview's columns (preview_columns) lead.
 Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, SegmentViewCopy& copy);
 
+// Decoder::cluster() of a segment: each cluster's coefficients as floats (int16 ones copied).
+struct ClusterViewCopy {
+  std::vector<std::vector<float>> scratch;
+  std::vector<const float*> coefficients;  // per cluster
+};
+// Fills `copy` for a segment with clusters (its clusters' float coefficients); nothing for a segment of one.
+void make_cluster_floats(const DecodedSegment& segment, ClusterViewCopy& copy);
+
+// Cluster `index` of the segment (the caller has checked it): its vertices (null without clusters: every vertex) and
+// model, the coefficients from `copy` (make_cluster_floats) or, for a segment of one cluster, `whole_coefficients`:
+// its segment_view's, which are that model's.
+Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy,
+                              const float* whole_coefficients);
+
+// The index checks of cluster(): kInvalidArgument naming the segment's count.
+void check_cluster_index(const DecodedSegment& segment, uint32_t segment_index, uint32_t index);
+
 }  // namespace cobra

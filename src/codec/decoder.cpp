@@ -27,12 +27,8 @@ struct Decoder::State {
   mutable std::vector<SegmentViewCopy> view_copies;
   mutable std::vector<Decoder::Segment> views;
   std::unique_ptr<std::once_flag[]> views_once;
-  // The same for cluster(): per clustered segment, each cluster's coefficients as floats (int16 ones copied).
-  struct ClusterFloats {
-    std::vector<std::vector<float>> scratch;
-    std::vector<const float*> coefficients;
-  };
-  mutable std::vector<ClusterFloats> cluster_floats;
+  // The same for cluster(): per clustered segment, each cluster's coefficients as floats.
+  mutable std::vector<ClusterViewCopy> cluster_copies;
   std::unique_ptr<std::once_flag[]> clusters_once;
 
   // Segment `index`, or kInvalidArgument naming the count.
@@ -99,7 +95,7 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
   st.view_copies.resize(st.segments.size());
   st.views.resize(st.segments.size());
   st.views_once = std::make_unique<std::once_flag[]>(st.segments.size());
-  st.cluster_floats.resize(st.segments.size());
+  st.cluster_copies.resize(st.segments.size());
   st.clusters_once = std::make_unique<std::once_flag[]>(st.segments.size());
   st.header = std::move(prelude.header);
   st.triangles = std::move(prelude.mesh.triangles);
@@ -173,28 +169,10 @@ uint32_t Decoder::cluster_count(uint32_t segment) const {
 Decoder::Cluster Decoder::cluster(uint32_t segment, uint32_t index) const {
   const State& st = *state_;
   const DecodedSegment& s = st.segment(segment);
-  if (index >= s.clusters.size())
-    throw Error(ErrorCode::kInvalidArgument, "cluster " + std::to_string(index) + " of segment " +
-                                                 std::to_string(segment) + "'s " + std::to_string(s.clusters.size()));
-  const SegmentModel& m = s.clusters[index];
-  Cluster c;
-  c.vertices = m.vertices;
-  c.bases = uint32_t(m.bases());
-  c.basis = m.basis.data();
-  c.means = m.means.data();
-  if (!s.layout.clustered()) {  // the segment's own view is this model: share its float copy
-    c.coefficients = this->segment(segment).coefficients;
-    return c;
-  }
-  c.vertex = s.layout.vertices[index].data();
-  State::ClusterFloats& floats = st.cluster_floats[segment];
-  std::call_once(st.clusters_once[segment], [&] {
-    floats.scratch.resize(s.clusters.size());
-    for (size_t k = 0; k < s.clusters.size(); ++k)
-      floats.coefficients.push_back(s.clusters[k].float_coefficients(floats.scratch[k]));
-  });
-  c.coefficients = floats.coefficients[index];
-  return c;
+  check_cluster_index(s, segment, index);
+  std::call_once(st.clusters_once[segment], [&] { make_cluster_floats(s, st.cluster_copies[segment]); });
+  return cluster_view(s, index, st.cluster_copies[segment],
+                      s.layout.clustered() ? nullptr : this->segment(segment).coefficients);
 }
 
 Animation Decoder::decode_all() const {

@@ -35,6 +35,7 @@ struct StreamingDecoder::State {
   DecodedSegment held;
   SegmentViewCopy held_view;  // for segment(): int16 coefficients as floats, or the clusters' combined model
   std::optional<Decoder::Segment> held_segment;  // the view of `held`, once asked for
+  ClusterViewCopy held_clusters;                 // for cluster(): the clusters' coefficients as floats
   uint32_t held_index = kNoSegment;
   int threads = 1;
   uint64_t bytes_read = 0;
@@ -135,6 +136,7 @@ void StreamingDecoder::State::load(uint32_t index) {
   held = DecodedSegment();  // released first: never two models at once
   held_view = SegmentViewCopy();
   held_segment.reset();
+  held_clusters = ClusterViewCopy();
   held_index = kNoSegment;
   const auto& [basis_at, coefficients_at] = segment_sections[index];
   const std::vector<uint8_t> basis = complete_section({}, basis_at);
@@ -236,6 +238,21 @@ uint32_t StreamingDecoder::preview_columns(uint32_t index, uint32_t max_bases) {
   return state_->held.preview_columns(max_bases);
 }
 
+uint32_t StreamingDecoder::cluster_count(uint32_t index) {
+  segment_range(index);  // checks the index
+  naming(*state_->source, [&] { state_->load(index); });
+  return uint32_t(state_->held.clusters.size());
+}
+
+Decoder::Cluster StreamingDecoder::cluster(uint32_t index, uint32_t cluster) {
+  cluster_count(index);  // checks the index and loads the segment
+  State& st = *state_;
+  check_cluster_index(st.held, index, cluster);
+  const bool clustered = st.held.layout.clustered();
+  if (clustered && st.held_clusters.coefficients.empty()) make_cluster_floats(st.held, st.held_clusters);
+  return cluster_view(st.held, cluster, st.held_clusters, clustered ? nullptr : segment(index).coefficients);
+}
+
 void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
 
 size_t StreamingDecoder::resident_bytes() const {
@@ -248,6 +265,7 @@ size_t StreamingDecoder::resident_bytes() const {
            (mesh.point_vertex.size() + mesh.unreferenced.size()) * 4;
   bytes += st.held.bytes() + size_t(st.held_view.basis.size() + st.held_view.means.size()) * sizeof(float) +
            st.held_view.coefficients.size() * sizeof(float);
+  for (const std::vector<float>& floats : st.held_clusters.scratch) bytes += floats.size() * sizeof(float);
   return bytes;
 }
 
