@@ -59,6 +59,11 @@ TEST(CApi, EncodeDecodeMatchesTheCppApi) {
   ASSERT_EQ(cobra_decoder_segment(d, 0, &seg), COBRA_OK);
   EXPECT_EQ(seg.frames, info.frames);
   EXPECT_EQ(seg.bases, info.bases);
+  cobra_frame_range range{9, 9};
+  ASSERT_EQ(cobra_decoder_segment_range(d, 0, &range), COBRA_OK);
+  EXPECT_EQ(range.first_frame, seg.first_frame);
+  EXPECT_EQ(range.frames, seg.frames);
+  EXPECT_EQ(cobra_decoder_segment_range(d, 1, &range), COBRA_ERROR_INVALID_ARGUMENT);
   uint32_t columns = 0;
   ASSERT_EQ(cobra_decoder_preview_columns(d, 0, 2, &columns), COBRA_OK);
   EXPECT_EQ(columns, std::min(2u, seg.bases)) << "a preview's leading columns";

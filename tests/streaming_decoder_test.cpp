@@ -229,7 +229,9 @@ TEST(StreamingDecoder, ClustersEqualTheDecoders) {
         ASSERT_EQ(a.vertices, b.vertices);
         ASSERT_EQ(a.bases, b.bases);
         EXPECT_EQ(a.vertex == nullptr, asked == 1);
-        if (a.vertex) EXPECT_TRUE(std::equal(a.vertex, a.vertex + a.vertices, b.vertex));
+        if (a.vertex) {
+          EXPECT_TRUE(std::equal(a.vertex, a.vertex + a.vertices, b.vertex));
+        }
         EXPECT_TRUE(std::equal(a.basis, a.basis + size_t(rows) * a.bases, b.basis));
         EXPECT_TRUE(std::equal(a.means, a.means + rows, b.means));
         EXPECT_TRUE(std::equal(a.coefficients, a.coefficients + size_t(a.bases) * a.vertices, b.coefficients));

@@ -11,6 +11,11 @@ namespace cobra {
 
 using Triangle = std::array<uint32_t, 3>;
 
+// Frames [first_frame, first_frame + frames) of an animation or stream.
+struct FrameRange {
+  uint32_t first_frame = 0, frames = 0;
+};
+
 // A named run of frames (a character's walk, run, idle...). Clips are in frame order and do not overlap; frames
 // between them belong to no clip. Each comes out as one glTF animation and can be decoded on its own.
 struct Clip {

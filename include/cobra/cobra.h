@@ -174,6 +174,9 @@ typedef struct cobra_segment {
 } cobra_segment;
 
 COBRA_API cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index, cobra_segment* segment);
+/* The frames of a segment, without making its model's view as cobra_decoder_segment does on its first call. */
+COBRA_API cobra_status cobra_decoder_segment_range(const cobra_decoder* decoder, uint32_t index,
+                                                   cobra_frame_range* range);
 /* How many leading columns of the segment's model a preview of max_bases basis vectors evaluates with, as
  * cobra_decoder_frames does with max_bases: min(max_bases, bases) for a segment without vertex clusters; with them a
  * means column per cluster and each cluster's first max_bases vectors. */

@@ -77,6 +77,8 @@ class COBRA_EXPORT Decoder {
   void set_threads(int threads);
 
   uint32_t segment_count() const;
+  // The frames of segment `index` (nothing is built: segment() makes a view the first time it is called).
+  FrameRange segment_range(uint32_t index) const;
   Segment segment(uint32_t index) const;
   // How many leading columns of segment(index) a preview of max_bases basis vectors evaluates with (what
   // decode_frame(s) with max_bases uses): min(max_bases, bases) without vertex clusters; with them a means column

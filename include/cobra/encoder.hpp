@@ -65,9 +65,6 @@ COBRA_EXPORT RangeStatistics scan_frames(FrameSource& frames, uint32_t first = 0
 // Consecutive ranges' scans, in frame order, as the whole animation's; throws kInvalidArgument if they leave a gap.
 COBRA_EXPORT AnimationStatistics whole_statistics(const std::vector<RangeStatistics>& ranges);
 
-struct FrameRange {
-  uint32_t first_frame = 0, frames = 0;
-};
 // The windows the encoder cuts an animation of this size (and clips) into: each is encoded on its own, so encoding
 // each as a range (with the whole's statistics) and joining the streams gives the whole encode's stream.
 COBRA_EXPORT std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices,

@@ -60,9 +60,7 @@ class COBRA_EXPORT StreamingDecoder {
   const std::string& materials() const;
   uint32_t bases() const;  // the largest N_B of any segment (read from the section index)
 
-  struct FrameRange {
-    uint32_t first_frame = 0, frames = 0;
-  };
+  using FrameRange = cobra::FrameRange;
   uint32_t segment_count() const;
   FrameRange segment_range(uint32_t index) const;
   // The segment that holds `frame`.

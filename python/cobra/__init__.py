@@ -81,11 +81,6 @@ class _Clip(ctypes.Structure):
                 ("frame_rate", ctypes.c_float)]
 
 
-class _Segment(ctypes.Structure):
-    _fields_ = [("first_frame", ctypes.c_uint32), ("frames", ctypes.c_uint32), ("bases", ctypes.c_uint32),
-                ("basis", ctypes.c_void_p), ("means", ctypes.c_void_p), ("coefficients", ctypes.c_void_p)]
-
-
 class _Cluster(ctypes.Structure):
     _fields_ = [("vertices", ctypes.c_uint32), ("bases", ctypes.c_uint32), ("vertex", ctypes.POINTER(ctypes.c_uint32)),
                 ("basis", ctypes.c_void_p), ("means", ctypes.c_void_p), ("coefficients", ctypes.c_void_p)]
@@ -119,7 +114,9 @@ _lib.cobra_decoder_info.argtypes = [ctypes.c_void_p, ctypes.POINTER(_StreamInfo)
 _lib.cobra_decoder_triangles.argtypes = [ctypes.c_void_p, _u32p, ctypes.c_size_t]
 _lib.cobra_decoder_frames.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32, ctypes.c_uint32, _f32p,
                                       ctypes.c_size_t]
-_lib.cobra_decoder_segment.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Segment)]
+_lib.cobra_decoder_segment_range.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_FrameRange)]
+_lib.cobra_decoder_preview_columns.argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_uint32,
+                                               ctypes.POINTER(ctypes.c_uint32)]
 for _prefix in ("cobra_decoder", "cobra_stream_decoder"):
     getattr(_lib, f"{_prefix}_clip_count").argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint32)]
     getattr(_lib, f"{_prefix}_clip").argtypes = [ctypes.c_void_p, ctypes.c_uint32, ctypes.POINTER(_Clip)]
@@ -408,9 +405,11 @@ class Decoder(_Opened):
         """The temporal segments, a list of Segment."""
         out = []
         for i in range(self.segment_count):
-            s = _Segment()
-            _check(_lib.cobra_decoder_segment(self._handle, i, ctypes.byref(s)))
-            out.append(Segment(s.first_frame, s.frames, s.bases))
+            # The range and the model's column count, without making the model's view (cobra_decoder_segment).
+            r, columns = _FrameRange(), ctypes.c_uint32()
+            _check(_lib.cobra_decoder_segment_range(self._handle, i, ctypes.byref(r)))
+            _check(_lib.cobra_decoder_preview_columns(self._handle, i, 0xFFFFFFFF, ctypes.byref(columns)))
+            out.append(Segment(r.first_frame, r.frames, columns.value))
         return out
 
 

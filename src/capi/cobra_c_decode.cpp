@@ -203,6 +203,15 @@ cobra_status cobra_decoder_segment(const cobra_decoder* decoder, uint32_t index,
   return guarded([&] { return copy_segment(decoder, index, segment); });
 }
 
+cobra_status cobra_decoder_segment_range(const cobra_decoder* decoder, uint32_t index, cobra_frame_range* range) {
+  return guarded([&] {
+    if (cobra_status s = need(decoder && range, "decoder and range are required")) return s;
+    const cobra::FrameRange r = decoder->decoder.segment_range(index);
+    *range = {r.first_frame, r.frames};
+    return COBRA_OK;
+  });
+}
+
 cobra_status cobra_decoder_preview_columns(const cobra_decoder* decoder, uint32_t index, uint32_t max_bases,
                                            uint32_t* columns) {
   return guarded([&] {

@@ -149,6 +149,11 @@ const DecodedSegment& Decoder::State::segment(uint32_t index) const {
   return segments[index];
 }
 
+FrameRange Decoder::segment_range(uint32_t index) const {
+  const DecodedSegment& s = state_->segment(index);
+  return {s.first_frame, s.frames};
+}
+
 Decoder::Segment Decoder::segment(uint32_t index) const {
   const State& st = *state_;
   st.segment(index);  // checks the index

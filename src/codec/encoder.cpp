@@ -10,6 +10,7 @@
 #include "cobra/error.hpp"
 #include "cobra/metrics.hpp"
 #include "codec/clip_table.hpp"
+#include "codec/decoded_segment.hpp"
 #include "codec/encode_progress.hpp"
 #include "codec/mesh_parts.hpp"
 #include "coders/attributes/attribute_coder.hpp"
@@ -166,6 +167,7 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   out.encoding = rate_control(segment, goal, fixed, &out.stats,
                               [&](int trials) { progress.trial(where.first_frame, where.frame_count, trials); });
   progress.finished(where.first_frame, where.frame_count);
+  if (where.cluster_part) return out;  // its model is kept: the segment's frames are measured whole (combined)
   const size_t frame_values = size_t(where.vertices) * 3;
   const uint32_t last = where.frame_count - 1;
   const Eigen::Index bases = out.encoding.model.bases();
@@ -175,8 +177,7 @@ EncodedSegment encode_segment(const float* frames, const SegmentFrames& where, T
   reconstruct_frames(out.encoding.model, last, 1, bases, out.last_decoded.data());
   out.first_original.assign(frames, frames + frame_values);
   out.last_original.assign(frames + last * frame_values, frames + (last + 1) * frame_values);
-  // The rest of the model is not needed again (a cluster's, until the segment's frames are measured whole).
-  if (!where.cluster_part) out.encoding.model.release_coefficients();
+  out.encoding.model.release_coefficients();  // the rest of the model is not needed again
   return out;
 }
 
@@ -204,11 +205,11 @@ std::vector<float> frames_at(const float* frames, uint32_t F, uint32_t V, const 
 }
 
 // The segment's errors per frame as the decoder's frames give them: each frame put together from the clusters'
-// models, then measured over the whole mesh in vertex order, as kg_error and max_vertex_error add, so the report
-// agrees with them to the bit (the clusters' own sums, added cluster by cluster, differ in the last bits). Also the
-// first and last frames, both ways, for the seam check.
-void measure_whole_frames(const std::vector<EncodedSegment>& parts, const SegmentFrames& where,
-                          const ClusterLayout& layout, int threads, EncodedSegment& whole) {
+// models (reconstruct_segment, as the decoder does), then measured over the whole mesh in vertex order, as kg_error
+// and max_vertex_error add, so the report agrees with them to the bit (the clusters' own sums, added cluster by
+// cluster, differ in the last bits). Also the first and last frames, both ways, for the seam check.
+void measure_whole_frames(const DecodedSegment& decoded, const SegmentFrames& where, int threads,
+                          EncodedSegment& whole) {
   SegmentEncoding& e = whole.encoding;
   const size_t frame_values = size_t(where.vertices) * 3;
   const uint32_t last = where.frame_count - 1;
@@ -220,11 +221,7 @@ void measure_whole_frames(const std::vector<EncodedSegment>& parts, const Segmen
     std::vector<float> scratch;
     float* frame = f == 0 ? whole.first_decoded.data() : f == last ? whole.last_decoded.data()
                                                                     : (scratch.resize(frame_values), scratch.data());
-    for (size_t k = 0; k < parts.size(); ++k) {
-      const SegmentModel& m = parts[k].encoding.model;
-      reconstruct_frames(m, uint32_t(f), 1, m.bases(), frame, 1,
-                         OutputVertices{layout.vertices[k].data(), where.vertices});
-    }
+    reconstruct_segment(decoded, where.vertices, uint32_t(f), 1, UINT32_MAX, frame, 1);
     const float* original = where.positions + size_t(f) * frame_values;
     e.frame_squared_errors[size_t(f)] = frame_squared_error(original, frame, where.vertices);
     e.frame_max_errors[size_t(f)] = frame_max_vertex_error(original, frame, where.vertices);
@@ -242,34 +239,38 @@ void measure_whole_frames(const std::vector<EncodedSegment>& parts, const Segmen
 // The clusters' encodes as the segment's: BASE holds the labels after the segment's index and basis count, then
 // the clusters' payloads in order, as COEF does (docs/FORMAT.md); errors measured over the whole frames, sizes and
 // rate-control figures added up, the first and last frames put together for the seam check.
-EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames& where, const ClusterLayout& layout,
+EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames& where, ClusterLayout layout,
                         const TraversalPlan& mesh_plan, int threads) {
   EncodedSegment whole;
-  whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
-  whole.encoding.model.release_coefficients();
   whole.clusters = layout.count();
-  SegmentEncoding& e = whole.encoding;
-  e.knobs.bases = 0;
-  for (const EncodedSegment& p : parts) e.knobs.bases += p.encoding.knobs.bases;
   ByteWriter basis, coefficients;
+  uint32_t bases = 0;
+  for (const EncodedSegment& p : parts) bases += p.encoding.knobs.bases;
   for (ByteWriter* out : {&basis, &coefficients}) {
     out->put_varint(where.index);
-    out->put_varint(e.knobs.bases);
+    out->put_varint(bases);
   }
   basis.put_varint(layout.count());
   const size_t prefix = basis.size();
   encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
   whole.label_bytes = basis.size() - prefix;
+  // The clusters' models (moved out: they are needed only to measure) as the decoder will hold them.
+  DecodedSegment decoded;
+  decoded.layout = std::move(layout);
+  for (EncodedSegment& p : parts) decoded.clusters.push_back(std::move(p.encoding.model));
+  whole.encoding = parts.front().encoding;  // the first cluster's knobs and constants stand for the report
+  SegmentEncoding& e = whole.encoding;
+  e.knobs.bases = bases;
   e.coded.means_residual_bytes = 0;
-  measure_whole_frames(parts, where, layout, threads, whole);
+  measure_whole_frames(decoded, where, threads, whole);
   whole.stats = RateControlStats();
   whole.stats.met = true;
-  for (size_t k = 0; k < parts.size(); ++k) {
-    const SegmentEncoding& p = parts[k].encoding;
+  for (const EncodedSegment& part : parts) {
+    const SegmentEncoding& p = part.encoding;
     basis.put_bytes(p.basis_payload.data(), p.basis_payload.size());
     coefficients.put_bytes(p.coefficient_payload.data(), p.coefficient_payload.size());
     e.coded.means_residual_bytes += p.coded.means_residual_bytes;
-    const RateControlStats& st = parts[k].stats;
+    const RateControlStats& st = part.stats;
     whole.stats.trials += st.trials;
     whole.stats.bases_tried += st.bases_tried;
     whole.stats.bases_estimated += st.bases_estimated;
@@ -277,10 +278,11 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
     whole.stats.start_bases += st.start_bases;
     whole.stats.highest_bases += st.highest_bases;
     whole.stats.met = whole.stats.met && st.met;
-    parts[k].encoding.model.release_coefficients();
   }
   e.basis_payload = basis.take();
   e.coefficient_payload = coefficients.take();
+  e.model.first_frame = where.first_frame;
+  e.model.frames = where.frame_count;
   e.model.vertices = where.vertices;
   return whole;
 }
@@ -289,7 +291,7 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 // of what the clusters before it left of the goal (a squared error or size; a maximum error as it is): a trial
 // lands just under its goal, and the slack goes on to the next cluster instead of being lost.
 EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, const RateGoal& goal,
-                               const RateControlFixed& fixed, const ClusterLayout& layout,
+                               const RateControlFixed& fixed, ClusterLayout layout,
                                const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
   std::vector<EncodedSegment> parts;
   double left = goal.value;
@@ -307,7 +309,7 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
     if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
     if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
   }
-  return combined(parts, where, layout, mesh_plan, threads);
+  return combined(parts, where, std::move(layout), mesh_plan, threads);
 }
 
 // The largest change of error across a seam, per vertex: |(a^_f - a^_{f-1}) - (a_f - a_{f-1})|.

@@ -9,6 +9,7 @@ const STREAM_INFO_BYTES = 28; // frames, vertices, triangles, bases, segments, s
 const SEGMENT_BYTES = 24; // first_frame, frames, bases, basis*, means*, coefficients*
 const CLIP_BYTES = 16; // name*, first_frame, frames, frame_rate
 const CLUSTER_BYTES = 24; // vertices, bases, vertex*, basis*, means*, coefficients*
+const FRAME_RANGE_BYTES = 8; // first_frame, frames
 // frames() decodes through a scratch buffer of at most this many floats (64 MB) at a time.
 const CHUNK_FLOATS = 16 << 20;
 // Streams that record no frame rate (PC2 caches carry none) play at this one.
@@ -272,9 +273,15 @@ export class CobraDecoder {
   #segmentRanges() {
     if (!this.#segments) {
       this.#segments = [];
-      for (let i = 0; i < this.segmentCount; ++i) {
-        const s = this.#segmentPointers(i);
-        this.#segments.push({ firstFrame: s.firstFrame, frameCount: s.frameCount });
+      // (cobra_decoder_segment_range: the model's view, which cobra_decoder_segment makes, is not needed here)
+      const m = this.module, at = m._malloc(FRAME_RANGE_BYTES);
+      try {
+        for (let i = 0; i < this.segmentCount; ++i) {
+          this.#check(m._cobra_decoder_segment_range(this.#live(), i, at));
+          this.#segments.push({ firstFrame: m.HEAPU32[at >> 2], frameCount: m.HEAPU32[(at >> 2) + 1] });
+        }
+      } finally {
+        m._free(at);
       }
     }
     return this.#segments;
