@@ -30,6 +30,26 @@ TEST(DenseProduct, EveryTransposeAndBetaOnStridedBlocks) {
   EXPECT_THROW(multiply(big_a, Op::kPlain, big_b, Op::kPlain, wrong), std::invalid_argument);
 }
 
+TEST(DenseProduct, SinglePrecisionProductsAndGrams) {
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(37, 23), b = Eigen::MatrixXf::Random(29, 23);
+  Eigen::MatrixXf c = Eigen::MatrixXf::Random(37, 29);
+  const Eigen::MatrixXf before = c;
+  multiply(a, Op::kPlain, b, Op::kTransposed, c, 0.5f);
+  const Eigen::MatrixXd expected = a.cast<double>() * b.cast<double>().transpose() + 0.5 * before.cast<double>();
+  EXPECT_LT((c.cast<double>() - expected).norm(), 1e-5 * expected.norm());
+  // add_lower_row_gram: the lower triangle gains a a^T, the strict upper one is left alone.
+  Eigen::MatrixXf gram = Eigen::MatrixXf::Constant(37, 37, 2.0f);
+  add_lower_row_gram(a, gram);
+  const Eigen::MatrixXd full = a.cast<double>() * a.cast<double>().transpose();
+  for (Eigen::Index j = 0; j < 37; ++j)
+    for (Eigen::Index i = 0; i < 37; ++i)
+      if (i >= j) {
+        EXPECT_NEAR(gram(i, j), full(i, j) + 2.0, 1e-4) << i << " " << j;
+      } else {
+        EXPECT_EQ(gram(i, j), 2.0f);
+      }
+}
+
 TEST(DenseProduct, MatrixTimesVector) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(41, 33);
   const Eigen::VectorXd x = Eigen::VectorXd::Random(33), z = Eigen::VectorXd::Random(41);

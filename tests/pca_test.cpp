@@ -81,6 +81,24 @@ TEST(TrajectoryPca, GramOfARunIsCutFromItsWindow) {
   EXPECT_TRUE(cut == cut.transpose());
 }
 
+// The planner's float32 Gram (GramPrecision::kSingle) stands for the double one in its model: entries and leading
+// eigenvalues agree to float32's precision, over several vertex tiles (V > kColumnTile) and output tiles.
+TEST(TrajectoryPca, SinglePrecisionGramIsTheDoubleOneToFloatPrecision) {
+  Animation a = procedural::make_sheet_animation({36, 36, 150});  // 3F = 450 <= V = 1296: row Grams
+  TrajectoryView x(a.positions.data(), a.frames, a.vertices);
+  const TrajectoryGram exact = trajectory_gram(x, 2), single = trajectory_gram(x, 2, GramPrecision::kSingle);
+  ASSERT_TRUE(single.of_rows);
+  EXPECT_TRUE(single.matrix == single.matrix.transpose());
+  const double difference = (exact.matrix - single.matrix).norm() / exact.matrix.norm();
+  EXPECT_LT(difference, 1e-5);
+  EXPECT_GT(difference, 0.0) << "summed in float32, not in double";
+  EXPECT_TRUE(trajectory_gram(x, 1, GramPrecision::kSingle).matrix == single.matrix) << "same bits on one thread";
+  const Eigen::VectorXd leading = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(exact.matrix).eigenvalues().reverse();
+  const Eigen::VectorXd approximate =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(single.matrix).eigenvalues().reverse();
+  for (Eigen::Index i = 0; i < 10; ++i) EXPECT_NEAR(approximate(i), leading(i), 1e-5 * leading(0)) << i;
+}
+
 TEST(TrajectoryPca, SameBitsForAnyThreadCount) {
   Animation a = procedural::make_sheet_animation({30, 30, 40});
   TrajectoryView x(a.positions.data(), a.frames, a.vertices);

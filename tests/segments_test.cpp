@@ -3,8 +3,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <random>
+#include <set>
 
 #include "cobra/cobra.hpp"
+#include "codec/segment_planner.hpp"
 #include "procedural_animation.hpp"
 
 namespace cobra {
@@ -103,6 +106,39 @@ TEST(Segments, AutomaticChoiceIsNearTheBestOfTheAlternatives) {
     best = std::min(best, r.total_bytes);
   }
   EXPECT_LE(double(automatic.total_bytes), 1.02 * double(best));
+}
+
+// With vertex clusters the planner's Gram only feeds its model, in float32: the plan must be the double one's, at
+// budgets where it picks one PCA and where it cuts the motion change in two.
+TEST(Segments, PlannerPlansTheSameFromASinglePrecisionGram) {
+  // Each half its own eight random spatial modes: one PCA over both would pay for sixteen vectors over every frame.
+  Animation a = procedural::make_sheet_animation({40, 30, 200});  // 3F = 600 <= V = 1200: the window's row Gram
+  std::mt19937 random(5);
+  std::normal_distribution<float> normal;
+  for (uint32_t half = 0; half < 2; ++half)
+    for (int k = 0; k < 8; ++k) {
+      std::vector<float> mode(size_t(a.vertices) * 3);
+      for (float& m : mode) m = 0.02f * normal(random);
+      for (uint32_t f = half * 100; f < half * 100 + 100; ++f)
+        for (uint32_t v = 0; v < a.vertices; ++v)
+          for (int c = 0; c < 3; ++c) a.vertex(f, v)[c] += mode[size_t(v) * 3 + c] * float(std::cos(0.3 * (k + 1) * f + k));
+    }
+  const Window window{{0, a.frames}, {}};
+  const double energy = trajectory_gram(TrajectoryView(a.positions.data(), a.frames, a.vertices), 1).matrix.trace();
+  std::set<size_t> segment_counts;
+  for (double share : {1e-1, 1e-3, 1e-6}) {  // one PCA, two halves, one PCA
+    const std::vector<PlannedSegment> exact = plan_segments(a.positions.data(), window, a.vertices, share * energy, 0, 2);
+    const std::vector<PlannedSegment> single = plan_segments(a.positions.data(), window, a.vertices, share * energy, 0,
+                                                             2, ClipSharing::kAuto, GramPrecision::kSingle);
+    ASSERT_EQ(single.size(), exact.size()) << share;
+    segment_counts.insert(exact.size());
+    for (size_t s = 0; s < exact.size(); ++s) {
+      EXPECT_EQ(single[s].run.first_frame, exact[s].run.first_frame);
+      EXPECT_EQ(single[s].run.frames, exact[s].run.frames);
+      EXPECT_NEAR(single[s].error_share, exact[s].error_share, 1e-4) << share;
+    }
+  }
+  EXPECT_GT(segment_counts.size(), 1u) << "the budgets should make different plans";
 }
 
 TEST(Segments, AutomaticChoiceKeepsOnePcaOverAUniformClip) {

@@ -36,20 +36,36 @@ void on_one_thread(const Call& call) {
 }
 #endif
 
-template <class A, class B>
-void eigen_multiply(const A& a, const B& b, Eigen::Ref<Eigen::MatrixXd> c, double beta) {
-  if (beta == 0.0) {
+template <class A, class B, class C, class Scalar>
+void eigen_multiply(const A& a, const B& b, C& c, Scalar beta) {
+  if (beta == Scalar(0)) {
     c.noalias() = a * b;
   } else {
-    if (beta != 1.0) c *= beta;
+    if (beta != Scalar(1)) c *= beta;
     c.noalias() += a * b;
   }
 }
 
-}  // namespace
+#ifdef COBRA_HAVE_OPENBLAS
+void blas_gemm(CBLAS_TRANSPOSE ta, CBLAS_TRANSPOSE tb, int m, int n, int k, const double* a, int lda, const double* b,
+               int ldb, double beta, double* c, int ldc) {
+  cblas_dgemm(CblasColMajor, ta, tb, m, n, k, 1.0, a, lda, b, ldb, beta, c, ldc);
+}
+void blas_gemm(CBLAS_TRANSPOSE ta, CBLAS_TRANSPOSE tb, int m, int n, int k, const float* a, int lda, const float* b,
+               int ldb, float beta, float* c, int ldc) {
+  cblas_sgemm(CblasColMajor, ta, tb, m, n, k, 1.0f, a, lda, b, ldb, beta, c, ldc);
+}
+void blas_syrk(int n, int k, const double* a, int lda, double* c, int ldc) {
+  cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, n, k, 1.0, a, lda, 1.0, c, ldc);
+}
+void blas_syrk(int n, int k, const float* a, int lda, float* c, int ldc) {
+  cblas_ssyrk(CblasColMajor, CblasLower, CblasNoTrans, n, k, 1.0f, a, lda, 1.0f, c, ldc);
+}
+#endif
 
-void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXd>& b, Op op_b,
-              Eigen::Ref<Eigen::MatrixXd> c, double beta) {
+template <class Matrix>
+void multiply_any(const Eigen::Ref<const Matrix>& a, Op op_a, const Eigen::Ref<const Matrix>& b, Op op_b,
+                  Eigen::Ref<Matrix> c, typename Matrix::Scalar beta) {
   const Eigen::Index m = op_a == Op::kPlain ? a.rows() : a.cols(), k = op_a == Op::kPlain ? a.cols() : a.rows();
   const Eigen::Index n = op_b == Op::kPlain ? b.cols() : b.rows();
   if ((op_b == Op::kPlain ? b.rows() : b.cols()) != k || c.rows() != m || c.cols() != n)
@@ -58,8 +74,8 @@ void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::
 #ifdef COBRA_HAVE_OPENBLAS
   if (openblas_usable() && k > 0) {
     on_one_thread([&] {
-      cblas_dgemm(CblasColMajor, blas_op(op_a), blas_op(op_b), int(m), int(n), int(k), 1.0, a.data(),
-                  int(a.outerStride()), b.data(), int(b.outerStride()), beta, c.data(), int(c.outerStride()));
+      blas_gemm(blas_op(op_a), blas_op(op_b), int(m), int(n), int(k), a.data(), int(a.outerStride()), b.data(),
+                int(b.outerStride()), beta, c.data(), int(c.outerStride()));
     });
     return;
   }
@@ -70,20 +86,38 @@ void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::
   if (op_a == Op::kTransposed && op_b == Op::kTransposed) eigen_multiply(a.transpose(), b.transpose(), c, beta);
 }
 
-void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
+template <class Matrix>
+void add_lower_row_gram_any(const Eigen::Ref<const Matrix>& a, Eigen::Ref<Matrix> c) {
   if (c.rows() != a.rows() || c.cols() != a.rows())
     throw std::invalid_argument("add_lower_row_gram: the shapes do not match");
   if (a.rows() == 0 || a.cols() == 0) return;
 #ifdef COBRA_HAVE_OPENBLAS
   if (openblas_usable()) {
-    on_one_thread([&] {
-      cblas_dsyrk(CblasColMajor, CblasLower, CblasNoTrans, int(a.rows()), int(a.cols()), 1.0, a.data(),
-                  int(a.outerStride()), 1.0, c.data(), int(c.outerStride()));
-    });
+    on_one_thread([&] { blas_syrk(int(a.rows()), int(a.cols()), a.data(), int(a.outerStride()), c.data(), int(c.outerStride())); });
     return;
   }
 #endif
-  c.selfadjointView<Eigen::Lower>().rankUpdate(a);
+  c.template selfadjointView<Eigen::Lower>().rankUpdate(a);
+}
+
+}  // namespace
+
+void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXd>& b, Op op_b,
+              Eigen::Ref<Eigen::MatrixXd> c, double beta) {
+  multiply_any<Eigen::MatrixXd>(a, op_a, b, op_b, c, beta);
+}
+
+void multiply(const Eigen::Ref<const Eigen::MatrixXf>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXf>& b, Op op_b,
+              Eigen::Ref<Eigen::MatrixXf> c, float beta) {
+  multiply_any<Eigen::MatrixXf>(a, op_a, b, op_b, c, beta);
+}
+
+void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
+  add_lower_row_gram_any<Eigen::MatrixXd>(a, c);
+}
+
+void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXf>& a, Eigen::Ref<Eigen::MatrixXf> c) {
+  add_lower_row_gram_any<Eigen::MatrixXf>(a, c);
 }
 
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -15,8 +15,12 @@ enum class Op { kPlain, kTransposed };
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXd>& b, Op op_b,
               Eigen::Ref<Eigen::MatrixXd> c, double beta = 0.0);
 
+// The same in float32 (sgemm): twice the double rate, for products whose result only feeds an estimate.
+void multiply(const Eigen::Ref<const Eigen::MatrixXf>& a, Op op_a, const Eigen::Ref<const Eigen::MatrixXf>& b, Op op_b,
+              Eigen::Ref<Eigen::MatrixXf> c, float beta = 0.0f);
 // The lower triangle of c += a a^T (the strict upper triangle is left as it was), the same way: half a product's work.
 void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c);
+void add_lower_row_gram(const Eigen::Ref<const Eigen::MatrixXf>& a, Eigen::Ref<Eigen::MatrixXf> c);
 
 // y = op(a) x, the same way.
 void multiply(const Eigen::Ref<const Eigen::MatrixXd>& a, Op op_a, const Eigen::Ref<const Eigen::VectorXd>& x,

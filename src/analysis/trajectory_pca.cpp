@@ -47,11 +47,14 @@ class SymmetricProduct {
   int threads_;
 };
 
-// The k leading pairs; empty if Lanczos did not converge (the caller then solves fully).
+// The k leading pairs; empty if Lanczos did not converge (the caller then solves fully). A Krylov space of 1.5 k + 8
+// vectors, not the 2 k + 1 Spectra suggests: a few more restarts, but fewer products in all and a cheaper
+// orthogonalisation (n ncv^2 per restart): the Lanczos time of the KG 0.3 encodes of chickenCrossing, pjump and samba
+// -5%, -10% and -30% (summed per-call timers, three runs each).
 Eigenpairs partial_solve(const Eigen::MatrixXd& gram, Eigen::Index k, int threads) {
   SymmetricProduct op(gram, threads);
   const Eigen::Index n = gram.rows();
-  Spectra::SymEigsSolver<SymmetricProduct> solver(op, k, std::min(n, 2 * k + 1));
+  Spectra::SymEigsSolver<SymmetricProduct> solver(op, k, std::min(n, k + k / 2 + 8));
   solver.init();  // fixed seed: the same vectors on every run
   solver.compute(Spectra::SortRule::LargestAlge, 1000, 1e-10, Spectra::SortRule::LargestAlge);
   if (solver.info() != Spectra::CompInfo::Successful) return {};
@@ -88,19 +91,32 @@ Eigen::MatrixXd TrajectoryView::block(Eigen::Index first_row, Eigen::Index rows,
   return out;
 }
 
-void TrajectoryView::fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXd> out) const {
-  // A transpose (a row of X is strided in the frames): a few vertices at a time, so the columns being written stay
-  // in cache while every row passes.
+namespace {
+// A transpose (a row of X is strided in the frames): a few vertices at a time, so the columns being written stay in
+// cache while every row passes. Centred in double, then stored as the output's scalar.
+template <class Matrix>
+void fill_centred(const float* data, uint32_t frames, uint32_t vertices, const Eigen::VectorXd& means,
+                  Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Matrix> out) {
+  using Scalar = typename Matrix::Scalar;
   constexpr Eigen::Index kVertices = 16;
   for (Eigen::Index c0 = 0; c0 < out.cols(); c0 += kVertices) {
     const Eigen::Index width = std::min(kVertices, out.cols() - c0);
     for (Eigen::Index r = 0; r < out.rows(); ++r) {
-      const Eigen::Index row = first_row + r, axis = row / frames_, frame = row % frames_;
-      const float* p = data_ + (size_t(frame) * vertices_ + size_t(first_col + c0)) * 3 + axis;
-      const double mean = means_(row);
-      for (Eigen::Index c = 0; c < width; ++c) out(r, c0 + c) = double(p[3 * c]) - mean;
+      const Eigen::Index row = first_row + r, axis = row / frames, frame = row % frames;
+      const float* p = data + (size_t(frame) * vertices + size_t(first_col + c0)) * 3 + axis;
+      const double mean = means(row);
+      for (Eigen::Index c = 0; c < width; ++c) out(r, c0 + c) = Scalar(double(p[3 * c]) - mean);
     }
   }
+}
+}  // namespace
+
+void TrajectoryView::fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXd> out) const {
+  fill_centred<Eigen::MatrixXd>(data_, frames_, vertices_, means_, first_row, first_col, out);
+}
+
+void TrajectoryView::fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXf> out) const {
+  fill_centred<Eigen::MatrixXf>(data_, frames_, vertices_, means_, first_row, first_col, out);
 }
 
 Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryView& x, int threads) {
@@ -111,18 +127,13 @@ Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& a, const TrajectoryVie
   return out;
 }
 
-TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
-  TrajectoryGram g;
-  g.of_rows = x.rows() <= x.cols();
-  if (!g.of_rows) {  // few vertices: X is small enough to hold
-    g.matrix = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
-    mirror_lower_triangle(g.matrix);
-    return g;
-  }
-  // Vertex tiles in order, each tile's columns of X built once (X is never held whole); the output's lower tiles
-  // in parallel, each summed over the vertex tiles in order: deterministic for any thread count.
-  g.matrix = Eigen::MatrixXd::Zero(x.rows(), x.rows());
-  Eigen::MatrixXd columns(x.rows(), kColumnTile);
+namespace {
+// X X^T in the given scalar: vertex tiles in order, each tile's columns of X built once (X is never held whole); the
+// output's lower tiles in parallel, each summed over the vertex tiles in order: deterministic for any thread count.
+template <class Matrix>
+Matrix lower_trajectory_row_gram(const TrajectoryView& x, int threads) {
+  Matrix gram = Matrix::Zero(x.rows(), x.rows());
+  Matrix columns(x.rows(), kColumnTile);
   for (Eigen::Index v = 0; v < x.cols(); v += kColumnTile) {
     const Eigen::Index width = std::min(kColumnTile, x.cols() - v);
     parallel_for(int64_t((width + kFillColumns - 1) / kFillColumns), threads, [&](int64_t part) {
@@ -134,13 +145,27 @@ TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads) {
         x.rows(), threads,
         [&](Eigen::Index r, Eigen::Index rows, Eigen::Index c, Eigen::Index cols) {
           if (r == c) {
-            add_lower_row_gram(tile_columns.middleRows(r, rows), g.matrix.block(r, r, rows, rows));
+            add_lower_row_gram(tile_columns.middleRows(r, rows), gram.block(r, r, rows, rows));
           } else {
             multiply(tile_columns.middleRows(r, rows), Op::kPlain, tile_columns.middleRows(c, cols), Op::kTransposed,
-                     g.matrix.block(r, c, rows, cols), 1.0);
+                     gram.block(r, c, rows, cols), typename Matrix::Scalar(1));
           }
         },
         kGramTile);
+  }
+  return gram;
+}
+}  // namespace
+
+TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads, GramPrecision precision) {
+  TrajectoryGram g;
+  g.of_rows = x.rows() <= x.cols();
+  if (!g.of_rows) {  // few vertices: X is small enough to hold
+    g.matrix = lower_row_gram(x.columns(0, x.cols()).transpose(), threads);
+  } else if (precision == GramPrecision::kSingle) {
+    g.matrix = lower_trajectory_row_gram<Eigen::MatrixXf>(x, threads).cast<double>();
+  } else {
+    g.matrix = lower_trajectory_row_gram<Eigen::MatrixXd>(x, threads);
   }
   mirror_lower_triangle(g.matrix);
   return g;

@@ -21,6 +21,7 @@ class TrajectoryView {
   Eigen::MatrixXd block(Eigen::Index first_row, Eigen::Index rows, Eigen::Index first_col, Eigen::Index cols) const;
   // The same into `out` (rows x cols), which may be a block of a larger matrix.
   void fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXd> out) const;
+  void fill(Eigen::Index first_row, Eigen::Index first_col, Eigen::Ref<Eigen::MatrixXf> out) const;
   Eigen::MatrixXd columns(Eigen::Index first_col, Eigen::Index cols) const { return block(0, rows(), first_col, cols); }
 
  private:
@@ -41,7 +42,11 @@ struct TrajectoryGram {
   Eigen::VectorXd leading_eigenvalues;  // decreasing, as many as were computed so far (none yet: empty)
   Eigen::MatrixXd leading_eigenvectors;  // theirs, when a partial solve found them (a full one: empty)
 };
-TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads);
+// kSingle: X X^T's products in float32, 1.5-2x as fast (chickenCrossing's window, 1200^2 over 3,030 vertices: 0.10-0.14 ->
+// 0.07 s), for a Gram whose eigenvalues only feed a model (the segment planner's when vertex clusters make their own).
+// Its entries are then good to about 1e-6 of the largest; X^T X is always summed in double.
+enum class GramPrecision { kDouble, kSingle };
+TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads, GramPrecision precision = GramPrecision::kDouble);
 
 // The Gram matrix of a run of frames [first, first + frames) inside the window `window_frames` long whose row Gram
 // this is: its rows are {axis * window_frames + f}. Centring is per row, so this is exactly that run's own Gram.

@@ -533,6 +533,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                                    " bytes cannot hold even the connectivity (" +
                                                    std::to_string(fixed_bytes) + " bytes)");
   }
+  // Vertex clusters make their own Grams, so the planner's only feed its model: in float32 then, twice as fast.
+  const GramPrecision planner_precision = clusters_asked > 1 && V > 1 ? GramPrecision::kSingle : GramPrecision::kDouble;
   for (const Window& planned_window : windows) {
     const FrameRun& window = planned_window.run;
     FrameWindow frames(source, window.first_frame, window.frames);
@@ -543,7 +545,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                      : 1e-5 * statistics.spread * window_share;  // plan a size goal near KG 0.3
     std::vector<PlannedSegment> plan_w =
         plan_segments(frames.data(), planned_window, V, window_budget, segment_frames_in(planned_window), threads,
-                      sharing);
+                      sharing, planner_precision);
     std::vector<EncodedSegment> encoded(plan_w.size());
     // Segments side by side when there are enough of them, else threads inside each; the same bytes either way.
     const int outer = int(std::min<size_t>(size_t(threads), plan_w.size()));
@@ -561,6 +563,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       std::vector<uint8_t> labels;
       if (clusters_asked > 1 && V > 1)
         labels = cluster_vertices(where.positions, where.frame_count, V, clusters_asked, &made);
+      if (made == 1 && planner_precision == GramPrecision::kSingle)  // (rare: too few distinct positions)
+        p.gram = trajectory_gram(TrajectoryView(where.positions, where.frame_count, V), inner);
       encoded[size_t(s)] =
           made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
                                      cluster_layout(connectivity, std::move(labels), made, inner), plan, inner, progress)

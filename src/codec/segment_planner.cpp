@@ -36,7 +36,9 @@ Candidate make_candidate(std::vector<FrameRun> runs, const float* window, uint32
   return c;
 }
 
-SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int threads) {
+// first_counts: per run, how many eigenvalues to ask for first (more are fetched as the model needs them).
+SegmentationModel model_of(Candidate& c, const std::vector<Eigen::Index>& first_counts, uint32_t vertices,
+                           double budget, int threads) {
   RunEigenvalues fetch = [&](size_t run, Eigen::Index count) {
     TrajectoryGram& gram = c.grams[run];  // eigenvalues (and vectors) grown on demand; the PCA reuses them
     if (gram.leading_eigenvalues.size() == 0 || count > gram.leading_eigenvalues.size())
@@ -44,8 +46,24 @@ SegmentationModel model_of(Candidate& c, uint32_t vertices, double budget, int t
     return gram.leading_eigenvalues;
   };
   // The model first asks every run for its leading eigenvalues: those solves side by side.
-  parallel_for(int64_t(c.runs.size()), threads, [&](int64_t run) { fetch(size_t(run), 0); });
+  parallel_for(int64_t(c.runs.size()), threads, [&](int64_t run) { fetch(size_t(run), first_counts[size_t(run)]); });
   return model_segmentation(c.runs, c.models, fetch, vertices, budget);
+}
+
+// A run keeps more vectors than any shorter run inside it: chickenCrossing's window 60 where its halves keep 25
+// and 57, pjump's 126 for 80 and 77, samba's 84 for 65 and 57 (KG 0.3). Asking for 1.75x the most its parts
+// kept spares the Lanczos runs that would find too few and be redone from scratch with twice as many (16-60 ms
+// of a window's plan), at the price of a slightly larger Krylov space when the first ask was enough.
+constexpr double kKeptGrowth = 1.75;
+std::vector<Eigen::Index> first_counts_from(const std::vector<FrameRun>& runs, const std::vector<FrameRun>& parts,
+                                            const std::vector<uint32_t>& parts_kept) {
+  std::vector<Eigen::Index> counts(runs.size(), 0);
+  for (size_t r = 0; r < runs.size(); ++r)
+    for (size_t p = 0; p < parts.size(); ++p)
+      if (parts[p].first_frame >= runs[r].first_frame &&
+          parts[p].first_frame + parts[p].frames <= runs[r].first_frame + runs[r].frames)
+        counts[r] = std::max(counts[r], Eigen::Index(std::ceil(kKeptGrowth * parts_kept[p])));
+  return counts;
 }
 
 std::vector<PlannedSegment> planned(Candidate& c, const SegmentationModel* model, double budget) {
@@ -111,12 +129,13 @@ std::vector<Window> plan_windows(uint32_t frames, const std::vector<Clip>& clips
 }
 
 std::vector<PlannedSegment> plan_segments(const float* window, const Window& where, uint32_t vertices,
-                                          double budget, uint32_t fixed_frames, int threads, ClipSharing sharing) {
+                                          double budget, uint32_t fixed_frames, int threads, ClipSharing sharing,
+                                          GramPrecision precision) {
   const uint32_t frames = where.run.frames;
   const bool whole_only = sharing == ClipSharing::kShared || (where.cuts.empty() && fixed_frames >= frames);
   std::optional<TrajectoryGram> window_gram;
   if (3ull * frames <= vertices && !(fixed_frames && whole_only))
-    window_gram = trajectory_gram(TrajectoryView(window, frames, vertices), threads);
+    window_gram = trajectory_gram(TrajectoryView(window, frames, vertices), threads, precision);
 
   if (fixed_frames && sharing != ClipSharing::kShared) {
     std::vector<FrameRun> runs;
@@ -129,7 +148,7 @@ std::vector<PlannedSegment> plan_segments(const float* window, const Window& whe
     }
     Candidate c = make_candidate(std::move(runs), window, frames, vertices, window_gram, threads);
     if (c.runs.size() == 1) return planned(c, nullptr, budget);
-    SegmentationModel model = model_of(c, vertices, budget, threads);
+    SegmentationModel model = model_of(c, std::vector<Eigen::Index>(c.runs.size(), 0), vertices, budget, threads);
     return planned(c, &model, budget);
   }
   // Candidates from the most segments to one PCA over the window (which takes the window's Gram: last); a tie goes
@@ -146,10 +165,15 @@ std::vector<PlannedSegment> plan_segments(const float* window, const Window& whe
     candidates.insert(candidates.begin(), {FrameRun{0, frames}});
   std::optional<Candidate> best;
   std::optional<SegmentationModel> best_model;
+  std::vector<FrameRun> previous_runs;  // the candidate before (shorter runs) and what its runs kept
+  std::vector<uint32_t> previous_kept;
   for (auto runs = candidates.rbegin(); runs != candidates.rend(); ++runs) {
     Candidate c = make_candidate(*runs, window, frames, vertices, window_gram, threads);
     if (sharing == ClipSharing::kShared) return planned(c, nullptr, budget);
-    SegmentationModel model = model_of(c, vertices, budget, threads);
+    SegmentationModel model =
+        model_of(c, first_counts_from(c.runs, previous_runs, previous_kept), vertices, budget, threads);
+    previous_runs = c.runs;
+    previous_kept = model.run_bases;
     if (!best_model || model.bits <= best_model->bits) {
       best = std::move(c);
       best_model = std::move(model);

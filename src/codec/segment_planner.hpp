@@ -38,9 +38,11 @@ struct PlannedSegment {
 // Segments never cross a cut unless they share the window's one PCA. fixed_frames > 0: each piece between cuts in
 // runs of about that length. 0: the candidate with the lowest modelled rate at the budget, among: each piece in 2^j
 // equal runs (each >= kMinSegmentFrames), and (unless kSeparate) one PCA over the whole window; kShared takes that
-// one. The runs' Grams are cut from the window's when it is the smaller Gram.
+// one. The runs' Grams are cut from the window's when it is the smaller Gram; `precision` is that Gram's (kSingle
+// when only the model reads the Grams: the segments' PCAs then make Grams of their own).
 std::vector<PlannedSegment> plan_segments(const float* window, const Window& where, uint32_t vertices,
                                           double squared_error_budget, uint32_t fixed_frames, int threads,
-                                          ClipSharing sharing = ClipSharing::kAuto);
+                                          ClipSharing sharing = ClipSharing::kAuto,
+                                          GramPrecision precision = GramPrecision::kDouble);
 
 }  // namespace cobra
