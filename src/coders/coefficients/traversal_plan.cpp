@@ -21,6 +21,9 @@ using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
 Mesh build_mesh(const Connectivity& c) {
   Mesh mesh;
   const uint32_t points = uint32_t(c.point_vertex.size());
+  // Room for every element first: add_face then never regrows the kernel's arrays (edges: about 1.5 per triangle,
+  // each boundary edge adding a half).
+  mesh.reserve(points, c.point_triangles.size() * 3 / 2 + points, c.point_triangles.size());
   for (uint32_t p = 0; p < points; ++p) mesh.add_vertex(Mesh::Point(0, 0, 0));
   for (const Triangle& t : c.point_triangles) {
     if (is_degenerate(t)) continue;
