@@ -288,28 +288,37 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 }
 
 // Clusters are encoded in two lanes of about equal vertex counts (largest cluster first, each to the lane with
-// fewer vertices so far), each lane with its share of the goal and passing its slack from cluster to cluster. The
-// lanes run side by side on two or three threads (each on one: a cluster's own encode gains only 1.33x from a second
-// thread, chickenCrossing's four clusters 0.50 -> 0.38 s), one after the other with every thread otherwise (nested
-// OpenMP regions would run on one). The lanes, not the thread count, fix who passes slack to whom, so the stream is
-// the same for any count.
+// fewer vertices so far; in a lane, larger first), side by side on two or three threads (each on one: a cluster's
+// own encode gains only 1.33x from a second thread, chickenCrossing's four clusters 0.50 -> 0.38 s), one after the
+// other with every thread otherwise (nested OpenMP regions would run on one). Each lane has its share of the goal and
+// passes its slack from cluster to cluster. The smallest cluster is kept back as the last one: encoded once both
+// lanes are done, with what they left, so that no lane's slack is lost (with two lanes each ending on its own,
+// cesiumman, whose one lane is a single cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7%
+// more bytes at KG 0.5 and 1). The lanes, not the thread count, fix every share: the stream is the same for any count.
 constexpr size_t kClusterLanes = 2;
 
-std::vector<std::vector<uint32_t>> cluster_lanes(const ClusterLayout& layout) {
+struct ClusterOrder {
+  std::vector<std::vector<uint32_t>> lanes;
+  uint32_t last = 0;  // encoded after the lanes
+};
+
+ClusterOrder cluster_order(const ClusterLayout& layout) {
   std::vector<uint32_t> by_size(layout.count());
   for (uint32_t k = 0; k < layout.count(); ++k) by_size[k] = k;
   std::stable_sort(by_size.begin(), by_size.end(), [&](uint32_t a, uint32_t b) {
     return layout.vertices[a].size() > layout.vertices[b].size();
   });
-  std::vector<std::vector<uint32_t>> lanes(kClusterLanes);
+  ClusterOrder order;
+  order.last = by_size.back();
+  by_size.pop_back();
+  order.lanes.resize(kClusterLanes);
   std::vector<size_t> lane_vertices(kClusterLanes, 0);
   for (uint32_t k : by_size) {
     const size_t lane = size_t(std::min_element(lane_vertices.begin(), lane_vertices.end()) - lane_vertices.begin());
-    lanes[lane].push_back(k);
+    order.lanes[lane].push_back(k);
     lane_vertices[lane] += layout.vertices[k].size();
   }
-  for (std::vector<uint32_t>& lane : lanes) std::sort(lane.begin(), lane.end());
-  return lanes;
+  return order;
 }
 
 // A segment as its vertex clusters' encodes, each over its own vertices and triangles with its share (by vertices)
@@ -319,27 +328,40 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
                                const RateControlFixed& fixed, ClusterLayout layout,
                                const TraversalPlan& mesh_plan, int threads, EncodeProgress& progress) {
   std::vector<EncodedSegment> parts(layout.count());
-  const std::vector<std::vector<uint32_t>> lanes = cluster_lanes(layout);
+  auto encode_cluster = [&](uint32_t k, double share_value, int cluster_threads) {
+    const uint32_t n = uint32_t(layout.vertices[k].size());
+    const std::vector<float> own = frames_at(frames, where.frame_count, where.vertices, layout.vertices[k]);
+    RateGoal share = goal;
+    if (goal.kind != RateGoal::Kind::kMaxError) share.value = share_value;
+    const SegmentFrames part{own.data(), where.first_frame, where.frame_count, n, where.index, /*cluster_part=*/true};
+    TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), where.frame_count, n), cluster_threads);
+    parts[k] = encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], cluster_threads,
+                              progress);
+  };
+  auto spent = [&](uint32_t k) {
+    const SegmentEncoding& e = parts[k].encoding;
+    return goal.kind == RateGoal::Kind::kSquaredError ? e.squared_error
+           : goal.kind == RateGoal::Kind::kBytes      ? double(e.bytes())
+                                                      : 0.0;
+  };
+  const ClusterOrder order = cluster_order(layout);
   const bool side_by_side = threads >= 2 && threads < 4;
-  const int inner = side_by_side ? 1 : threads;
-  parallel_for(int64_t(lanes.size()), side_by_side ? int(lanes.size()) : 1, [&](int64_t l) {
+  parallel_for(int64_t(order.lanes.size()), side_by_side ? int(order.lanes.size()) : 1, [&](int64_t l) {
+    const std::vector<uint32_t>& lane = order.lanes[size_t(l)];
     uint32_t vertices_left = 0;
-    for (uint32_t k : lanes[size_t(l)]) vertices_left += uint32_t(layout.vertices[k].size());
+    for (uint32_t k : lane) vertices_left += uint32_t(layout.vertices[k].size());
     double left = goal.value * vertices_left / where.vertices;
-    for (uint32_t k : lanes[size_t(l)]) {
+    for (uint32_t k : lane) {
       const uint32_t n = uint32_t(layout.vertices[k].size());
-      const std::vector<float> own = frames_at(frames, where.frame_count, where.vertices, layout.vertices[k]);
-      RateGoal share = goal;
-      if (goal.kind != RateGoal::Kind::kMaxError) share.value = left * n / vertices_left;
+      encode_cluster(k, left * n / vertices_left, side_by_side ? 1 : threads);
       vertices_left -= n;
-      const SegmentFrames part{own.data(), where.first_frame, where.frame_count, n, where.index, /*cluster_part=*/true};
-      TrajectoryGram gram = trajectory_gram(TrajectoryView(own.data(), where.frame_count, n), inner);
-      parts[k] = encode_segment(own.data(), part, std::move(gram), share, fixed, layout.plans[k], inner, progress);
-      const SegmentEncoding& e = parts[k].encoding;
-      if (goal.kind == RateGoal::Kind::kSquaredError) left = std::max(0.0, left - e.squared_error);
-      if (goal.kind == RateGoal::Kind::kBytes) left = std::max(0.0, left - double(e.bytes()));
+      left = std::max(0.0, left - spent(k));
     }
   });
+  double left = goal.value;
+  for (uint32_t k = 0; k < layout.count(); ++k)
+    if (k != order.last) left -= spent(k);
+  encode_cluster(order.last, std::max(0.0, left), threads);
   return combined(parts, where, std::move(layout), mesh_plan, threads);
 }
 
