@@ -618,6 +618,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
         labels = cluster_vertices(where.positions, where.frame_count, V, clusters_asked, &made);
       if (made == 1 && planner_precision == GramPrecision::kSingle)  // (rare: too few distinct positions)
         p.gram = trajectory_gram(TrajectoryView(where.positions, where.frame_count, V), inner);
+      if (made > 1) p.gram = TrajectoryGram();  // the clusters make their own: (3F)^2 doubles less while they run
       encoded[size_t(s)] =
           made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
                                      cluster_layout(connectivity, std::move(labels), made, inner), plan, inner, progress)
