@@ -288,9 +288,10 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 }
 
 // Clusters are encoded in two lanes of about equal vertex counts (largest cluster first, each to the lane with
-// fewer vertices so far; in a lane, larger first), side by side on two or three threads (each on one: a cluster's
-// own encode gains only 1.33x from a second thread, chickenCrossing's four clusters 0.50 -> 0.38 s), one after the
-// other with every thread otherwise (nested OpenMP regions would run on one). Each lane has its share of the goal and
+// fewer vertices so far; in a lane, larger first), side by side on two or three threads, each cluster on one (a small
+// cluster's encode gains little from a second thread: the 1000 x 35k clip's 44 clusters 18-19 -> 15 s, pjump's 20
+// 1.55 -> 1.36 s, chickenCrossing's four 0.42-0.52 -> 0.42-0.47 s), one after the other with every thread otherwise
+// (nested OpenMP regions would run on one). Each lane has its share of the goal and
 // passes its slack from cluster to cluster. The smallest cluster is kept back as the last one: encoded once both
 // lanes are done, with what they left, so that no lane's slack is lost (with two lanes each ending on its own,
 // cesiumman, whose one lane is a single cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7%
@@ -345,7 +346,8 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
                                                       : 0.0;
   };
   const ClusterOrder order = cluster_order(layout);
-  const bool side_by_side = threads >= 2 && threads < 4;
+  // (with two clusters one lane is empty: the other then has every thread)
+  const bool side_by_side = threads >= 2 && threads < 4 && !order.lanes[1].empty();
   parallel_for(int64_t(order.lanes.size()), side_by_side ? int(order.lanes.size()) : 1, [&](int64_t l) {
     const std::vector<uint32_t>& lane = order.lanes[size_t(l)];
     uint32_t vertices_left = 0;
