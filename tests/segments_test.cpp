@@ -121,13 +121,15 @@ TEST(Segments, PlannerPlansTheSameFromASinglePrecisionGram) {
       for (float& m : mode) m = 0.02f * normal(random);
       for (uint32_t f = half * 100; f < half * 100 + 100; ++f)
         for (uint32_t v = 0; v < a.vertices; ++v)
-          for (int c = 0; c < 3; ++c) a.vertex(f, v)[c] += mode[size_t(v) * 3 + c] * float(std::cos(0.3 * (k + 1) * f + k));
+          for (int c = 0; c < 3; ++c)
+            a.vertex(f, v)[c] += mode[size_t(v) * 3 + c] * float(std::cos(0.3 * (k + 1) * f + k));
     }
   const Window window{{0, a.frames}, {}};
   const double energy = trajectory_gram(TrajectoryView(a.positions.data(), a.frames, a.vertices), 1).matrix.trace();
   std::set<size_t> segment_counts;
   for (double share : {1e-1, 1e-3, 1e-6}) {  // one PCA, two halves, one PCA
-    const std::vector<PlannedSegment> exact = plan_segments(a.positions.data(), window, a.vertices, share * energy, 0, 2);
+    const std::vector<PlannedSegment> exact =
+        plan_segments(a.positions.data(), window, a.vertices, share * energy, 0, 2);
     const std::vector<PlannedSegment> single = plan_segments(a.positions.data(), window, a.vertices, share * energy, 0,
                                                              2, ClipSharing::kAuto, GramPrecision::kSingle);
     ASSERT_EQ(single.size(), exact.size()) << share;

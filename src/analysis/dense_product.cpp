@@ -93,7 +93,8 @@ void add_lower_row_gram_any(const Eigen::Ref<const Matrix>& a, Eigen::Ref<Matrix
   if (a.rows() == 0 || a.cols() == 0) return;
 #ifdef COBRA_HAVE_OPENBLAS
   if (openblas_usable()) {
-    on_one_thread([&] { blas_syrk(int(a.rows()), int(a.cols()), a.data(), int(a.outerStride()), c.data(), int(c.outerStride())); });
+    on_one_thread(
+        [&] { blas_syrk(int(a.rows()), int(a.cols()), a.data(), int(a.outerStride()), c.data(), int(c.outerStride())); });
     return;
   }
 #endif

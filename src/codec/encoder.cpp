@@ -291,11 +291,11 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 // fewer vertices so far; in a lane, larger first), side by side on two or three threads, each cluster on one (a small
 // cluster's encode gains little from a second thread: the 1000 x 35k clip's 44 clusters 18-19 -> 15 s, pjump's 20
 // 1.55 -> 1.36 s, chickenCrossing's four 0.42-0.52 -> 0.42-0.47 s), one after the other with every thread otherwise
-// (nested OpenMP regions would run on one). Each lane has its share of the goal and
-// passes its slack from cluster to cluster. The smallest cluster is kept back as the last one: encoded once both
-// lanes are done, with what they left, so that no lane's slack is lost (with two lanes each ending on its own,
-// cesiumman, whose one lane is a single cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7%
-// more bytes at KG 0.5 and 1). The lanes, not the thread count, fix every share: the stream is the same for any count.
+// (nested OpenMP regions would run on one). Each lane has its share of the goal and passes its slack from cluster to
+// cluster. The smallest cluster is kept back as the last one: encoded once both lanes are done, with what they left,
+// so that no lane's slack is lost (with two lanes each ending on its own, cesiumman, whose one lane is a single
+// cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7% more bytes at KG 0.5 and 1). The lanes,
+// not the thread count, fix every share: the stream is the same for any count.
 constexpr size_t kClusterLanes = 2;
 
 struct ClusterOrder {
@@ -588,7 +588,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                                    " bytes cannot hold even the connectivity (" +
                                                    std::to_string(fixed_bytes) + " bytes)");
   }
-  // Vertex clusters make their own Grams, so the planner's only feed its model: in float32 then, twice as fast.
+  // Vertex clusters make their own Grams, so the planner's only feed its model: in float32 then, 1.5-2x as fast.
   const GramPrecision planner_precision = clusters_asked > 1 && V > 1 ? GramPrecision::kSingle : GramPrecision::kDouble;
   for (const Window& planned_window : windows) {
     const FrameRun& window = planned_window.run;
