@@ -288,10 +288,10 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 }
 
 // Clusters are encoded in two lanes of about equal vertex counts (largest cluster first, each to the lane with
-// fewer vertices so far; in a lane, larger first), side by side on two or three threads, each cluster on one (a small
-// cluster's encode gains little from a second thread: the 1000 x 35k clip's 44 clusters 18-19 -> 15 s, pjump's 20
-// 1.55 -> 1.36 s, chickenCrossing's four 0.42-0.52 -> 0.42-0.47 s), one after the other with every thread otherwise
-// (nested OpenMP regions would run on one). Each lane has its share of the goal and passes its slack from cluster to
+// fewer vertices so far; in a lane, larger first). Balanced lanes run side by side on two or three threads, each
+// cluster on one (a small cluster's encode gains little from a second thread: the 1000 x 35k clip's 44 clusters
+// 18-19 -> 15 s, pjump's 20 1.55 -> 1.36 s, chickenCrossing's four 0.42-0.52 -> 0.42-0.47 s); otherwise one after the
+// other with every thread (nested OpenMP regions would run on one). Each lane has its share of the goal and passes its slack from cluster to
 // cluster. The smallest cluster is kept back as the last one: encoded once both lanes are done, with what they left,
 // so that no lane's slack is lost (with two lanes each ending on its own, cesiumman, whose one lane is a single
 // cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7% more bytes at KG 0.5 and 1). The lanes,
@@ -300,7 +300,18 @@ constexpr size_t kClusterLanes = 2;
 
 struct ClusterOrder {
   std::vector<std::vector<uint32_t>> lanes;
+  std::vector<size_t> lane_vertices;
   uint32_t last = 0;  // encoded after the lanes
+  // Whether the lanes are close enough in size to gain from running side by side, each cluster on one thread. With
+  // per-cluster times in proportion to vertices, side by side takes max(A, B) against (A + B) / S one after the
+  // other with S the gain of a second thread inside a cluster (1.3-2, the larger the cluster the more): a wash for
+  // chickenCrossing's 1055 against 1467, a loss for cesiumman's 742 against 2308 (KG 0.3 encode 188 -> 231 ms).
+  bool balanced() const {
+    const size_t low = *std::min_element(lane_vertices.begin(), lane_vertices.end());
+    const size_t high = *std::max_element(lane_vertices.begin(), lane_vertices.end());
+    return low >= kBalancedLanes * double(high);
+  }
+  static constexpr double kBalancedLanes = 0.7;
 };
 
 ClusterOrder cluster_order(const ClusterLayout& layout) {
@@ -313,7 +324,8 @@ ClusterOrder cluster_order(const ClusterLayout& layout) {
   order.last = by_size.back();
   by_size.pop_back();
   order.lanes.resize(kClusterLanes);
-  std::vector<size_t> lane_vertices(kClusterLanes, 0);
+  order.lane_vertices.assign(kClusterLanes, 0);
+  std::vector<size_t>& lane_vertices = order.lane_vertices;
   for (uint32_t k : by_size) {
     const size_t lane = size_t(std::min_element(lane_vertices.begin(), lane_vertices.end()) - lane_vertices.begin());
     order.lanes[lane].push_back(k);
@@ -346,8 +358,7 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
                                                       : 0.0;
   };
   const ClusterOrder order = cluster_order(layout);
-  // (with two clusters one lane is empty: the other then has every thread)
-  const bool side_by_side = threads >= 2 && threads < 4 && !order.lanes[1].empty();
+  const bool side_by_side = threads >= 2 && threads < 4 && order.balanced();
   parallel_for(int64_t(order.lanes.size()), side_by_side ? int(order.lanes.size()) : 1, [&](int64_t l) {
     const std::vector<uint32_t>& lane = order.lanes[size_t(l)];
     uint32_t vertices_left = 0;
