@@ -1,13 +1,17 @@
 // The encoder's dense kernels against Eigen's own, on the shapes the encoder runs (src/analysis/): the figures behind
-// the comments of dense_product.hpp, trajectory_pca.cpp's Gram tile and symmetric_eigen.hpp.
+// the comments of dense_product.hpp, trajectory_pca's Gram tile, float32 Gram and Krylov size, and symmetric_eigen.hpp.
 // Run: build/bench/cobra_dense_bench (counters: GFMA/s for products).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
+#include <filesystem>
 
 #include "analysis/blocked_products.hpp"
 #include "analysis/dense_product.hpp"
 #include "analysis/symmetric_eigen.hpp"
+#include "analysis/trajectory_pca.hpp"
+#include "bench_data.hpp"
+#include "cobra/io.hpp"
 
 namespace {
 
@@ -97,8 +101,41 @@ void BM_PairsCobra(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cobra::symmetric_eigenpairs(g, wanted).vectors.data());
 }
 
+// trajectory_gram on chickenCrossing's shape (400 frames x 3,030 vertices: a 1200-square row Gram) on two threads,
+// in double (range 0) and float32 (range 1, the segment planner's when vertex clusters follow).
+void BM_TrajectoryGram(benchmark::State& state) {
+  constexpr uint32_t kFrames = 400, kVertices = 3030;
+  const Eigen::VectorXf frames = Eigen::VectorXf::Random(Eigen::Index(kFrames) * kVertices * 3);
+  const cobra::TrajectoryView x(frames.data(), kFrames, kVertices);
+  const auto precision = state.range(0) ? cobra::GramPrecision::kSingle : cobra::GramPrecision::kDouble;
+  for (auto _ : state) benchmark::DoNotOptimize(cobra::trajectory_gram(x, 2, precision).matrix.data());
+  state.SetLabel(state.range(0) ? "float32" : "double");
+  fma_rate(state, 0.5 * 1200.0 * 1200.0 * kVertices);
+}
+
+// The leading 100 eigenvalues of chickenCrossing's 1200-square window Gram by Lanczos on two threads: what the segment
+// planner asks of that window (trajectory_pca.cpp's Krylov size).
+void BM_LeadingEigenvalues(benchmark::State& state) {
+  const std::filesystem::path dir = cobra::bench::data_directory() / "chickenCrossing";
+  if (!std::filesystem::exists(dir / "chickenCrossing.pc2")) {
+    state.SkipWithError(("chickenCrossing is not in COBRA_DATA (" + dir.parent_path().string() + ")").c_str());
+    return;
+  }
+  const cobra::Animation a =
+      cobra::read_animation((dir / "chickenCrossing.pc2").string(), (dir / "chickenCrossing.obj").string());
+  const cobra::TrajectoryGram window =
+      cobra::trajectory_gram(cobra::TrajectoryView(a.positions.data(), a.frames, a.vertices), 2);
+  for (auto _ : state) {
+    cobra::TrajectoryGram g{window.matrix, true, {}, {}};
+    cobra::find_leading_eigenvalues(g, 100, 2);
+    benchmark::DoNotOptimize(g.leading_eigenvalues.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_TrajectoryGram)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LeadingEigenvalues)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ProductEigen)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProductMultiply)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GramTiles)->Arg(192)->Arg(384)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -94,24 +94,22 @@ TEST(Clusters, EachClusterDecodesToWhatTheEncoderMeasured) {
   EXPECT_LT(off, 0.05 * size);
 }
 
-// The combined view (a means column per cluster, then every cluster's vectors) evaluates, in order of i, to the
-// decoded floats at every vertex of both clusters, and its coefficients are zero off each column's cluster.
-// The report's errors are those kg_error and max_vertex_error give on the decoded frames, to the bit: summed over
-// the whole mesh in vertex order, not cluster by cluster. The example tool's sheet, with its default clusters.
-// Clusters are encoded in two lanes, side by side on two or three threads and one after the other otherwise: the
-// lanes fix the goals' shares, so every thread count writes the same stream, for each kind of goal, and the goal holds.
+// Clusters are encoded in two lanes, side by side on two or three threads when they balance and one after the other
+// otherwise: the lanes fix the goals' shares, so every thread count writes the same stream, for each kind of goal,
+// and the goal holds. Five clusters of about equal size: four in two balanced lanes (side by side on two threads),
+// the smallest after them.
 TEST(Clusters, StreamIsTheSameForAnyThreadCount) {
   const Animation a = interleaved(two_parts(60));
   for (int goal = 0; goal < 3; ++goal) {
     EncodeOptions o;
-    o.clusters = 3;  // a lane of two clusters, passing slack from one to the other
+    o.clusters = 5;
     if (goal == 0) o.target_kg = 0.2;
     if (goal == 1) o.target_max_error = 0.01;
     if (goal == 2) o.target_bytes = 6000;
     o.threads = 1;
     EncodeReport report;
     const std::vector<uint8_t> one = encode(a, o, &report);
-    ASSERT_EQ(report.clusters, 3u);
+    ASSERT_EQ(report.clusters, 5u);
     EXPECT_TRUE(report.target_met) << "goal " << goal;
     for (int threads : {2, 3, 4}) {
       o.threads = threads;
@@ -120,6 +118,8 @@ TEST(Clusters, StreamIsTheSameForAnyThreadCount) {
   }
 }
 
+// The report's errors are those kg_error and max_vertex_error give on the decoded frames, to the bit: summed over
+// the whole mesh in vertex order, not cluster by cluster. The example tool's sheet, with its default clusters.
 TEST(Clusters, ReportedErrorsAreThoseOfTheDecodedFrames) {
   procedural::SheetOptions sheet;
   sheet.columns = 60, sheet.rows = 40, sheet.frames = 120, sheet.components = 2;
@@ -132,6 +132,8 @@ TEST(Clusters, ReportedErrorsAreThoseOfTheDecodedFrames) {
   EXPECT_EQ(max_vertex_error(a, all), report.max_error);
 }
 
+// The combined view (a means column per cluster, then every cluster's vectors) evaluates, in order of i, to the
+// decoded floats at every vertex of both clusters, and its coefficients are zero off each column's cluster.
 TEST(Clusters, SegmentViewEvaluatesToTheDecodedFrames) {
   const Animation a = two_parts(40);
   EncodeOptions o;

@@ -49,8 +49,8 @@ class SymmetricProduct {
 
 // The k leading pairs; empty if Lanczos did not converge (the caller then solves fully). A Krylov space of 1.5 k + 8
 // vectors, not the 2 k + 1 Spectra suggests: a few more restarts, but fewer products in all and a cheaper
-// orthogonalisation (n ncv^2 per restart): the Lanczos time of the KG 0.3 encodes of chickenCrossing, pjump and samba
-// -5%, -10% and -30% (summed per-call timers, three runs each).
+// orthogonalisation (n ncv^2 per restart): chickenCrossing's window, its 100 leading eigenvalues, 62-83 -> 57-59 ms
+// (cobra_dense_bench BM_LeadingEigenvalues, three runs each in turn).
 Eigenpairs partial_solve(const Eigen::MatrixXd& gram, Eigen::Index k, int threads) {
   SymmetricProduct op(gram, threads);
   const Eigen::Index n = gram.rows();

@@ -42,9 +42,10 @@ struct TrajectoryGram {
   Eigen::VectorXd leading_eigenvalues;  // decreasing, as many as were computed so far (none yet: empty)
   Eigen::MatrixXd leading_eigenvectors;  // theirs, when a partial solve found them (a full one: empty)
 };
-// kSingle: X X^T's products in float32, 1.5-2x as fast (chickenCrossing's window, 1200^2 over 3,030 vertices:
-// 0.10-0.14 -> 0.07 s), for a Gram whose eigenvalues only feed a model (the segment planner's when vertex clusters
-// make their own). Its entries are then good to about 1e-6 of the largest; X^T X is always summed in double.
+// kSingle: X X^T's products in float32, about twice as fast (chickenCrossing's shape, 1200^2 over 3,030 vertices:
+// 73.6 -> 39.3 ms, cobra_dense_bench BM_TrajectoryGram), for a Gram whose eigenvalues only feed a model (the segment
+// planner's when vertex clusters make their own). Its entries are then good to about 1e-6 of the largest; X^T X is
+// always summed in double.
 enum class GramPrecision { kDouble, kSingle };
 TrajectoryGram trajectory_gram(const TrajectoryView& x, int threads, GramPrecision precision = GramPrecision::kDouble);
 

@@ -77,14 +77,12 @@ Decoder::Segment segment_view(const DecodedSegment& segment, uint32_t vertices, 
 }
 
 void make_cluster_floats(const DecodedSegment& segment, ClusterViewCopy& copy) {
-  if (!segment.layout.clustered()) return;
   copy.scratch.resize(segment.clusters.size());
   for (size_t k = 0; k < segment.clusters.size(); ++k)
     copy.coefficients.push_back(segment.clusters[k].float_coefficients(copy.scratch[k]));
 }
 
-Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy,
-                              const float* whole_coefficients) {
+Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy) {
   const SegmentModel& m = segment.clusters[index];
   Decoder::Cluster c;
   c.vertices = m.vertices;
@@ -92,7 +90,7 @@ Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, con
   c.basis = m.basis.data();
   c.means = m.means.data();
   c.vertex = segment.layout.clustered() ? segment.layout.vertices[index].data() : nullptr;
-  c.coefficients = segment.layout.clustered() ? copy.coefficients[index] : whole_coefficients;
+  c.coefficients = copy.coefficients[index];
   return c;
 }
 

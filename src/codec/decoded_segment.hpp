@@ -48,14 +48,12 @@ struct ClusterViewCopy {
   std::vector<std::vector<float>> scratch;
   std::vector<const float*> coefficients;  // per cluster
 };
-// Fills `copy` for a segment with clusters (its clusters' float coefficients); nothing for a segment of one.
+// Fills `copy` with each of the segment's models' float coefficients (a segment without clusters has one model).
 void make_cluster_floats(const DecodedSegment& segment, ClusterViewCopy& copy);
 
 // Cluster `index` of the segment (the caller has checked it): its vertices (null without clusters: every vertex) and
-// model, the coefficients from `copy` (make_cluster_floats) or, for a segment of one cluster, `whole_coefficients`:
-// its segment_view's, which are that model's.
-Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy,
-                              const float* whole_coefficients);
+// model, the coefficients from `copy` (make_cluster_floats).
+Decoder::Cluster cluster_view(const DecodedSegment& segment, uint32_t index, const ClusterViewCopy& copy);
 
 // The index checks of cluster(): kInvalidArgument naming the segment's count.
 void check_cluster_index(const DecodedSegment& segment, uint32_t segment_index, uint32_t index);

@@ -27,7 +27,7 @@ struct Decoder::State {
   mutable std::vector<SegmentViewCopy> view_copies;
   mutable std::vector<Decoder::Segment> views;
   std::unique_ptr<std::once_flag[]> views_once;
-  // The same for cluster(): per clustered segment, each cluster's coefficients as floats.
+  // The same for cluster(): per segment, each cluster's coefficients as floats.
   mutable std::vector<ClusterViewCopy> cluster_copies;
   std::unique_ptr<std::once_flag[]> clusters_once;
 
@@ -176,8 +176,7 @@ Decoder::Cluster Decoder::cluster(uint32_t segment, uint32_t index) const {
   const DecodedSegment& s = st.segment(segment);
   check_cluster_index(s, segment, index);
   std::call_once(st.clusters_once[segment], [&] { make_cluster_floats(s, st.cluster_copies[segment]); });
-  return cluster_view(s, index, st.cluster_copies[segment],
-                      s.layout.clustered() ? nullptr : this->segment(segment).coefficients);
+  return cluster_view(s, index, st.cluster_copies[segment]);
 }
 
 Animation Decoder::decode_all() const {

@@ -289,13 +289,13 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
 
 // Clusters are encoded in two lanes of about equal vertex counts (largest cluster first, each to the lane with
 // fewer vertices so far; in a lane, larger first). Balanced lanes run side by side on two or three threads, each
-// cluster on one (a small cluster's encode gains little from a second thread: the 1000 x 35k clip's 44 clusters
-// 18-19 -> 15 s, pjump's 20 1.55 -> 1.36 s, chickenCrossing's four 0.42-0.52 -> 0.42-0.47 s); otherwise one after the
-// other with every thread (nested OpenMP regions would run on one). Each lane has its share of the goal and passes its slack from cluster to
-// cluster. The smallest cluster is kept back as the last one: encoded once both lanes are done, with what they left,
-// so that no lane's slack is lost (with two lanes each ending on its own, cesiumman, whose one lane is a single
-// cluster of 70% of its vertices, ended 1% under its goal and took 0.5-0.7% more bytes at KG 0.5 and 1). The lanes,
-// not the thread count, fix every share: the stream is the same for any count.
+// cluster on one (a small cluster's encode gains little from a second thread: pjump's 20 clusters, `cobra_enc --kg
+// 0.3` 1.55 -> 1.36 s); otherwise one after the other with every thread (nested OpenMP regions would run on one).
+// Each lane has its share of the goal and passes its slack from cluster to cluster. The smallest cluster is kept back
+// as the last one: encoded once both lanes are done, with what they left, so that no lane's slack is lost (with two
+// lanes each ending on its own, cesiumman, whose one lane is a single cluster of 70% of its vertices, ended 1% under
+// its goal and took 0.5-0.7% more bytes at KG 0.5 and 1). The lanes, not the thread count, fix every share: the
+// stream is the same for any count.
 constexpr size_t kClusterLanes = 2;
 
 struct ClusterOrder {
@@ -305,7 +305,8 @@ struct ClusterOrder {
   // Whether the lanes are close enough in size to gain from running side by side, each cluster on one thread. With
   // per-cluster times in proportion to vertices, side by side takes max(A, B) against (A + B) / S one after the
   // other with S the gain of a second thread inside a cluster (1.3-2, the larger the cluster the more): a wash for
-  // chickenCrossing's 1055 against 1467, a loss for cesiumman's 742 against 2308 (KG 0.3 encode 188 -> 231 ms).
+  // chickenCrossing's 1055 against 1467, a loss for cesiumman's 742 against 2308 (KG 0.3 encode 231 ms side by side,
+  // 181 ms one after the other, in consecutive cobra_codec_bench runs).
   bool balanced() const {
     const size_t low = *std::min_element(lane_vertices.begin(), lane_vertices.end());
     const size_t high = *std::max_element(lane_vertices.begin(), lane_vertices.end());
@@ -599,7 +600,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
                                                    " bytes cannot hold even the connectivity (" +
                                                    std::to_string(fixed_bytes) + " bytes)");
   }
-  // Vertex clusters make their own Grams, so the planner's only feed its model: in float32 then, 1.5-2x as fast.
+  // Vertex clusters make their own Grams, so the planner's only feed its model: in float32 then, about twice as fast.
   const GramPrecision planner_precision = clusters_asked > 1 && V > 1 ? GramPrecision::kSingle : GramPrecision::kDouble;
   for (const Window& planned_window : windows) {
     const FrameRun& window = planned_window.run;

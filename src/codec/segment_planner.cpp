@@ -51,9 +51,9 @@ SegmentationModel model_of(Candidate& c, const std::vector<Eigen::Index>& first_
 }
 
 // A run keeps more vectors than any shorter run inside it: chickenCrossing's window 60 where its halves keep 25
-// and 57, pjump's 126 for 80 and 77, samba's 84 for 65 and 57 (KG 0.3). Asking for 1.75x the most its parts
-// kept spares the Lanczos runs that would find too few and be redone from scratch with twice as many (16-60 ms
-// of a window's plan), at the price of a slightly larger Krylov space when the first ask was enough.
+// and 57, pjump's 126 for 80 and 77, samba's 84 for 65 and 57 (the model's counts at KG 0.3). Asking for 1.75x the
+// most its parts kept spares the Lanczos runs that would find too few and be redone from scratch with twice as many,
+// at the price of a slightly larger Krylov space when the first ask was enough.
 constexpr double kKeptGrowth = 1.75;
 std::vector<Eigen::Index> first_counts_from(const std::vector<FrameRun>& runs, const std::vector<FrameRun>& parts,
                                             const std::vector<uint32_t>& parts_kept) {

@@ -248,9 +248,8 @@ Decoder::Cluster StreamingDecoder::cluster(uint32_t index, uint32_t cluster) {
   cluster_count(index);  // checks the index and loads the segment
   State& st = *state_;
   check_cluster_index(st.held, index, cluster);
-  const bool clustered = st.held.layout.clustered();
-  if (clustered && st.held_clusters.coefficients.empty()) make_cluster_floats(st.held, st.held_clusters);
-  return cluster_view(st.held, cluster, st.held_clusters, clustered ? nullptr : segment(index).coefficients);
+  if (st.held_clusters.coefficients.empty()) make_cluster_floats(st.held, st.held_clusters);
+  return cluster_view(st.held, cluster, st.held_clusters);
 }
 
 void StreamingDecoder::set_threads(int threads) { state_->threads = resolve_thread_count(std::max(threads, 0)); }
