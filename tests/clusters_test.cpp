@@ -1,10 +1,11 @@
-// Vertex clusters (clustered PCA, stream format 6; per segment, in BASE): each cluster's model decodes to what the encoder measured, the
+// Vertex clusters (clustered PCA, since stream format 6; per segment, in BASE): each cluster's model decodes to what the encoder measured, the
 // public view evaluates to the same floats, the labels coder round-trips and refuses bad labels, and parts that move
 // apart cost less apart.
 #include <gtest/gtest.h>
 
 #include <numeric>
 #include <random>
+#include <set>
 
 #include "cobra/cobra.hpp"
 #include "coders/clusters/cluster_labels.hpp"
@@ -246,7 +247,7 @@ TEST(Clusters, LabelsRoundTripAndBadOnesAreRefused) {
 // its vertices (those whose triangles all cross into other clusters included).
 TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
   const LabelledMesh m = labelled_sheet(3);
-  const ClusterLayout layout = cluster_layout(m.connectivity, m.labels, 3);
+  const ClusterLayout layout = cluster_layout(m.connectivity, HalfEdgeMesh(m.connectivity), m.labels, 3);
   ASSERT_EQ(layout.count(), 3u);
   size_t vertices = 0, triangles = 0;
   for (uint32_t k = 0; k < 3; ++k) {
@@ -268,6 +269,55 @@ TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
   for (const Triangle& t : m.connectivity.triangles)
     inside += m.labels[t[0]] == m.labels[t[1]] && m.labels[t[1]] == m.labels[t[2]];
   EXPECT_EQ(triangles, inside);
+}
+
+// A cluster is walked over the whole mesh's half-edges with the faces outside it taken for holes: a cluster of every
+// vertex is the whole mesh's walk, and within a cluster each prediction reads only vertices of the cluster coded
+// before it, each parallelogram made of two of the cluster's triangles.
+TEST(Clusters, ClusterWalksGoOverTheWholeMeshsHalfEdges) {
+  LabelledMesh m = labelled_sheet(3);
+  for (uint32_t v = 0; v < m.labels.size(); ++v) m.labels[v] = uint8_t(v * 3 / m.labels.size());  // bands of rows
+  const HalfEdgeMesh half_edges(m.connectivity);
+  const std::vector<uint8_t> everywhere(m.connectivity.point_vertex.size(), 0);
+  const TraversalPlan whole = plan_part_traversal(m.connectivity, half_edges, everywhere,
+                                                  face_parts(half_edges, everywhere), 0);
+  EXPECT_EQ(whole.order, m.plan.order);
+  EXPECT_EQ(whole.kind, m.plan.kind);
+  EXPECT_EQ(whole.ref_begin, m.plan.ref_begin);
+  EXPECT_EQ(whole.refs, m.plan.refs);
+
+  const ClusterLayout layout = cluster_layout(m.connectivity, half_edges, m.labels, 3);
+  size_t parallelograms = 0;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const TraversalPlan& plan = layout.plans[k];
+    const Connectivity sub = cluster_connectivity(m.connectivity, m.labels, layout.vertices[k], k);
+    std::set<std::array<uint32_t, 3>> faces;
+    for (Triangle t : sub.triangles) {
+      std::sort(t.begin(), t.end());
+      faces.insert(t);
+    }
+    auto is_face = [&](uint32_t a, uint32_t b, uint32_t c) {
+      std::array<uint32_t, 3> t{a, b, c};
+      std::sort(t.begin(), t.end());
+      return faces.count(t) == 1;
+    };
+    std::vector<int64_t> step_of(layout.vertices[k].size(), -1);
+    for (size_t s = 0; s < plan.order.size(); ++s) step_of[plan.order[s]] = int64_t(s);
+    for (size_t s = 0; s < plan.order.size(); ++s)
+      for (uint32_t i = plan.ref_begin[s]; i < plan.ref_begin[s + 1]; ++i) {
+        ASSERT_LT(plan.refs[i], step_of.size()) << "cluster " << k << " reads a vertex of another";
+        EXPECT_LT(step_of[plan.refs[i]], int64_t(s)) << "cluster " << k << " reads a vertex not coded yet";
+      }
+    for (size_t s = 0; s < plan.order.size(); ++s) {
+      if (plan.kind[s] != PredictionKind::kParallelogram) continue;
+      for (uint32_t i = plan.ref_begin[s]; i < plan.ref_begin[s + 1]; i += 3) {
+        const uint32_t a = plan.refs[i], b = plan.refs[i + 1], c = plan.refs[i + 2];
+        EXPECT_TRUE(is_face(plan.order[s], a, b) && is_face(a, b, c)) << "cluster " << k << " step " << s;
+        ++parallelograms;
+      }
+    }
+  }
+  EXPECT_GT(parallelograms, 100u);
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ StreamPrelude read_prelude_header(ByteReader head, const DecodeLimits& limits, D
 void decode_prelude_mesh(StreamPrelude& p, ByteReader connectivity) {
   p.mesh = decode_connectivity(connectivity, p.header.vertices, p.header.triangles);
   connectivity.expect_end();
-  p.plan = plan_traversal(p.mesh);
+  p.half_edges = std::make_shared<const HalfEdgeMesh>(p.mesh);
+  p.plan = plan_traversal(p.mesh, *p.half_edges);
 }
 
 StreamPrelude decode_prelude(ByteReader head, ByteReader connectivity, const DecodeLimits& limits,
@@ -148,7 +149,8 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
     const ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
     const uint32_t count = uint32_t(bases.size());
     segment.layout =
-        cluster_layout(prelude.mesh, decode_cluster_labels(labels, count, prelude.plan, h.vertices), count, threads);
+        cluster_layout(prelude.mesh, *prelude.half_edges, decode_cluster_labels(labels, count, prelude.plan, h.vertices),
+                       count, threads);
   }
   const ClusterLayout& layout = segment.layout;
   // Each cluster's step and bytes in turn, then the clusters decoded side by side (a cluster is mostly one lane,

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "codec/decoded_segment.hpp"
@@ -19,12 +20,13 @@ namespace cobra {
 // Throws kUnsupportedVersion for a required tag this decoder does not know (optional ones are skipped).
 void check_tag_known(const SectionTag& tag);
 
-// What every frame needs, decoded once: the header, the triangles and the coefficient traversal (and the mesh it
-// came from, which a segment's vertex clusters are cut from), and what the optional sections this decoder knows add
-// (clips, attributes, parts, materials). O(V + T) memory.
+// What every frame needs, decoded once: the header, the triangles and the coefficient traversal (and the mesh and
+// half-edges it came from, which a segment's vertex clusters are cut from and walked over), and what the optional
+// sections this decoder knows add (clips, attributes, parts, materials). O(V + T) memory.
 struct StreamPrelude {
   StreamHeader header;
   Connectivity mesh;  // its `triangles` are the output triangles
+  std::shared_ptr<const HalfEdgeMesh> half_edges;
   TraversalPlan plan;
   std::vector<Clip> clips;
   VertexAttributes attributes;

@@ -262,6 +262,7 @@ size_t StreamingDecoder::resident_bytes() const {
   const Connectivity& mesh = st.prelude.mesh;  // the output triangles among it
   bytes += (mesh.point_triangles.size() + mesh.triangles.size()) * sizeof(Triangle) +
            (mesh.point_vertex.size() + mesh.unreferenced.size()) * 4;
+  if (st.prelude.half_edges) bytes += st.prelude.half_edges->bytes();  // what a segment's clusters walk over
   bytes += st.held.bytes() + size_t(st.held_view.basis.size() + st.held_view.means.size()) * sizeof(float) +
            st.held_view.coefficients.size() * sizeof(float);
   for (const std::vector<float>& floats : st.held_clusters.scratch) bytes += floats.size() * sizeof(float);

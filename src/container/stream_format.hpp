@@ -17,7 +17,9 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 //    with twins, predictions across the seams they weld; the traversal most constrained first (older streams are
 //    refused).
 // 6: vertex clusters per segment (labels in BASE), each with its own basis and coefficients in BASE and COEF.
-constexpr uint32_t kFormatVersion = 6;
+// 7: a cluster's traversal walks the whole mesh's half-edges, the faces outside it taken for holes, instead of a
+//    half-edge mesh built of its own triangles (the decoder builds one half-edge mesh, not one per cluster).
+constexpr uint32_t kFormatVersion = 7;
 // Bytes before the first section: the magic, then the version as u32.
 constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
 

@@ -32,13 +32,19 @@ Connectivity cluster_connectivity(const Connectivity& c, const std::vector<uint8
   return sub;
 }
 
-ClusterLayout cluster_layout(const Connectivity& c, std::vector<uint8_t> labels, uint32_t count, int threads) {
+ClusterLayout cluster_layout(const Connectivity& c, const HalfEdgeMesh& mesh, std::vector<uint8_t> labels,
+                             uint32_t count, int threads) {
   ClusterLayout layout;
   layout.vertices.resize(count);
   for (uint32_t v = 0; v < labels.size(); ++v) layout.vertices[labels[v]].push_back(v);
+  std::vector<uint8_t> point_cluster(c.point_vertex.size());
+  for (size_t p = 0; p < point_cluster.size(); ++p) point_cluster[p] = labels[c.point_vertex[p]];
+  const std::vector<uint8_t> face_cluster = face_parts(mesh, point_cluster);
   layout.plans.resize(count);
   parallel_for(count, threads, [&](int64_t k) {
-    layout.plans[size_t(k)] = plan_traversal(cluster_connectivity(c, labels, layout.vertices[size_t(k)], uint32_t(k)));
+    layout.plans[size_t(k)] =
+        plan_part_traversal(cluster_connectivity(c, labels, layout.vertices[size_t(k)], uint32_t(k)), mesh,
+                            point_cluster, face_cluster, uint8_t(k));
   });
   layout.label = std::move(labels);
   return layout;

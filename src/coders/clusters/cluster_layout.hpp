@@ -13,6 +13,7 @@ namespace cobra {
 
 // At most this many clusters in a stream (each costs a basis per segment; the encoder tries far fewer).
 constexpr uint32_t kMaxClusters = 64;
+static_assert(kMaxClusters <= kNoPart, "a cluster index is a part of the mesh's walk (traversal_plan.hpp)");
 
 struct ClusterLayout {
   std::vector<uint8_t> label;                   // cluster of each input vertex; empty: one cluster of all vertices
@@ -25,10 +26,11 @@ struct ClusterLayout {
 
 // The layout of `labels` (each < count, every cluster non-empty: the caller has checked) over `connectivity`: each
 // cluster's mesh is the triangles whose corners all lie in it, over its vertices renumbered in ascending order, and
-// is walked as the whole mesh is (traversal_plan.hpp). Cost O(V + T) plus the plans', which are built side by side
-// on up to `threads` threads.
-ClusterLayout cluster_layout(const Connectivity& connectivity, std::vector<uint8_t> labels, uint32_t count,
-                             int threads = 1);
+// is walked as the whole mesh is, over the whole mesh's half-edges `mesh` with the other faces taken for holes
+// (plan_part_traversal, traversal_plan.hpp): no half-edges are built per cluster. Cost O(V + T) per cluster for its
+// connectivity, plus the walks, which run side by side on up to `threads` threads.
+ClusterLayout cluster_layout(const Connectivity& connectivity, const HalfEdgeMesh& mesh, std::vector<uint8_t> labels,
+                             uint32_t count, int threads = 1);
 
 // The connectivity of cluster `cluster` over its local indices (points: those of the cluster's vertices, in order).
 Connectivity cluster_connectivity(const Connectivity& connectivity, const std::vector<uint8_t>& labels,

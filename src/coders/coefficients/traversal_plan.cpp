@@ -32,9 +32,47 @@ Mesh build_mesh(const Connectivity& c) {
   return mesh;
 }
 
+// Which points and faces a walk covers: every one, or one part's (plan_part_traversal), whose points get indices of
+// their own in order. The half-edges of a part are those with a face of the part on either side; a half-edge whose
+// own face is outside is a boundary of it.
+class WalkedPart {
+ public:
+  static constexpr uint32_t kOutside = UINT32_MAX;
+  explicit WalkedPart(const Mesh& mesh) : mesh_(mesh) {}
+  WalkedPart(const Mesh& mesh, const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
+             uint8_t part)
+      : mesh_(mesh), face_part_(&face_part), part_(part), local_(point_part.size(), kOutside) {
+    for (uint32_t p = 0; p < point_part.size(); ++p)
+      if (point_part[p] == part) {
+        local_[p] = uint32_t(points_.size());
+        points_.push_back(p);
+      }
+  }
+  uint32_t points() const { return face_part_ ? uint32_t(points_.size()) : uint32_t(mesh_.n_vertices()); }
+  uint32_t local(Mesh::VertexHandle h) const { return face_part_ ? local_[size_t(h.idx())] : uint32_t(h.idx()); }
+  Mesh::VertexHandle handle(uint32_t local) const { return Mesh::VertexHandle(int(face_part_ ? points_[local] : local)); }
+  bool has_face(Mesh::HalfedgeHandle h) const {
+    const Mesh::FaceHandle f = mesh_.face_handle(h);
+    return f.is_valid() && (!face_part_ || (*face_part_)[size_t(f.idx())] == part_);
+  }
+  bool has_edge(Mesh::HalfedgeHandle h) const { return has_face(h) || has_face(mesh_.opposite_halfedge_handle(h)); }
+  uint32_t valence(Mesh::VertexHandle h) const {
+    uint32_t n = 0;
+    for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) n += has_edge(out);
+    return n;
+  }
+
+ private:
+  const Mesh& mesh_;
+  const std::vector<uint8_t>* face_part_ = nullptr;  // null: the whole mesh
+  uint8_t part_ = 0;
+  std::vector<uint32_t> local_, points_;  // point -> local index (kOutside), local index -> point
+};
+
 class PlanBuilder {
  public:
-  explicit PlanBuilder(const Connectivity& c) : c_(c), mesh_(build_mesh(c)), coded_(c.vertices, 0) {
+  PlanBuilder(const Connectivity& c, const Mesh& mesh, const WalkedPart& part)
+      : c_(c), mesh_(mesh), part_(part), coded_(c.vertices, 0) {
     plan_.ref_begin.push_back(0);
     for (const Triangle& t : c.triangles)
       if (!is_degenerate(t)) plan_.triangles.push_back(t);
@@ -44,21 +82,22 @@ class PlanBuilder {
   // the shared animations at the KG 0.3 knobs (scripts/fixed_knob_bytes.py), 3.4% at KG 0.1, none larger by more
   // than 0.1%.
   TraversalPlan build() {
-    const uint32_t points = uint32_t(mesh_.n_vertices());
+    const uint32_t points = part_.points();
     std::vector<uint32_t> valence(points);
-    for (uint32_t p = 0; p < points; ++p) valence[p] = uint32_t(mesh_.valence(Mesh::VertexHandle(int(p))));
+    for (uint32_t p = 0; p < points; ++p) valence[p] = part_.valence(part_.handle(p));
     ConstrainedFront front(valence);
     auto code = [&](uint32_t p, bool seed) {
-      const Mesh::VertexHandle h{int(p)};
+      const Mesh::VertexHandle h = part_.handle(p);
       front.visit(p);
       visit(h, seed);
       // One circulation: each outgoing half-edge h -> a finds a (the vertex-vertex order) and, with a face
       // (h, a, b), completes it.
       for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) {
-        const uint32_t a = uint32_t(mesh_.to_vertex_handle(out).idx());
+        if (!part_.has_edge(out)) continue;
+        const uint32_t a = part_.local(mesh_.to_vertex_handle(out));
         front.find(a);
-        if (mesh_.is_boundary(out)) continue;
-        front.complete(a, uint32_t(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(out)).idx()));
+        if (!part_.has_face(out)) continue;
+        front.complete(a, part_.local(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(out))));
       }
     };
     for (uint32_t seed = 0; seed < points; ++seed) {
@@ -77,7 +116,7 @@ class PlanBuilder {
  private:
   static constexpr uint32_t kNone = UINT32_MAX;
 
-  uint32_t vertex_of(Mesh::VertexHandle h) const { return c_.point_vertex[size_t(h.idx())]; }
+  uint32_t vertex_of(Mesh::VertexHandle h) const { return c_.point_vertex[part_.local(h)]; }
   bool is_coded(Mesh::VertexHandle h) const { return coded_[vertex_of(h)] != 0; }
 
   void emit(uint32_t v) {
@@ -101,12 +140,12 @@ class PlanBuilder {
     // the face across edge a-b.
     const size_t start = plan_.refs.size();
     for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) {
-      if (mesh_.is_boundary(out)) continue;
+      if (!part_.has_face(out)) continue;
       Mesh::HalfedgeHandle ab = mesh_.next_halfedge_handle(out);  // a -> b
       Mesh::VertexHandle a = mesh_.from_vertex_handle(ab), b = mesh_.to_vertex_handle(ab);
       if (!is_coded(a) || !is_coded(b)) continue;
       Mesh::HalfedgeHandle ba = mesh_.opposite_halfedge_handle(ab);
-      if (mesh_.is_boundary(ba)) continue;
+      if (!part_.has_face(ba)) continue;
       Mesh::VertexHandle far = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(ba));
       if (!is_coded(far) || vertex_of(far) == v) continue;
       plan_.refs.insert(plan_.refs.end(), {vertex_of(a), vertex_of(b), vertex_of(far)});
@@ -114,15 +153,19 @@ class PlanBuilder {
     if (plan_.refs.size() > start) {
       plan_.kind.push_back(PredictionKind::kParallelogram);
     } else {
-      for (Mesh::VertexHandle n : mesh_.vv_range(h))
+      for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) {
+        if (!part_.has_edge(out)) continue;
+        const Mesh::VertexHandle n = mesh_.to_vertex_handle(out);
         if (is_coded(n) && vertex_of(n) != v) plan_.refs.push_back(vertex_of(n));
+      }
       plan_.kind.push_back(PredictionKind::kNeighbours);
     }
     emit(v);
   }
 
   const Connectivity& c_;
-  Mesh mesh_;
+  const Mesh& mesh_;
+  const WalkedPart& part_;
   std::vector<uint8_t> coded_;
   TraversalPlan plan_;
   uint32_t last_ = kNone, last_seed_ = kNone;
@@ -130,6 +173,49 @@ class PlanBuilder {
 
 }  // namespace
 
-TraversalPlan plan_traversal(const Connectivity& c) { return PlanBuilder(c).build(); }
+struct HalfEdgeMesh::Kernel {
+  Mesh mesh;
+};
+
+HalfEdgeMesh::HalfEdgeMesh(const Connectivity& c) : kernel_(std::make_unique<Kernel>(Kernel{build_mesh(c)})) {}
+HalfEdgeMesh::~HalfEdgeMesh() = default;
+HalfEdgeMesh::HalfEdgeMesh(HalfEdgeMesh&&) noexcept = default;
+HalfEdgeMesh& HalfEdgeMesh::operator=(HalfEdgeMesh&&) noexcept = default;
+
+size_t HalfEdgeMesh::bytes() const {
+  // OpenMesh's arrays: per vertex a point (3 floats) and a half-edge; per half-edge its face, vertex, next and
+  // previous; per face a half-edge.
+  const Mesh& m = kernel_->mesh;
+  return m.n_vertices() * 16 + m.n_halfedges() * 16 + m.n_faces() * 4;
+}
+
+TraversalPlan plan_traversal(const Connectivity& c, const HalfEdgeMesh& mesh) {
+  const WalkedPart everything(mesh.kernel().mesh);
+  return PlanBuilder(c, mesh.kernel().mesh, everything).build();
+}
+
+TraversalPlan plan_traversal(const Connectivity& c) { return plan_traversal(c, HalfEdgeMesh(c)); }
+
+std::vector<uint8_t> face_parts(const HalfEdgeMesh& half_edges, const std::vector<uint8_t>& point_part) {
+  const Mesh& mesh = half_edges.kernel().mesh;
+  std::vector<uint8_t> parts(mesh.n_faces(), kNoPart);
+  for (Mesh::FaceHandle f : mesh.faces()) {
+    Mesh::HalfedgeHandle h = mesh.halfedge_handle(f);
+    const uint8_t part = point_part[size_t(mesh.to_vertex_handle(h).idx())];
+    h = mesh.next_halfedge_handle(h);
+    if (point_part[size_t(mesh.to_vertex_handle(h).idx())] != part) continue;
+    h = mesh.next_halfedge_handle(h);
+    if (point_part[size_t(mesh.to_vertex_handle(h).idx())] != part) continue;
+    parts[size_t(f.idx())] = part;
+  }
+  return parts;
+}
+
+TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh,
+                                  const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
+                                  uint8_t part) {
+  const WalkedPart walked(mesh.kernel().mesh, point_part, face_part, part);
+  return PlanBuilder(part_mesh, mesh.kernel().mesh, walked).build();
+}
 
 }  // namespace cobra

@@ -8,6 +8,7 @@
 // predicted from the one before. Points that are split copies of an already coded vertex cost nothing.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "coders/connectivity/connectivity.hpp"
@@ -30,8 +31,34 @@ struct TraversalPlan {
   std::vector<Triangle> triangles;
 };
 
-// Cost O(T) time and memory.
+// OpenMesh's half-edges over Draco's points (the faces it refuses left out), built once per mesh: the mesh's own walk
+// and each of its vertex clusters' (cluster_layout.hpp) go over it. Building it is most of a walk's cost (add_face).
+class HalfEdgeMesh {
+ public:
+  explicit HalfEdgeMesh(const Connectivity& connectivity);  // O(T)
+  ~HalfEdgeMesh();
+  HalfEdgeMesh(HalfEdgeMesh&&) noexcept;
+  HalfEdgeMesh& operator=(HalfEdgeMesh&&) noexcept;
+  size_t bytes() const;  // what it holds in memory, for a decoder's resident_bytes()
+  struct Kernel;         // (OpenMesh's, in traversal_plan.cpp)
+  const Kernel& kernel() const { return *kernel_; }
+
+ private:
+  std::unique_ptr<Kernel> kernel_;
+};
+
+// Cost O(T) time and memory; the second form without building the half-edges again.
 TraversalPlan plan_traversal(const Connectivity& connectivity);
+TraversalPlan plan_traversal(const Connectivity& connectivity, const HalfEdgeMesh& mesh);
+
+// A part of the mesh walked as a mesh of its own: the points whose point_part is `part`, over the faces whose three
+// corners all are (face_parts), the other faces taken for holes. `part_mesh` is the part's connectivity over its own
+// indices (its points those of the part, in order: cluster_connectivity). Cost O(the part's points and faces).
+constexpr uint8_t kNoPart = 255;
+std::vector<uint8_t> face_parts(const HalfEdgeMesh& mesh, const std::vector<uint8_t>& point_part);  // O(T)
+TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh,
+                                  const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
+                                  uint8_t part);
 
 // What a plan holds in memory (but its triangles), for a decoder's resident_bytes().
 inline size_t plan_bytes(const TraversalPlan& p) {
