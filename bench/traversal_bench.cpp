@@ -1,5 +1,7 @@
 // Building the traversal plan from the connectivity, what opening a stream does before any coefficient: per shared
-// animation, its connectivity coded and decoded as a stream carries it, then plan_traversal timed alone.
+// animation, its connectivity coded and decoded as a stream carries it, then plan_traversal timed alone (plan/), and
+// its two parts: the half-edge mesh (half_edges/) and the walk over one already built (walk/), which is what each
+// vertex cluster costs.
 // Run: COBRA_DATA=../shared/data build/bench/cobra_traversal_bench
 #include <benchmark/benchmark.h>
 
@@ -28,6 +30,23 @@ void register_animation(const std::string& name) {
       benchmark::DoNotOptimize(plan.order.data());
     }
     state.counters["vertices"] = vertices;
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("half_edges/" + name).c_str(), [=](benchmark::State& state) {
+    cobra::ByteReader in(bytes->data(), bytes->size(), "CONN");
+    const cobra::Connectivity c = cobra::decode_connectivity(in, vertices, triangles);
+    for (auto _ : state) {
+      cobra::HalfEdgeMesh mesh(c);
+      benchmark::DoNotOptimize(&mesh);
+    }
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(("walk/" + name).c_str(), [=](benchmark::State& state) {
+    cobra::ByteReader in(bytes->data(), bytes->size(), "CONN");
+    const cobra::Connectivity c = cobra::decode_connectivity(in, vertices, triangles);
+    const cobra::HalfEdgeMesh mesh(c);
+    for (auto _ : state) {
+      cobra::TraversalPlan plan = cobra::plan_traversal(c, mesh);
+      benchmark::DoNotOptimize(plan.order.data());
+    }
   })->Unit(benchmark::kMillisecond);
 }
 

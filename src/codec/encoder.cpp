@@ -636,7 +636,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       if (made > 1) p.gram = TrajectoryGram();  // the clusters make their own: (3F)^2 doubles less while they run
       encoded[size_t(s)] =
           made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
-                                     cluster_layout(connectivity, half_edges, std::move(labels), made, inner), plan, inner, progress)
+                                     cluster_layout(connectivity, half_edges, std::move(labels), made, inner), plan,
+                                     inner, progress)
                    : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner,
                                     progress);
     });

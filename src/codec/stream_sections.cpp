@@ -148,9 +148,8 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
   if (bases.size() > 1) {
     const ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
     const uint32_t count = uint32_t(bases.size());
-    segment.layout =
-        cluster_layout(prelude.mesh, *prelude.half_edges, decode_cluster_labels(labels, count, prelude.plan, h.vertices),
-                       count, threads);
+    std::vector<uint8_t> decoded = decode_cluster_labels(labels, count, prelude.plan, h.vertices);
+    segment.layout = cluster_layout(prelude.mesh, *prelude.half_edges, std::move(decoded), count, threads);
   }
   const ClusterLayout& layout = segment.layout;
   // Each cluster's step and bytes in turn, then the clusters decoded side by side (a cluster is mostly one lane,

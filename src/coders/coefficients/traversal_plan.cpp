@@ -50,7 +50,9 @@ class WalkedPart {
   }
   uint32_t points() const { return face_part_ ? uint32_t(points_.size()) : uint32_t(mesh_.n_vertices()); }
   uint32_t local(Mesh::VertexHandle h) const { return face_part_ ? local_[size_t(h.idx())] : uint32_t(h.idx()); }
-  Mesh::VertexHandle handle(uint32_t local) const { return Mesh::VertexHandle(int(face_part_ ? points_[local] : local)); }
+  Mesh::VertexHandle handle(uint32_t local) const {
+    return Mesh::VertexHandle(int(face_part_ ? points_[local] : local));
+  }
   bool has_face(Mesh::HalfedgeHandle h) const {
     const Mesh::FaceHandle f = mesh_.face_handle(h);
     return f.is_valid() && (!face_part_ || (*face_part_)[size_t(f.idx())] == part_);
