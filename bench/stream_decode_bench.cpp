@@ -1,5 +1,6 @@
 // Decode speed of given stream files on one thread: opening (verification and entropy decoding; also on two threads),
-// every frame, and one frame at a time. The native side of the WebAssembly comparison (web/bench/web_bench.js runs both on the same files).
+// every frame, and one frame at a time; an open also reports the coefficients it decodes per second (each cluster's
+// N_k x V_k). The native side of the WebAssembly comparison (web/bench/web_bench.js runs both on the same files).
 // Run: COBRA_STREAMS=a.cobra,b.cobra build/bench/cobra_stream_decode_bench --benchmark_format=json
 #include <benchmark/benchmark.h>
 
@@ -11,6 +12,18 @@
 
 namespace cobra::bench {
 namespace {
+
+// The coefficients a stream codes: each cluster's N_k x V_k, summed (N_B x V would count, with clusters, the zeros
+// of every vertex outside each vector's cluster).
+double coded_coefficients(const Decoder& d) {
+  double total = 0;
+  for (uint32_t s = 0; s < d.segment_count(); ++s)
+    for (uint32_t k = 0; k < d.cluster_count(s); ++k) {
+      const Decoder::Cluster c = d.cluster(s, k);
+      total += double(c.bases) * c.vertices;
+    }
+  return total;
+}
 
 void counters(benchmark::State& state, const Decoder& d, size_t bytes) {
   state.counters["frames"] = d.frames();
@@ -31,6 +44,9 @@ void register_stream(const std::string& path) {
         benchmark::DoNotOptimize(&d);
       }
       counters(state, *decoder, stream->size());
+      // The measure of an open: coefficients decoded per second (wall time on two threads).
+      state.counters["coefficients_per_s"] =
+          benchmark::Counter(coded_coefficients(*decoder), benchmark::Counter::kIsIterationInvariantRate);
     });
     open->Unit(benchmark::kMillisecond);
     // Wall time on two threads (the second thread's work counts); one thread keeps its plain name for web_bench.js.
