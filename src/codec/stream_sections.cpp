@@ -148,6 +148,9 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
   if (bases.size() > 1) {
     const ByteReader labels(coded.labels.data(), coded.labels.size(), "section BASE/cluster labels");
     const uint32_t count = uint32_t(bases.size());
+    if (!prelude.half_edges)  // (a StreamingDecoder drops them when no BASE prefix declares clusters)
+      throw Error(ErrorCode::kInternal,
+                  "segment " + std::to_string(index) + " has clusters the decoder did not expect");
     std::vector<uint8_t> decoded = decode_cluster_labels(labels, count, prelude.plan, h.vertices);
     segment.layout = cluster_layout(prelude.mesh, *prelude.half_edges, std::move(decoded), count, threads);
   }

@@ -114,6 +114,7 @@ void StreamingDecoder::State::open() {
   for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.tag, payload_reader(bytes, at));
 
   SegmentSectionMap map(prelude.header);
+  bool clustered = false;
   for (size_t i = 0; i < sections.size(); ++i) {
     ByteReader probe(probes[i].data(), probes[i].size(), sections[i].name);
     const uint32_t segment = map.add(sections[i].tag, probe, i);
@@ -123,9 +124,11 @@ void StreamingDecoder::State::open() {
       const SegmentRange& range = prelude.header.segments[segment];
       const uint32_t n = read_basis_count(probe, range, limits), clusters = read_cluster_count(probe, range, n);
       bases = std::max(bases, n + (clusters > 1 ? clusters : 0));
+      clustered = clustered || clusters > 1;
     }
   }
   map.check_complete();
+  if (!clustered) prelude.half_edges.reset();  // only vertex clusters walk them again (about 1 MB per 10k vertices)
   segment_sections.resize(prelude.header.segments.size());
   for (uint32_t s = 0; s < segment_sections.size(); ++s)
     segment_sections[s] = {sections[map.basis(s)], sections[map.coefficients(s)]};

@@ -53,7 +53,8 @@ TraversalPlan plan_traversal(const Connectivity& connectivity, const HalfEdgeMes
 
 // A part of the mesh walked as a mesh of its own: the points whose point_part is `part`, over the faces whose three
 // corners all are (face_parts), the other faces taken for holes. `part_mesh` is the part's connectivity over its own
-// indices (its points those of the part, in order: cluster_connectivity). Cost O(the part's points and faces).
+// indices (its points those of the part, in order: cluster_connectivity). Cost O(P) to number the part's points,
+// then its walk's.
 constexpr uint8_t kNoPart = 255;
 std::vector<uint8_t> face_parts(const HalfEdgeMesh& mesh, const std::vector<uint8_t>& point_part);  // O(T)
 TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh,
