@@ -258,7 +258,7 @@ TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
     std::vector<uint32_t> local(members.size());
     std::iota(local.begin(), local.end(), 0u);
     EXPECT_EQ(order, local) << "cluster " << k << "'s traversal visits each of its vertices once";
-    const Connectivity sub = cluster_connectivity(m.connectivity, m.labels, members, k);
+    const Connectivity sub = cluster_connectivities(m.connectivity, m.labels, layout.vertices)[k];
     for (const Triangle& t : sub.triangles)
       for (uint32_t c : t) ASSERT_EQ(m.labels[members[c]], k);
     vertices += members.size();
@@ -278,9 +278,9 @@ TEST(Clusters, ClusterWalksGoOverTheWholeMeshsHalfEdges) {
   LabelledMesh m = labelled_sheet(3);
   for (uint32_t v = 0; v < m.labels.size(); ++v) m.labels[v] = uint8_t(v * 3 / m.labels.size());  // bands of rows
   const HalfEdgeMesh half_edges(m.connectivity);
-  const std::vector<uint8_t> everywhere(m.connectivity.point_vertex.size(), 0);
-  const TraversalPlan whole = plan_part_traversal(m.connectivity, half_edges, everywhere,
-                                                  face_parts(half_edges, everywhere), 0);
+  const MeshParts everywhere =
+      mesh_parts(half_edges, std::vector<uint8_t>(m.connectivity.point_vertex.size(), 0), 1);
+  const TraversalPlan whole = plan_part_traversal(m.connectivity, half_edges, everywhere, 0);
   EXPECT_EQ(whole.order, m.plan.order);
   EXPECT_EQ(whole.kind, m.plan.kind);
   EXPECT_EQ(whole.ref_begin, m.plan.ref_begin);
@@ -290,7 +290,7 @@ TEST(Clusters, ClusterWalksGoOverTheWholeMeshsHalfEdges) {
   size_t parallelograms = 0;
   for (uint32_t k = 0; k < 3; ++k) {
     const TraversalPlan& plan = layout.plans[k];
-    const Connectivity sub = cluster_connectivity(m.connectivity, m.labels, layout.vertices[k], k);
+    const Connectivity sub = cluster_connectivities(m.connectivity, m.labels, layout.vertices)[k];
     std::set<std::array<uint32_t, 3>> faces;
     for (Triangle t : sub.triangles) {
       std::sort(t.begin(), t.end());

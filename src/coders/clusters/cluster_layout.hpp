@@ -27,13 +27,14 @@ struct ClusterLayout {
 // The layout of `labels` (each < count, every cluster non-empty: the caller has checked) over `connectivity`: each
 // cluster's mesh is the triangles whose corners all lie in it, over its vertices renumbered in ascending order, and
 // is walked as the whole mesh is, over the whole mesh's half-edges `mesh` with the other faces taken for holes
-// (plan_part_traversal, traversal_plan.hpp): no half-edges are built per cluster. Cost O(V + T) per cluster for its
-// connectivity, plus the walks, which run side by side on up to `threads` threads.
+// (plan_part_traversal, traversal_plan.hpp): no half-edges are built per cluster. Cost O(V + T) for the clusters'
+// connectivities together, plus the walks, which run side by side on up to `threads` threads.
 ClusterLayout cluster_layout(const Connectivity& connectivity, const HalfEdgeMesh& mesh, std::vector<uint8_t> labels,
                              uint32_t count, int threads = 1);
 
-// The connectivity of cluster `cluster` over its local indices (points: those of the cluster's vertices, in order).
-Connectivity cluster_connectivity(const Connectivity& connectivity, const std::vector<uint8_t>& labels,
-                                  const std::vector<uint32_t>& cluster_vertices, uint32_t cluster);
+// Each cluster's connectivity over its local indices (points: those of the cluster's vertices, in point order), all
+// in one pass: cluster_vertices[k] is cluster k's vertices ascending (ClusterLayout::vertices). Cost O(V + T).
+std::vector<Connectivity> cluster_connectivities(const Connectivity& connectivity, const std::vector<uint8_t>& labels,
+                                                 const std::vector<std::vector<uint32_t>>& cluster_vertices);
 
 }  // namespace cobra

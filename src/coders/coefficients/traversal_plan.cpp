@@ -32,30 +32,23 @@ Mesh build_mesh(const Connectivity& c) {
   return mesh;
 }
 
-// Which points and faces a walk covers: every one, or one part's (plan_part_traversal), whose points get indices of
+// Which points and faces a walk covers: every one, or one part's (plan_part_traversal), whose points have indices of
 // their own in order. The half-edges of a part are those with a face of the part on either side; a half-edge whose
-// own face is outside is a boundary of it.
+// own face is outside is a boundary of it. (Only the part's points are ever asked for their local index.)
 class WalkedPart {
  public:
-  static constexpr uint32_t kOutside = UINT32_MAX;
   explicit WalkedPart(const Mesh& mesh) : mesh_(mesh) {}
-  WalkedPart(const Mesh& mesh, const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
-             uint8_t part)
-      : mesh_(mesh), face_part_(&face_part), part_(part), local_(point_part.size(), kOutside) {
-    for (uint32_t p = 0; p < point_part.size(); ++p)
-      if (point_part[p] == part) {
-        local_[p] = uint32_t(points_.size());
-        points_.push_back(p);
-      }
+  WalkedPart(const Mesh& mesh, const MeshParts& parts, uint8_t part) : mesh_(mesh), parts_(&parts), part_(part) {}
+  uint32_t points() const { return parts_ ? uint32_t(parts_->points[part_].size()) : uint32_t(mesh_.n_vertices()); }
+  uint32_t local(Mesh::VertexHandle h) const {
+    return parts_ ? parts_->point_local[size_t(h.idx())] : uint32_t(h.idx());
   }
-  uint32_t points() const { return face_part_ ? uint32_t(points_.size()) : uint32_t(mesh_.n_vertices()); }
-  uint32_t local(Mesh::VertexHandle h) const { return face_part_ ? local_[size_t(h.idx())] : uint32_t(h.idx()); }
   Mesh::VertexHandle handle(uint32_t local) const {
-    return Mesh::VertexHandle(int(face_part_ ? points_[local] : local));
+    return Mesh::VertexHandle(int(parts_ ? parts_->points[part_][local] : local));
   }
   bool has_face(Mesh::HalfedgeHandle h) const {
     const Mesh::FaceHandle f = mesh_.face_handle(h);
-    return f.is_valid() && (!face_part_ || (*face_part_)[size_t(f.idx())] == part_);
+    return f.is_valid() && (!parts_ || parts_->face_part[size_t(f.idx())] == part_);
   }
   bool has_edge(Mesh::HalfedgeHandle h) const { return has_face(h) || has_face(mesh_.opposite_halfedge_handle(h)); }
   uint32_t valence(Mesh::VertexHandle h) const {
@@ -66,9 +59,8 @@ class WalkedPart {
 
  private:
   const Mesh& mesh_;
-  const std::vector<uint8_t>* face_part_ = nullptr;  // null: the whole mesh
+  const MeshParts* parts_ = nullptr;  // null: the whole mesh
   uint8_t part_ = 0;
-  std::vector<uint32_t> local_, points_;  // point -> local index (kOutside), local index -> point
 };
 
 class PlanBuilder {
@@ -198,9 +190,17 @@ TraversalPlan plan_traversal(const Connectivity& c, const HalfEdgeMesh& mesh) {
 
 TraversalPlan plan_traversal(const Connectivity& c) { return plan_traversal(c, HalfEdgeMesh(c)); }
 
-std::vector<uint8_t> face_parts(const HalfEdgeMesh& half_edges, const std::vector<uint8_t>& point_part) {
+MeshParts mesh_parts(const HalfEdgeMesh& half_edges, std::vector<uint8_t> point_part, uint32_t parts) {
   const Mesh& mesh = half_edges.kernel().mesh;
-  std::vector<uint8_t> parts(mesh.n_faces(), kNoPart);
+  MeshParts m;
+  m.points.resize(parts);
+  m.point_local.resize(point_part.size());
+  for (uint32_t p = 0; p < point_part.size(); ++p) {
+    std::vector<uint32_t>& points = m.points[point_part[p]];
+    m.point_local[p] = uint32_t(points.size());
+    points.push_back(p);
+  }
+  m.face_part.assign(mesh.n_faces(), kNoPart);
   for (Mesh::FaceHandle f : mesh.faces()) {
     Mesh::HalfedgeHandle h = mesh.halfedge_handle(f);
     const uint8_t part = point_part[size_t(mesh.to_vertex_handle(h).idx())];
@@ -208,15 +208,15 @@ std::vector<uint8_t> face_parts(const HalfEdgeMesh& half_edges, const std::vecto
     if (point_part[size_t(mesh.to_vertex_handle(h).idx())] != part) continue;
     h = mesh.next_halfedge_handle(h);
     if (point_part[size_t(mesh.to_vertex_handle(h).idx())] != part) continue;
-    parts[size_t(f.idx())] = part;
+    m.face_part[size_t(f.idx())] = part;
   }
-  return parts;
+  m.point_part = std::move(point_part);
+  return m;
 }
 
-TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh,
-                                  const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
+TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh, const MeshParts& parts,
                                   uint8_t part) {
-  const WalkedPart walked(mesh.kernel().mesh, point_part, face_part, part);
+  const WalkedPart walked(mesh.kernel().mesh, parts, part);
   return PlanBuilder(part_mesh, mesh.kernel().mesh, walked).build();
 }
 

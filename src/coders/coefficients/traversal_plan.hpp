@@ -51,14 +51,21 @@ class HalfEdgeMesh {
 TraversalPlan plan_traversal(const Connectivity& connectivity);
 TraversalPlan plan_traversal(const Connectivity& connectivity, const HalfEdgeMesh& mesh);
 
-// A part of the mesh walked as a mesh of its own: the points whose point_part is `part`, over the faces whose three
-// corners all are (face_parts), the other faces taken for holes. `part_mesh` is the part's connectivity over its own
-// indices (its points those of the part, in order: cluster_connectivity). Cost O(P) to number the part's points,
-// then its walk's.
+// The mesh's points cut into parts (vertex clusters), with what walking a part needs: each point's index among its
+// part's points, each part's points in order, and each face's part (kNoPart when its corners are in several).
 constexpr uint8_t kNoPart = 255;
-std::vector<uint8_t> face_parts(const HalfEdgeMesh& mesh, const std::vector<uint8_t>& point_part);  // O(T)
-TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh,
-                                  const std::vector<uint8_t>& point_part, const std::vector<uint8_t>& face_part,
+struct MeshParts {
+  std::vector<uint8_t> point_part;
+  std::vector<uint32_t> point_local;
+  std::vector<std::vector<uint32_t>> points;
+  std::vector<uint8_t> face_part;  // per face of the half-edge mesh
+};
+// point_part: each point's part, below `parts`. Cost O(P + T).
+MeshParts mesh_parts(const HalfEdgeMesh& mesh, std::vector<uint8_t> point_part, uint32_t parts);
+// Part `part` walked as a mesh of its own: its points, over the faces of the part, the other faces taken for holes.
+// `part_mesh` is the part's connectivity over its own indices (its points those of the part, in order:
+// cluster_connectivities). Cost O(the part's points and faces).
+TraversalPlan plan_part_traversal(const Connectivity& part_mesh, const HalfEdgeMesh& mesh, const MeshParts& parts,
                                   uint8_t part);
 
 // What a plan holds in memory (but its triangles), for a decoder's resident_bytes().
