@@ -41,7 +41,7 @@ ClusterLayout cluster_layout(const Connectivity& c, const HalfEdgeMesh& mesh, st
   for (uint32_t v = 0; v < labels.size(); ++v) layout.vertices[labels[v]].push_back(v);
   std::vector<uint8_t> point_cluster(c.point_vertex.size());
   for (size_t p = 0; p < point_cluster.size(); ++p) point_cluster[p] = labels[c.point_vertex[p]];
-  const MeshParts parts = mesh_parts(mesh, std::move(point_cluster), count);
+  const MeshParts parts = mesh_parts(mesh, point_cluster, count);
   const std::vector<Connectivity> meshes = cluster_connectivities(c, labels, layout.vertices);
   layout.plans.resize(count);
   parallel_for(count, threads, [&](int64_t k) {

@@ -190,7 +190,7 @@ TraversalPlan plan_traversal(const Connectivity& c, const HalfEdgeMesh& mesh) {
 
 TraversalPlan plan_traversal(const Connectivity& c) { return plan_traversal(c, HalfEdgeMesh(c)); }
 
-MeshParts mesh_parts(const HalfEdgeMesh& half_edges, std::vector<uint8_t> point_part, uint32_t parts) {
+MeshParts mesh_parts(const HalfEdgeMesh& half_edges, const std::vector<uint8_t>& point_part, uint32_t parts) {
   const Mesh& mesh = half_edges.kernel().mesh;
   MeshParts m;
   m.points.resize(parts);
@@ -210,7 +210,6 @@ MeshParts mesh_parts(const HalfEdgeMesh& half_edges, std::vector<uint8_t> point_
     if (point_part[size_t(mesh.to_vertex_handle(h).idx())] != part) continue;
     m.face_part[size_t(f.idx())] = part;
   }
-  m.point_part = std::move(point_part);
   return m;
 }
 

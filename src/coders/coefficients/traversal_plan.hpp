@@ -55,13 +55,12 @@ TraversalPlan plan_traversal(const Connectivity& connectivity, const HalfEdgeMes
 // part's points, each part's points in order, and each face's part (kNoPart when its corners are in several).
 constexpr uint8_t kNoPart = 255;
 struct MeshParts {
-  std::vector<uint8_t> point_part;
   std::vector<uint32_t> point_local;
   std::vector<std::vector<uint32_t>> points;
   std::vector<uint8_t> face_part;  // per face of the half-edge mesh
 };
 // point_part: each point's part, below `parts`. Cost O(P + T).
-MeshParts mesh_parts(const HalfEdgeMesh& mesh, std::vector<uint8_t> point_part, uint32_t parts);
+MeshParts mesh_parts(const HalfEdgeMesh& mesh, const std::vector<uint8_t>& point_part, uint32_t parts);
 // Part `part` walked as a mesh of its own: its points, over the faces of the part, the other faces taken for holes.
 // `part_mesh` is the part's connectivity over its own indices (its points those of the part, in order:
 // cluster_connectivities). Cost O(the part's points and faces).
