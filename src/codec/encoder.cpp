@@ -362,8 +362,7 @@ EncodedSegment encode_clusters(const float* frames, const SegmentFrames& where, 
   const bool side_by_side = threads >= 2 && threads < 4 && order.balanced();
   parallel_for(int64_t(order.lanes.size()), side_by_side ? int(order.lanes.size()) : 1, [&](int64_t l) {
     const std::vector<uint32_t>& lane = order.lanes[size_t(l)];
-    uint32_t vertices_left = 0;
-    for (uint32_t k : lane) vertices_left += uint32_t(layout.vertices[k].size());
+    size_t vertices_left = order.lane_vertices[size_t(l)];
     double left = goal.value * vertices_left / where.vertices;
     for (uint32_t k : lane) {
       const uint32_t n = uint32_t(layout.vertices[k].size());

@@ -50,7 +50,10 @@ class WalkedPart {
     const Mesh::FaceHandle f = mesh_.face_handle(h);
     return f.is_valid() && (!parts_ || parts_->face_part[size_t(f.idx())] == part_);
   }
-  bool has_edge(Mesh::HalfedgeHandle h) const { return has_face(h) || has_face(mesh_.opposite_halfedge_handle(h)); }
+  // (Every edge of the whole mesh has a face on one side at least.)
+  bool has_edge(Mesh::HalfedgeHandle h) const {
+    return !parts_ || has_face(h) || has_face(mesh_.opposite_halfedge_handle(h));
+  }
   uint32_t valence(Mesh::VertexHandle h) const {
     uint32_t n = 0;
     for (Mesh::HalfedgeHandle out : mesh_.voh_range(h)) n += has_edge(out);
