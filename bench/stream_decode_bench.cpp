@@ -45,6 +45,7 @@ void register_stream(const std::string& path) {
       }
       counters(state, *decoder, stream->size());
       // The measure of an open: coefficients decoded per second (wall time on two threads).
+      state.counters["coefficients"] = coded_coefficients(*decoder);
       state.counters["coefficients_per_s"] =
           benchmark::Counter(coded_coefficients(*decoder), benchmark::Counter::kIsIterationInvariantRate);
     });
