@@ -17,7 +17,7 @@ set(COBRA_DECODER_SOURCES
   coders/connectivity/mesh_neighbours.cpp
   coders/connectivity/vertex_map.cpp
   coders/connectivity/connectivity_decoder.cpp
-  coders/coefficients/traversal_plan.cpp
+  coders/coefficients/half_edge_mesh.cpp coders/coefficients/traversal_plan.cpp
   coders/coefficients/plan_across_seams.cpp
   coders/coefficients/neighbour_fit.cpp
   coders/coefficients/coefficient_twins.cpp
@@ -84,7 +84,7 @@ if(EMSCRIPTEN)
   # opens streams 2-4x slower). Each file gets exactly one -O (the top-level CMakeLists.txt drops the build type's):
   # emcc lets -Os win over a later -O3.
   set(hot_sources codec/segment_model.cpp coders/coefficients/coefficient_decoder.cpp coders/entropy/symbol_coder.cpp
-                  coders/coefficients/traversal_plan.cpp coders/coefficients/neighbour_fit.cpp)
+                  coders/coefficients/half_edge_mesh.cpp coders/coefficients/traversal_plan.cpp coders/coefficients/neighbour_fit.cpp)
   set(cold_sources ${COBRA_DECODER_SOURCES})
   list(REMOVE_ITEM cold_sources ${hot_sources})
   set(COBRA_WASM_COLD_OPTIMISATION -O2 CACHE STRING "Optimisation of the WebAssembly decoder's other sources")

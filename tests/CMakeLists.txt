@@ -19,6 +19,7 @@ add_executable(cobra_tests
   connectivity_test.cpp
   vertex_map_test.cpp
   traversal_test.cpp
+  half_edge_mesh_test.cpp
   codec_test.cpp
   tools_test.cpp
   real_data_test.cpp

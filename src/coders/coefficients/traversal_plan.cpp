@@ -1,36 +1,12 @@
 #include "coders/coefficients/traversal_plan.hpp"
 
-// GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property containers instantiated here.
-#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning and would warn about the pragma
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-
-#include <OpenMesh/Core/Mesh/PolyConnectivity.hh>
-#include <OpenMesh/Core/Mesh/TriConnectivity.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include "coders/coefficients/constrained_front.hpp"
+#include "coders/coefficients/half_edge_kernel.hpp"
 
 namespace cobra {
 namespace {
 
-using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-
-// OpenMesh refuses complex edges and vertices (add_face returns an invalid handle) and asserts on repeated corners;
-// such faces are left out of the walk (they still come back in the connectivity, only prediction ignores them).
-Mesh build_mesh(const Connectivity& c) {
-  Mesh mesh;
-  const uint32_t points = uint32_t(c.point_vertex.size());
-  // Room for every element first: add_face then never regrows the kernel's arrays (edges: about 1.5 per triangle,
-  // each boundary edge adding a half).
-  mesh.reserve(points, c.point_triangles.size() * 3 / 2 + points, c.point_triangles.size());
-  for (uint32_t p = 0; p < points; ++p) mesh.add_vertex(Mesh::Point(0, 0, 0));
-  for (const Triangle& t : c.point_triangles) {
-    if (is_degenerate(t)) continue;
-    mesh.add_face(Mesh::VertexHandle(int(t[0])), Mesh::VertexHandle(int(t[1])), Mesh::VertexHandle(int(t[2])));
-  }
-  return mesh;
-}
+using Mesh = OpenMeshTriangles;
 
 // Which points and faces a walk covers: every one, or one part's (plan_part_traversal), whose points have indices of
 // their own in order. The half-edges of a part are those with a face of the part on either side; a half-edge whose
@@ -169,22 +145,6 @@ class PlanBuilder {
 };
 
 }  // namespace
-
-struct HalfEdgeMesh::Kernel {
-  Mesh mesh;
-};
-
-HalfEdgeMesh::HalfEdgeMesh(const Connectivity& c) : kernel_(std::make_unique<Kernel>(Kernel{build_mesh(c)})) {}
-HalfEdgeMesh::~HalfEdgeMesh() = default;
-HalfEdgeMesh::HalfEdgeMesh(HalfEdgeMesh&&) noexcept = default;
-HalfEdgeMesh& HalfEdgeMesh::operator=(HalfEdgeMesh&&) noexcept = default;
-
-size_t HalfEdgeMesh::bytes() const {
-  // OpenMesh's arrays: per vertex a point (3 floats) and a half-edge; per half-edge its face, vertex, next and
-  // previous; per face a half-edge.
-  const Mesh& m = kernel_->mesh;
-  return m.n_vertices() * 16 + m.n_halfedges() * 16 + m.n_faces() * 4;
-}
 
 TraversalPlan plan_traversal(const Connectivity& c, const HalfEdgeMesh& mesh) {
   const WalkedPart everything(mesh.kernel().mesh);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "coders/coefficients/half_edge_mesh.hpp"
 #include "coders/connectivity/connectivity.hpp"
 
 namespace cobra {
@@ -29,22 +30,6 @@ struct TraversalPlan {
   // The mesh over input vertices, degenerate triangles left out: what the twin map and the predictions across seams
   // work over (coefficient_twins.hpp, plan_across_seams.hpp).
   std::vector<Triangle> triangles;
-};
-
-// OpenMesh's half-edges over Draco's points (the faces it refuses left out), built once per mesh: the mesh's own walk
-// and each of its vertex clusters' (cluster_layout.hpp) go over it. Building it is most of a walk's cost (add_face).
-class HalfEdgeMesh {
- public:
-  explicit HalfEdgeMesh(const Connectivity& connectivity);  // O(T)
-  ~HalfEdgeMesh();
-  HalfEdgeMesh(HalfEdgeMesh&&) noexcept;
-  HalfEdgeMesh& operator=(HalfEdgeMesh&&) noexcept;
-  size_t bytes() const;  // what it holds in memory, for a decoder's resident_bytes()
-  struct Kernel;         // (OpenMesh's, in traversal_plan.cpp)
-  const Kernel& kernel() const { return *kernel_; }
-
- private:
-  std::unique_ptr<Kernel> kernel_;
 };
 
 // Cost O(T) time and memory; the second form without building the half-edges again.
