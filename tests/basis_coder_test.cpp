@@ -201,15 +201,16 @@ TEST(BasisResiduals, ScaleThatChangesCostsLessThanOneTable) {
   encode_residuals(means, one_table);
   EXPECT_LT(double(out.size()), 0.9 * double(one_table.size())) << one_table.size();
   std::vector<uint8_t> bytes = out.take();
-  ByteReader in(bytes.data(), bytes.size(), "basis residuals");
-  std::vector<int32_t> basis_back(basis.size()), means_back(means.size());
-  decode_basis_residuals(in, kBlock, basis_back, means_back);
+  ByteReader in(bytes.data(), bytes.size(), "BASE");
+  const ByteReader blob = in.get_blob("basis residuals");
   EXPECT_TRUE(in.at_end());
+  std::vector<int32_t> basis_back(basis.size()), means_back(means.size());
+  decode_basis_residuals(blob, kBlock, basis_back, means_back);
   EXPECT_EQ(basis_back, basis);
   EXPECT_EQ(means_back, means);
   // Cut short: refused, not read past the end.
-  for (size_t cut : {size_t(1), bytes.size() / 2, bytes.size() - 1}) {
-    ByteReader truncated(bytes.data(), cut, "basis residuals");
+  for (size_t cut : {size_t(1), blob.remaining() / 2, blob.remaining() - 1}) {
+    ByteReader truncated(blob.cursor(), cut, "basis residuals");
     EXPECT_THROW(decode_basis_residuals(truncated, kBlock, basis_back, means_back), Error) << cut;
   }
 }

@@ -2,6 +2,7 @@
 #include "cobra/decoder.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <mutex>
 
 #include "cobra/error.hpp"
@@ -71,23 +72,21 @@ Decoder::Decoder(const uint8_t* data, size_t size, const DecodeLimits& limits, i
       map.add(sections[i].tag, section_reader(sections[i]), i);
   map.check_complete();
 
-  // The mesh and the first segment's basis need nothing of each other: side by side on two threads (each is
-  // sequential; on chickenCrossing, 4 and 3.6 ms of a 21 ms open).
-  auto basis_of = [&](uint32_t i) {
-    return decode_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, limits,
-                                DecodedExtent::kAllFrames);
+  // The mesh and the first segment's bases need nothing of each other: side by side, and each cluster's basis a task
+  // of its own (each is sequential), so that pjump's 20 do not all queue on the thread the mesh leaves free.
+  auto bases_of = [&](uint32_t i, const std::function<void()>& alongside) {
+    return decode_segment_basis(read_segment_basis(section_reader(sections[map.basis(i)]), i, prelude.header, limits,
+                                                   DecodedExtent::kAllFrames),
+                                st.threads, alongside);
   };
-  SegmentBases first_basis;
-  parallel_for(2, std::min(st.threads, 2), [&](int64_t task) {
-    if (task == 0) decode_prelude_mesh(prelude, section_reader(connectivity));
-    if (task == 1) first_basis = basis_of(0);
-  });
+  SegmentBases first_basis =
+      bases_of(0, [&] { decode_prelude_mesh(prelude, section_reader(connectivity)); });
   for (const Section& s : sections)
     if (is_metadata_tag(s.tag)) read_metadata(prelude, s.tag, section_reader(s));
 
   st.segments.reserve(prelude.header.segments.size());
   for (uint32_t i = 0; i < prelude.header.segments.size(); ++i) {
-    const SegmentBases basis = i == 0 ? std::move(first_basis) : basis_of(i);
+    const SegmentBases basis = i == 0 ? std::move(first_basis) : bases_of(i, {});
     st.segments.push_back(
         decode_segment_coefficients(basis, section_reader(sections[map.coefficients(i)]), i, prelude, st.threads));
     st.bases = std::max(st.bases, st.segments.back().view_bases());

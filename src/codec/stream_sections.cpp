@@ -90,8 +90,8 @@ void SegmentSectionMap::check_complete() const {
       throw Error(ErrorCode::kCorrupt, "segment " + std::to_string(i) + " is missing its basis or coefficients");
 }
 
-SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
-                                  const DecodeLimits& limits, DecodedExtent extent) {
+SegmentBasisBytes read_segment_basis(ByteReader basis_in, uint32_t index, const StreamHeader& h,
+                                     const DecodeLimits& limits, DecodedExtent extent) {
   const SegmentRange range = h.segments[index];
   if (read_segment_index(basis_in, h) != index)
     basis_in.fail("sections of segment " + std::to_string(index) + " name another segment");
@@ -102,9 +102,9 @@ SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const Str
     throw Error(ErrorCode::kLimit, "segment " + std::to_string(index) + "'s model (" + std::to_string(model_floats) +
                                        " floats) exceeds the decoder's limit of " +
                                        std::to_string(limits.max_output_values));
-  SegmentBases coded;
+  SegmentBasisBytes coded;
   if (clusters == 1) {
-    coded.clusters.push_back(decode_basis(basis_in, range.frames, bases));
+    coded.clusters.push_back(read_basis(basis_in, range.frames, bases));
   } else {
     // The labels are decoded with the coefficients (they need the mesh's traversal); here they are only kept.
     const ByteReader blob = basis_in.get_blob("cluster labels");
@@ -115,12 +115,27 @@ SegmentBases decode_segment_basis(ByteReader basis_in, uint32_t index, const Str
       const uint32_t n =
           uint32_t(basis_in.get_count(std::min<uint64_t>(left, 3ull * range.frames), "cluster basis count"));
       left -= n;
-      coded.clusters.push_back(decode_basis(basis_in, range.frames, n));
+      coded.clusters.push_back(read_basis(basis_in, range.frames, n));
     }
     if (left) basis_in.fail("the clusters' basis counts fall short of the segment's");
   }
   basis_in.expect_end();
   return coded;
+}
+
+SegmentBases decode_segment_basis(const SegmentBasisBytes& bytes, int threads, const std::function<void()>& alongside) {
+  SegmentBases decoded;
+  decoded.labels = bytes.labels;
+  decoded.clusters.resize(bytes.clusters.size());
+  const int64_t first = alongside ? 1 : 0;
+  parallel_for(first + int64_t(bytes.clusters.size()), threads, [&](int64_t task) {
+    if (task < first) {
+      alongside();
+    } else {
+      decoded.clusters[size_t(task - first)] = decode_basis(bytes.clusters[size_t(task - first)]);
+    }
+  });
+  return decoded;
 }
 
 namespace {
@@ -184,7 +199,8 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
 DecodedSegment decode_segment(ByteReader basis_in, ByteReader coefficient_in, uint32_t index,
                               const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
                               int threads) {
-  const SegmentBases bases = decode_segment_basis(basis_in, index, prelude.header, limits, extent);
+  const SegmentBases bases =
+      decode_segment_basis(read_segment_basis(basis_in, index, prelude.header, limits, extent), threads);
   return decode_segment_coefficients(bases, coefficient_in, index, prelude, threads);
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -77,14 +78,22 @@ class SegmentSectionMap {
 DecodedSegment decode_segment(ByteReader basis_section, ByteReader coefficient_section, uint32_t index,
                               const StreamPrelude& prelude, const DecodeLimits& limits, DecodedExtent extent,
                               int threads);
-// The same in two steps: the basis of each cluster (from the header alone), then the labels and the coefficients
-// with the prelude's mesh and traversal.
-struct SegmentBases {
-  std::vector<CodedBasis> clusters;  // one without clusters
+// The same in steps: each cluster's basis cut out (from the header alone) and decoded, then the labels and the
+// coefficients with the prelude's mesh and traversal.
+struct SegmentBasisBytes {
+  std::vector<BasisBytes> clusters;  // one without clusters
   std::vector<uint8_t> labels;       // with clusters: their labels as coded (cluster_labels.hpp)
 };
-SegmentBases decode_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
-                                  const DecodeLimits& limits, DecodedExtent extent);
+struct SegmentBases {
+  std::vector<CodedBasis> clusters;
+  std::vector<uint8_t> labels;
+};
+SegmentBasisBytes read_segment_basis(ByteReader basis_section, uint32_t index, const StreamHeader& header,
+                                     const DecodeLimits& limits, DecodedExtent extent);
+// The clusters' bases side by side on up to `threads` threads, and `alongside` (if given) as one more task, started
+// first: what else an open can do meanwhile.
+SegmentBases decode_segment_basis(const SegmentBasisBytes& bytes, int threads,
+                                  const std::function<void()>& alongside = {});
 DecodedSegment decode_segment_coefficients(const SegmentBases& bases, ByteReader coefficient_section, uint32_t index,
                                            const StreamPrelude& prelude, int threads);
 

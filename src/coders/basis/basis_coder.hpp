@@ -51,6 +51,19 @@ CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd&
                             ByteWriter& out);
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
                                    const BasisSteps& steps, const PredictorChoice& predictor, ByteWriter& out);
-CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases);
+
+// A basis's fields as read and its coded values cut out, not yet decoded: a segment's clusters' bases are read one
+// after another, then decoded side by side (read_basis is O(N_B); decode_basis O(N_B F)).
+struct BasisBytes {
+  uint32_t frames = 0, bases = 0;
+  CodedBasis header;  // method, power law, means step, predictor orders; no basis or means yet
+  BasisSteps steps;   // the steps' layout (COBRA: its power law)
+  SignalPredictor predictor = SignalPredictor::kPhysical;  // COBRA: physical, of each vector's order
+  std::vector<std::vector<double>> lpc_weights;            // parametric LPC: the means', then each vector's
+  ByteReader payload{nullptr, 0, "basis"};                 // the range-coded residuals; raw: the values
+};
+BasisBytes read_basis(ByteReader& in, uint32_t frames, uint32_t bases);
+CodedBasis decode_basis(const BasisBytes& bytes);
+CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases);  // both in turn
 
 }  // namespace cobra

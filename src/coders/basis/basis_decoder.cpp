@@ -15,30 +15,22 @@ int read_order(ByteReader& in) {
 }
 
 
-CodedBasis decode_raw(ByteReader& in, size_t rows, uint32_t bases, BasisMethod precision) {
-  CodedBasis coded;
-  coded.method = precision;
-  const size_t value_bytes = precision == BasisMethod::kFloat32 ? 4 : 8;
-  if ((rows * bases + rows) * value_bytes > in.remaining()) in.fail("raw basis is truncated");
+// The raw values (rows x bases, then the means), checked finite.
+CodedBasis decode_raw(const BasisBytes& b) {
+  ByteReader in = b.payload;
+  const size_t rows = size_t(b.frames) * 3;
+  CodedBasis coded = b.header;
   auto get = [&] {
-    double v = precision == BasisMethod::kFloat32 ? double(in.get_f32()) : in.get_f64();
+    double v = coded.method == BasisMethod::kFloat32 ? double(in.get_f32()) : in.get_f64();
     if (!std::isfinite(v)) in.fail("raw basis value is not finite");
     return v;
   };
-  coded.basis.resize(Eigen::Index(rows), bases);
-  for (uint32_t i = 0; i < bases; ++i)
+  coded.basis.resize(Eigen::Index(rows), b.bases);
+  for (uint32_t i = 0; i < b.bases; ++i)
     for (size_t r = 0; r < rows; ++r) coded.basis(Eigen::Index(r), i) = get();
   coded.means.resize(Eigen::Index(rows));
   for (size_t r = 0; r < rows; ++r) coded.means(Eigen::Index(r)) = get();
   return coded;
-}
-
-// The basis vectors' residuals (rows x bases) and the means' (rows).
-void read_residuals(ByteReader& in, size_t rows, uint32_t bases, size_t frames, std::vector<int32_t>& basis,
-                    std::vector<int32_t>& means) {
-  basis.assign(rows * bases, 0);
-  means.assign(rows, 0);
-  decode_basis_residuals(in, frames, basis, means);
 }
 
 double read_step(ByteReader& in, const char* what) {
@@ -47,113 +39,117 @@ double read_step(ByteReader& in, const char* what) {
   return step;
 }
 
-// One signal's predictor as the parametric method sends it.
-struct SignalCoding {
-  int order = 0;
-  std::vector<double> lpc_weights;
-};
-
-SignalCoding read_signal_coding(ByteReader& in, SignalPredictor kind) {
-  SignalCoding c;
-  c.order = in.get_u8();
+// One signal's predictor as the parametric method sends it: its order and, for LPC, its weights.
+int read_signal_coding(ByteReader& in, SignalPredictor kind, std::vector<double>& lpc_weights) {
+  const int order = in.get_u8();
   if (kind == SignalPredictor::kNone) {
-    if (c.order != 0) in.fail("a basis without prediction declares predictor order " + std::to_string(c.order));
-    return c;
+    if (order != 0) in.fail("a basis without prediction declares predictor order " + std::to_string(order));
+    return order;
   }
-  if (c.order < kMinPredictorOrder || c.order > kMaxPredictorOrder) in.fail("predictor order " + std::to_string(c.order));
+  if (order < kMinPredictorOrder || order > kMaxPredictorOrder) in.fail("predictor order " + std::to_string(order));
   if (kind == SignalPredictor::kLpc)
-    for (int t = 0; t < c.order; ++t) {
+    for (int t = 0; t < order; ++t) {
       const double w = in.get_f64();
       if (!std::isfinite(w) || std::fabs(w) > kMaxLpcWeight) in.fail("LPC weight out of range");
-      c.lpc_weights.push_back(w);
+      lpc_weights.push_back(w);
     }
-  return c;
+  return order;
 }
 
-std::vector<int64_t> signal_from_residuals(const SignalCoding& c, SignalPredictor kind, const int32_t* residuals,
-                                           size_t rows, size_t frames, ByteReader& in) {
-  switch (kind) {
-    case SignalPredictor::kNone: return signal_indices_unpredicted(residuals, rows);
-    case SignalPredictor::kLpc: return lpc_indices(c.lpc_weights, residuals, rows, frames, in);
-    default: return signal_indices(c.order, residuals, rows, frames, in);
-  }
-}
-
-CodedBasis decode_parametric(ByteReader& in, uint32_t frames, uint32_t bases) {
-  const size_t rows = size_t(frames) * 3;
-  CodedBasis coded;
-  coded.method = BasisMethod::kParametric;
-  BasisSteps steps;
+void read_parametric(ByteReader& in, BasisBytes& b) {
+  CodedBasis& coded = b.header;
   const uint8_t layout = in.get_u8();
   if (layout > uint8_t(StepLayout::kExplicit)) in.fail("unknown basis step layout " + std::to_string(layout));
-  steps.layout = StepLayout(layout);
-  if (steps.layout == StepLayout::kPowerLaw) {
-    steps.law.k = in.get_f64();
-    steps.law.q = in.get_f64();
-    steps.law.a = in.get_f64();
-    if (!power_law_is_valid(steps.law, bases)) in.fail("basis quantisation constants are not positive and finite");
+  b.steps.layout = StepLayout(layout);
+  if (b.steps.layout == StepLayout::kPowerLaw) {
+    b.steps.law.k = in.get_f64();
+    b.steps.law.q = in.get_f64();
+    b.steps.law.a = in.get_f64();
+    if (!power_law_is_valid(b.steps.law, b.bases)) in.fail("basis quantisation constants are not positive and finite");
   } else {
-    const uint64_t count = steps.layout == StepLayout::kUniform ? 1 : bases;
+    const uint64_t count = b.steps.layout == StepLayout::kUniform ? 1 : b.bases;
     if (count * 8 > in.remaining()) in.fail("basis steps are truncated");
-    for (uint64_t i = 0; i < count; ++i) steps.steps.push_back(read_step(in, "basis quantisation step"));
+    for (uint64_t i = 0; i < count; ++i) b.steps.steps.push_back(read_step(in, "basis quantisation step"));
   }
-  coded.law = steps.law;
+  coded.law = b.steps.law;
   coded.means_step = read_step(in, "means quantisation step");
   const uint8_t kind_byte = in.get_u8();
   if (kind_byte > uint8_t(SignalPredictor::kNone)) in.fail("unknown basis predictor " + std::to_string(kind_byte));
-  const SignalPredictor kind = SignalPredictor(kind_byte);
-  const SignalCoding means_coding = read_signal_coding(in, kind);
-  coded.means_order = means_coding.order;
-  std::vector<SignalCoding> codings;
-  for (uint32_t i = 0; i < bases; ++i) {
-    codings.push_back(read_signal_coding(in, kind));
-    coded.orders.push_back(codings.back().order);
-  }
-  std::vector<int32_t> basis_residuals, means_residuals;
-  read_residuals(in, rows, bases, frames, basis_residuals, means_residuals);
-  coded.basis.resize(Eigen::Index(rows), bases);
-  for (uint32_t i = 0; i < bases; ++i) {
-    std::vector<int64_t> idx = signal_from_residuals(codings[i], kind, basis_residuals.data() + i * rows, rows, frames, in);
-    const double step = steps.step(i + 1);
-    for (size_t r = 0; r < rows; ++r) coded.basis(Eigen::Index(r), i) = double(idx[r]) * step;
-  }
-  std::vector<int64_t> m = signal_from_residuals(means_coding, kind, means_residuals.data(), rows, frames, in);
-  coded.means.resize(Eigen::Index(rows));
-  for (size_t r = 0; r < rows; ++r) coded.means(Eigen::Index(r)) = double(m[r]) * coded.means_step;
-  return coded;
+  b.predictor = SignalPredictor(kind_byte);
+  b.lpc_weights.resize(size_t(b.bases) + 1);
+  coded.means_order = read_signal_coding(in, b.predictor, b.lpc_weights[0]);
+  for (uint32_t i = 0; i < b.bases; ++i) coded.orders.push_back(read_signal_coding(in, b.predictor, b.lpc_weights[i + 1]));
 }
 
-}  // namespace
-
-CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
-  const size_t rows = size_t(frames) * 3;
-  const uint8_t method = in.get_u8();
-  if (method == uint8_t(BasisMethod::kFloat32) || method == uint8_t(BasisMethod::kFloat64))
-    return decode_raw(in, rows, bases, BasisMethod(method));
-  if (method == uint8_t(BasisMethod::kParametric)) return decode_parametric(in, frames, bases);
-  if (method != uint8_t(BasisMethod::kCobra)) in.fail("unknown basis coding method " + std::to_string(method));
-  CodedBasis coded;
+void read_cobra(ByteReader& in, BasisBytes& b) {
+  CodedBasis& coded = b.header;
   coded.law.k = in.get_f64();
   coded.law.q = in.get_f64();
   coded.law.a = in.get_f64();
   coded.means_step = in.get_f64();
-  if (!power_law_is_valid(coded.law, bases)) in.fail("basis quantisation constants are not positive and finite");
+  if (!power_law_is_valid(coded.law, b.bases)) in.fail("basis quantisation constants are not positive and finite");
   if (!(coded.means_step > 0) || !std::isfinite(coded.means_step)) in.fail("means quantisation step is invalid");
   coded.means_order = read_order(in);
-  for (uint32_t i = 0; i < bases; ++i) coded.orders.push_back(read_order(in));
-  std::vector<int32_t> basis_residuals, means_residuals;
-  read_residuals(in, rows, bases, frames, basis_residuals, means_residuals);
+  for (uint32_t i = 0; i < b.bases; ++i) coded.orders.push_back(read_order(in));
+  b.steps.law = coded.law;  // (the power law layout)
+  b.predictor = SignalPredictor::kPhysical;
+}
 
-  coded.basis.resize(Eigen::Index(rows), bases);
-  for (uint32_t i = 0; i < bases; ++i) {
-    std::vector<int64_t> idx = signal_indices(coded.orders[i], basis_residuals.data() + i * rows, rows, frames, in);
-    const double step = coded.law.step(i + 1);
+// Signal `s` (0: the means, i + 1: basis vector i) from its residuals, as its predictor says.
+std::vector<int64_t> signal_from_residuals(const BasisBytes& b, size_t s, const int32_t* residuals, ByteReader& in) {
+  const size_t rows = size_t(b.frames) * 3;
+  const int order = s == 0 ? b.header.means_order : b.header.orders[s - 1];
+  switch (b.predictor) {
+    case SignalPredictor::kNone: return signal_indices_unpredicted(residuals, rows);
+    case SignalPredictor::kLpc: return lpc_indices(b.lpc_weights[s], residuals, rows, b.frames, in);
+    default: return signal_indices(order, residuals, rows, b.frames, in);
+  }
+}
+
+}  // namespace
+
+BasisBytes read_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
+  BasisBytes b;
+  b.frames = frames;
+  b.bases = bases;
+  const uint8_t method = in.get_u8();
+  if (method > uint8_t(BasisMethod::kParametric)) in.fail("unknown basis coding method " + std::to_string(method));
+  b.header.method = BasisMethod(method);
+  if (b.header.method == BasisMethod::kFloat32 || b.header.method == BasisMethod::kFloat64) {
+    const size_t rows = size_t(frames) * 3, value_bytes = b.header.method == BasisMethod::kFloat32 ? 4 : 8;
+    const uint64_t bytes = (uint64_t(rows) * bases + rows) * value_bytes;
+    if (bytes > in.remaining()) in.fail("raw basis is truncated");
+    b.payload = ByteReader(in.get_bytes(size_t(bytes)), size_t(bytes), "raw basis");
+    return b;
+  }
+  if (b.header.method == BasisMethod::kParametric) {
+    read_parametric(in, b);
+  } else {
+    read_cobra(in, b);
+  }
+  b.payload = in.get_blob("basis residuals");
+  return b;
+}
+
+CodedBasis decode_basis(const BasisBytes& b) {
+  if (b.header.method == BasisMethod::kFloat32 || b.header.method == BasisMethod::kFloat64) return decode_raw(b);
+  const size_t rows = size_t(b.frames) * 3;
+  ByteReader in = b.payload;
+  std::vector<int32_t> basis_residuals(rows * b.bases, 0), means_residuals(rows, 0);
+  decode_basis_residuals(in, b.frames, basis_residuals, means_residuals);
+  CodedBasis coded = b.header;
+  coded.basis.resize(Eigen::Index(rows), b.bases);
+  for (uint32_t i = 0; i < b.bases; ++i) {
+    const std::vector<int64_t> idx = signal_from_residuals(b, i + 1, basis_residuals.data() + i * rows, in);
+    const double step = b.steps.step(i + 1);
     for (size_t r = 0; r < rows; ++r) coded.basis(Eigen::Index(r), i) = double(idx[r]) * step;
   }
-  std::vector<int64_t> m = signal_indices(coded.means_order, means_residuals.data(), rows, frames, in);
+  const std::vector<int64_t> m = signal_from_residuals(b, 0, means_residuals.data(), in);
   coded.means.resize(Eigen::Index(rows));
   for (size_t r = 0; r < rows; ++r) coded.means(Eigen::Index(r)) = double(m[r]) * coded.means_step;
   return coded;
 }
+
+CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) { return decode_basis(read_basis(in, frames, bases)); }
 
 }  // namespace cobra

@@ -68,13 +68,13 @@ size_t encode_basis_residuals(const std::vector<int32_t>& basis, const std::vect
   return bytes.size() - std::min(after_basis, bytes.size());
 }
 
-void decode_basis_residuals(ByteReader& in, size_t block, std::vector<int32_t>& basis, std::vector<int32_t>& means) {
-  ByteReader blob = in.get_blob("basis residuals");
+void decode_basis_residuals(const ByteReader& blob, size_t block, std::vector<int32_t>& basis,
+                            std::vector<int32_t>& means) {
   RangeDecoder coder(blob.cursor(), blob.remaining());
   SignalContexts basis_contexts, means_contexts;
   code_vectors(coder, basis_contexts, basis.data(), basis.size(), block);
   code_vectors(coder, means_contexts, means.data(), means.size(), block);
-  if (coder.overran()) in.fail("basis residuals are cut short");
+  if (coder.overran()) blob.fail("cut short");
 }
 
 }  // namespace cobra

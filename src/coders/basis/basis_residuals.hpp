@@ -16,7 +16,8 @@ namespace cobra {
 // growth from after the basis vectors to its end.
 size_t encode_basis_residuals(const std::vector<int32_t>& basis, const std::vector<int32_t>& means, size_t block,
                               ByteWriter& out);
-// Throws kCorrupt (through `in`) on a blob that is cut short.
-void decode_basis_residuals(ByteReader& in, size_t block, std::vector<int32_t>& basis, std::vector<int32_t>& means);
+// blob: the range-coded bytes (without their length). Throws kCorrupt (through `blob`) on a blob that is cut short.
+void decode_basis_residuals(const ByteReader& blob, size_t block, std::vector<int32_t>& basis,
+                            std::vector<int32_t>& means);
 
 }  // namespace cobra
