@@ -85,8 +85,9 @@ void expect_consistent(const Mesh& m) {
 
 // The same faces as OpenMesh's own build, and each point circulating the same neighbours in the same order from the
 // same first one: so the same walks and the same streams.
-void expect_as_openmesh_builds(const Connectivity& c) {
+void expect_as_openmesh_builds(const Connectivity& c, bool filled_directly) {
   const HalfEdgeMesh built(c);
+  EXPECT_EQ(built.filled_directly(), filled_directly);
   const Mesh& m = built.kernel().mesh;
   expect_consistent(m);
   const Mesh reference = add_faces(c);
@@ -108,7 +109,8 @@ TEST(HalfEdgeMesh, BuildsWhatOpenMeshBuildsOnMessyMeshes) {
   meshes[1].components = 4;
   meshes[2].components = 2, meshes[2].bow_tie = true;
   meshes[3].shuffle_vertices = true, meshes[3].degenerate = 3, meshes[3].components = 3, meshes[3].unreferenced = 5;
-  for (const procedural::SheetOptions& o : meshes) expect_as_openmesh_builds(connectivity_of(procedural::make_sheet_animation(o)));
+  for (const procedural::SheetOptions& o : meshes)
+    expect_as_openmesh_builds(connectivity_of(procedural::make_sheet_animation(o)), /*filled_directly=*/true);
 }
 
 TEST(HalfEdgeMesh, BuildsWhatOpenMeshBuildsOnTheSharedAnimations) {
@@ -120,55 +122,24 @@ TEST(HalfEdgeMesh, BuildsWhatOpenMeshBuildsOnTheSharedAnimations) {
     if (!fs::exists(base.string() + ".pc2")) continue;
     SCOPED_TRACE(base.string());
     const Animation a = read_animation(base.string() + ".pc2", base.string() + ".obj");
-    expect_as_openmesh_builds(connectivity_of(a));
+    expect_as_openmesh_builds(connectivity_of(a), /*filled_directly=*/true);
     ++meshes;
   }
   if (meshes == 0) GTEST_SKIP() << "no animations in " << data_directory() << ": set COBRA_DATA to the shared data folder";
 }
 
-// Points whose faces do not make one fan, given as they are (Draco would have split them).
-TEST(HalfEdgeMesh, FansThatMeetAtAPointAreLinkedThroughTheirBoundaries) {
-  // Two triangles touching at point 0 (a bow tie), and three at point 0 each alone.
-  for (const Connectivity& c : {points_only(5, {{0, 1, 2}, {0, 3, 4}}),
-                                points_only(7, {{0, 1, 2}, {0, 3, 4}, {0, 5, 6}})}) {
-    const HalfEdgeMesh built(c);
-    expect_consistent(built.kernel().mesh);
-    EXPECT_EQ(built.kernel().mesh.n_faces(), c.point_triangles.size());
-    EXPECT_EQ(circulation(built.kernel().mesh, 0).size(), 2 * c.point_triangles.size());
-  }
-}
-
-TEST(HalfEdgeMesh, RefusesFacesThatRepeatADirectedEdge) {
-  // A third face on edge 0-1, and a face of the opposite orientation.
-  const HalfEdgeMesh third(points_only(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}));
-  expect_consistent(third.kernel().mesh);
-  EXPECT_EQ(third.kernel().mesh.n_faces(), 2u);
-  const HalfEdgeMesh flipped(points_only(4, {{0, 1, 2}, {0, 1, 3}, {2, 1, 3}}));
-  expect_consistent(flipped.kernel().mesh);
-  EXPECT_EQ(flipped.kernel().mesh.n_faces(), 2u);  // the first and the third
-}
-
-TEST(HalfEdgeMesh, AClosedFanBesideAnotherLosesItsHighestFace) {
-  // Point 0: a lone triangle, then a closed fan of four; the fan's last face goes, the other four stay.
-  const Connectivity c = points_only(7, {{0, 5, 6}, {0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}});
-  const HalfEdgeMesh built(c);
-  const Mesh& m = built.kernel().mesh;
-  expect_consistent(m);
-  ASSERT_EQ(m.n_faces(), 4u);
-  for (uint32_t f = 0; f < 4; ++f) {
-    const Triangle& t = c.point_triangles[f];
-    std::vector<uint32_t> expected(t.begin(), t.end());
-    std::rotate(expected.begin(), std::min_element(expected.begin(), expected.end()), expected.end());
-    EXPECT_EQ(face_corners(m, Mesh::FaceHandle(int(f))), expected);
-  }
-  // Both fans open now: 0 starts at the boundary half-edge out of the lone triangle's fan, 0 -> 6.
-  EXPECT_TRUE(m.is_boundary(m.halfedge_handle(Mesh::VertexHandle(0))));
-  EXPECT_EQ(m.to_vertex_handle(m.halfedge_handle(Mesh::VertexHandle(0))).idx(), 6);
-  // A closed fan alone is kept whole.
-  const HalfEdgeMesh closed(points_only(5, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}));
-  expect_consistent(closed.kernel().mesh);
-  EXPECT_EQ(closed.kernel().mesh.n_faces(), 4u);
-  EXPECT_FALSE(closed.kernel().mesh.is_boundary(Mesh::VertexHandle(0)));
+// Meshes that are not oriented manifolds, given as they are (Draco would have split them): add_face builds them.
+TEST(HalfEdgeMesh, AnythingButAnOrientedManifoldIsBuiltByAddFace) {
+  const std::vector<Connectivity> meshes = {
+      points_only(5, {{0, 1, 2}, {0, 3, 4}}),                                // a bow tie: two fans at point 0
+      points_only(5, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}),                     // a third face on edge 0-1
+      points_only(4, {{0, 1, 2}, {0, 1, 3}, {2, 1, 3}}),                     // faces of opposite orientations
+      points_only(7, {{0, 5, 6}, {0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}),  // a closed fan beside another
+  };
+  for (const Connectivity& c : meshes) expect_as_openmesh_builds(c, /*filled_directly=*/false);
+  // A closed fan alone, and two triangles sharing an edge, are filled in.
+  expect_as_openmesh_builds(points_only(5, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}), true);
+  expect_as_openmesh_builds(points_only(4, {{0, 1, 2}, {2, 1, 3}}), true);
 }
 
 }  // namespace
