@@ -69,8 +69,8 @@ void add_faces(const Connectivity& c, OpenMeshTriangles& mesh) {
 }
 
 // The same half-edges filled in directly, for a mesh where every point's faces make one fan and no two faces share
-// a directed edge (an oriented manifold: what Draco's edgebreaker decodes); fill() says false for any other, which
-// add_faces then builds.
+// a directed edge (an oriented manifold: what Draco's edgebreaker decodes); for any other fill() says false, having
+// left the mesh untouched, and add_faces builds it.
 class ManifoldFill {
  public:
   ManifoldFill(const Connectivity& c, OpenMeshTriangles& mesh)
@@ -115,7 +115,7 @@ class ManifoldFill {
   // its highest face, whose leaving half-edge OpenMesh ends up starting the point's circulations at, add_face having
   // closed the fan with that face) and whether it closes; false if a point has two fans.
   bool find_fans(std::vector<uint32_t>& first, std::vector<uint8_t>& closed) {
-    std::vector<uint32_t> fan_size(points_, 0), corners_at(points_, 0);
+    std::vector<uint32_t> corners_at(points_, 0);
     for (uint32_t c = 0; c < opposite_.size(); ++c) ++corners_at[point_of(c)];
     for (uint32_t c = 0; c < opposite_.size(); ++c) {
       const uint32_t p = point_of(c);
@@ -135,12 +135,13 @@ class ManifoldFill {
     }
     for (uint32_t p = 0; p < points_; ++p) {
       if (corners_at[p] == 0) continue;
-      for (uint32_t x = first[p]; x != kNone && fan_size[p] <= corners_at[p];) {
-        ++fan_size[p];
+      uint32_t fan_size = 0;
+      for (uint32_t x = first[p]; x != kNone && fan_size <= corners_at[p];) {
+        ++fan_size;
         x = after(x);
         if (x == first[p]) break;
       }
-      if (fan_size[p] != corners_at[p]) return false;
+      if (fan_size != corners_at[p]) return false;
     }
     return true;
   }
@@ -213,10 +214,7 @@ class ManifoldFill {
 
 HalfEdgeMesh::HalfEdgeMesh(const Connectivity& c) : kernel_(std::make_unique<Kernel>()) {
   filled_directly_ = ManifoldFill(c, kernel_->mesh).fill();
-  if (!filled_directly_) {
-    kernel_ = std::make_unique<Kernel>();  // (whatever the fill left half done)
-    add_faces(c, kernel_->mesh);
-  }
+  if (!filled_directly_) add_faces(c, kernel_->mesh);
 }
 HalfEdgeMesh::~HalfEdgeMesh() = default;
 HalfEdgeMesh::HalfEdgeMesh(HalfEdgeMesh&&) noexcept = default;
