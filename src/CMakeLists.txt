@@ -17,7 +17,8 @@ set(COBRA_DECODER_SOURCES
   coders/connectivity/mesh_neighbours.cpp
   coders/connectivity/vertex_map.cpp
   coders/connectivity/connectivity_decoder.cpp
-  coders/coefficients/half_edge_mesh.cpp coders/coefficients/traversal_plan.cpp
+  coders/coefficients/half_edge_mesh.cpp
+  coders/coefficients/traversal_plan.cpp
   coders/coefficients/plan_across_seams.cpp
   coders/coefficients/neighbour_fit.cpp
   coders/coefficients/coefficient_twins.cpp
