@@ -410,6 +410,7 @@ int main(int argc, char** argv) {
     for (double kg : kgs) {
       EncodeOptions o;
       o.target_kg = kg;
+      o.clusters = 1;  // one PCA over all vertices: the coefficient layout parse() reads
       EncodeReport report;
       std::vector<uint8_t> stream = encode(a, o, &report);
       Parsed p = parse(stream);
