@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <queue>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -29,7 +28,8 @@ class ConstrainedFront {
   // v lies beside a vertex just coded: numbered when first found (the ties' order), and queued.
   void find(uint32_t v) {
     if (visited_[v] || found_[v] >= 0) return;
-    found_[v] = found_count_++;
+    found_[v] = int64_t(found_vertex_.size());
+    found_vertex_.push_back(v);
     queue(v);
   }
   // A triangle (the vertex just coded, a, b): whichever of a and b is unvisited completes one more triangle when the
@@ -44,22 +44,27 @@ class ConstrainedFront {
   // The unvisited found vertex of highest priority, taken off the front, or kNone when there is none.
   uint32_t next() {
     while (!front_.empty()) {
-      const auto [p, when, v] = front_.top();
+      const uint64_t entry = front_.top();
       front_.pop();
-      if (!visited_[v] && p == priority(v)) return v;  // else an entry left behind by a later priority
+      const uint32_t v = found_vertex_[entry & kWhenMask];
+      if (!visited_[v] && (entry >> kWhenBits) == priority(v)) return v;  // else left behind by a later priority
     }
     return kNone;
   }
 
  private:
   uint32_t priority(uint32_t v) const { return completed_[v] * 16 + (16 - valence_[v]); }
-  void queue(uint32_t v) { front_.push({priority(v), found_[v], v}); }
+  // An entry is the priority above the order in which its vertex was found, in one word: the heap compares integers
+  // (against tuples of priority, order and vertex: a third of a walk's time) and ranks them the same.
+  static constexpr int kWhenBits = 40;
+  static constexpr uint64_t kWhenMask = (uint64_t(1) << kWhenBits) - 1;
+  void queue(uint32_t v) { front_.push(uint64_t(priority(v)) << kWhenBits | uint64_t(found_[v])); }
 
   std::vector<uint8_t> valence_, visited_;
   std::vector<uint32_t> completed_;
-  std::vector<int64_t> found_;
-  int64_t found_count_ = 0;
-  std::priority_queue<std::tuple<uint32_t, int64_t, uint32_t>> front_;  // (priority, when found, vertex)
+  std::vector<int64_t> found_;         // the order in which each vertex was found, -1 before
+  std::vector<uint32_t> found_vertex_;  // the vertices in the order found
+  std::priority_queue<uint64_t> front_;
 };
 
 }  // namespace cobra
