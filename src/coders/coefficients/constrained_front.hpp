@@ -55,7 +55,8 @@ class ConstrainedFront {
  private:
   uint32_t priority(uint32_t v) const { return completed_[v] * 16 + (16 - valence_[v]); }
   // An entry is the priority above the order in which its vertex was found, in one word: the heap compares integers
-  // (against tuples of priority, order and vertex: a third of a walk's time) and ranks them the same.
+  // and ranks them as (priority, order, vertex) tuples did (the vertex never decided), in a fifth to a third less of
+  // a walk's time.
   static constexpr int kWhenBits = 40;
   static constexpr uint64_t kWhenMask = (uint64_t(1) << kWhenBits) - 1;
   void queue(uint32_t v) { front_.push(uint64_t(priority(v)) << kWhenBits | uint64_t(found_[v])); }
