@@ -55,9 +55,10 @@ class ConstrainedFront {
 
   // The front is a binary max-heap holding each found, unvisited vertex once, whose key only grows (a vertex's
   // completed count does), so it moves up in place. A key is the priority above the order in which its vertex was
-  // found: one integer to compare, ranked as (priority, order) pairs, and the order is unique. Against a heap of
-  // (priority, order, vertex) tuples with an entry per change, a walk takes about half the time.
-  static constexpr int kWhenBits = 40;
+  // found (both 32-bit: at most 2^32 vertices): one integer to compare, ranked as (priority, order) pairs, and the
+  // order is unique. Against a heap of (priority, order, vertex) tuples with an entry per change, a walk takes about
+  // half the time.
+  static constexpr int kWhenBits = 32;
   struct Entry {
     uint64_t key;
     uint32_t vertex;
