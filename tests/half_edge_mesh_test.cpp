@@ -125,7 +125,8 @@ TEST(HalfEdgeMesh, BuildsWhatOpenMeshBuildsOnTheSharedAnimations) {
     expect_as_openmesh_builds(connectivity_of(a), /*filled_directly=*/true);
     ++meshes;
   }
-  if (meshes == 0) GTEST_SKIP() << "no animations in " << data_directory() << ": set COBRA_DATA to the shared data folder";
+  if (meshes == 0)
+    GTEST_SKIP() << "no animations in " << data_directory() << ": set COBRA_DATA to the shared data folder";
 }
 
 // Meshes that are not oriented manifolds, given as they are (Draco would have split them): add_face builds them.

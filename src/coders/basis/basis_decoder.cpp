@@ -78,7 +78,8 @@ void read_parametric(ByteReader& in, BasisBytes& b) {
   b.predictor = SignalPredictor(kind_byte);
   b.lpc_weights.resize(size_t(b.bases) + 1);
   coded.means_order = read_signal_coding(in, b.predictor, b.lpc_weights[0]);
-  for (uint32_t i = 0; i < b.bases; ++i) coded.orders.push_back(read_signal_coding(in, b.predictor, b.lpc_weights[i + 1]));
+  for (uint32_t i = 0; i < b.bases; ++i)
+    coded.orders.push_back(read_signal_coding(in, b.predictor, b.lpc_weights[i + 1]));
 }
 
 void read_cobra(ByteReader& in, BasisBytes& b) {
@@ -150,6 +151,8 @@ CodedBasis decode_basis(const BasisBytes& b) {
   return coded;
 }
 
-CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) { return decode_basis(read_basis(in, frames, bases)); }
+CodedBasis decode_basis(ByteReader& in, uint32_t frames, uint32_t bases) {
+  return decode_basis(read_basis(in, frames, bases));
+}
 
 }  // namespace cobra

@@ -31,7 +31,8 @@ class DirectedEdges {
     for (uint32_t p = 0; p < points; ++p) {
       const auto begin = slots_.begin() + first_[p], end = slots_.begin() + first_[p + 1];
       std::sort(begin, end, [](const Slot& x, const Slot& y) { return x.to < y.to; });
-      repeats_ = repeats_ || std::adjacent_find(begin, end, [](const Slot& x, const Slot& y) { return x.to == y.to; }) != end;
+      auto same_end = [](const Slot& x, const Slot& y) { return x.to == y.to; };
+      repeats_ = repeats_ || std::adjacent_find(begin, end, same_end) != end;
     }
   }
   // Whether two faces share a directed edge.
