@@ -44,10 +44,11 @@ void register_stream(const std::string& path) {
         benchmark::DoNotOptimize(&d);
       }
       counters(state, *decoder, stream->size());
-      // The measure of an open: coefficients decoded per second (wall time on two threads).
-      state.counters["coefficients"] = coded_coefficients(*decoder);
+      // The measure of an open: coefficients decoded per second (of wall time with two threads).
+      const double coefficients = coded_coefficients(*decoder);
+      state.counters["coefficients"] = coefficients;
       state.counters["coefficients_per_s"] =
-          benchmark::Counter(coded_coefficients(*decoder), benchmark::Counter::kIsIterationInvariantRate);
+          benchmark::Counter(coefficients, benchmark::Counter::kIsIterationInvariantRate);
     });
     open->Unit(benchmark::kMillisecond);
     // Wall time on two threads (the second thread's work counts); one thread keeps its plain name for web_bench.js.

@@ -249,6 +249,7 @@ TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
   const LabelledMesh m = labelled_sheet(3);
   const ClusterLayout layout = cluster_layout(m.connectivity, HalfEdgeMesh(m.connectivity), m.labels, 3);
   ASSERT_EQ(layout.count(), 3u);
+  const std::vector<Connectivity> subs = cluster_connectivities(m.connectivity, m.labels, layout.vertices);
   size_t vertices = 0, triangles = 0;
   for (uint32_t k = 0; k < 3; ++k) {
     const std::vector<uint32_t>& members = layout.vertices[k];
@@ -258,7 +259,7 @@ TEST(Clusters, EachClusterIsWalkedOverItsOwnTriangles) {
     std::vector<uint32_t> local(members.size());
     std::iota(local.begin(), local.end(), 0u);
     EXPECT_EQ(order, local) << "cluster " << k << "'s traversal visits each of its vertices once";
-    const Connectivity sub = cluster_connectivities(m.connectivity, m.labels, layout.vertices)[k];
+    const Connectivity& sub = subs[k];
     for (const Triangle& t : sub.triangles)
       for (uint32_t c : t) ASSERT_EQ(m.labels[members[c]], k);
     vertices += members.size();
@@ -287,10 +288,11 @@ TEST(Clusters, ClusterWalksGoOverTheWholeMeshsHalfEdges) {
   EXPECT_EQ(whole.refs, m.plan.refs);
 
   const ClusterLayout layout = cluster_layout(m.connectivity, half_edges, m.labels, 3);
+  const std::vector<Connectivity> subs = cluster_connectivities(m.connectivity, m.labels, layout.vertices);
   size_t parallelograms = 0;
   for (uint32_t k = 0; k < 3; ++k) {
     const TraversalPlan& plan = layout.plans[k];
-    const Connectivity sub = cluster_connectivities(m.connectivity, m.labels, layout.vertices)[k];
+    const Connectivity& sub = subs[k];
     std::set<std::array<uint32_t, 3>> faces;
     for (Triangle t : sub.triangles) {
       std::sort(t.begin(), t.end());

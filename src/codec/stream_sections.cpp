@@ -123,9 +123,9 @@ SegmentBasisBytes read_segment_basis(ByteReader basis_in, uint32_t index, const 
   return coded;
 }
 
-SegmentBases decode_segment_basis(const SegmentBasisBytes& bytes, int threads, const std::function<void()>& alongside) {
+SegmentBases decode_segment_basis(SegmentBasisBytes bytes, int threads, const std::function<void()>& alongside) {
   SegmentBases decoded;
-  decoded.labels = bytes.labels;
+  decoded.labels = std::move(bytes.labels);
   decoded.clusters.resize(bytes.clusters.size());
   const int64_t first = alongside ? 1 : 0;
   parallel_for(first + int64_t(bytes.clusters.size()), threads, [&](int64_t task) {

@@ -92,8 +92,7 @@ SegmentBasisBytes read_segment_basis(ByteReader basis_section, uint32_t index, c
                                      const DecodeLimits& limits, DecodedExtent extent);
 // The clusters' bases side by side on up to `threads` threads, and `alongside` (if given) as one more task, started
 // first: what else an open can do meanwhile.
-SegmentBases decode_segment_basis(const SegmentBasisBytes& bytes, int threads,
-                                  const std::function<void()>& alongside = {});
+SegmentBases decode_segment_basis(SegmentBasisBytes bytes, int threads, const std::function<void()>& alongside = {});
 DecodedSegment decode_segment_coefficients(const SegmentBases& bases, ByteReader coefficient_section, uint32_t index,
                                            const StreamPrelude& prelude, int threads);
 

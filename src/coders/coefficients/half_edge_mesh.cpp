@@ -82,10 +82,9 @@ class ManifoldFill {
 
   bool fill() {
     if (!find_opposites()) return false;
-    std::vector<uint32_t> point_first_corner(points_, kNone);  // per point: its fan's first corner
-    std::vector<uint8_t> point_closed(points_, 0);
-    if (!find_fans(point_first_corner, point_closed)) return false;
-    fill_kernel(point_first_corner, point_closed);
+    std::vector<uint32_t> first(points_, kNone), last(points_, kNone);  // per point: its fan's first and last corners
+    if (!find_fans(first, last)) return false;
+    fill_kernel(first, last);
     return true;
   }
 
@@ -112,44 +111,38 @@ class ManifoldFill {
   uint32_t after(uint32_t c) const { return opposite_[c] == kNone ? kNone : next_corner(opposite_[c]); }
   uint32_t before(uint32_t c) const { return opposite_[previous_corner(c)]; }
 
-  // Each point's one fan: where it starts (an open one: its corner with no corner before; a closed one: the corner of
-  // its highest face, whose leaving half-edge OpenMesh ends up starting the point's circulations at, add_face having
-  // closed the fan with that face) and whether it closes; false if a point has two fans.
-  bool find_fans(std::vector<uint32_t>& first, std::vector<uint8_t>& closed) {
-    std::vector<uint32_t> corners_at(points_, 0);
-    for (uint32_t c = 0; c < opposite_.size(); ++c) ++corners_at[point_of(c)];
+  // Each point's one fan, as its first and last corners: an open fan runs from the corner with none before it to the
+  // one with none after; a closed one has no last (kNone) and starts at the corner of its highest face, the face
+  // add_face closed it with, which leaves the point's circulations starting at that corner's leaving half-edge.
+  // False if a point has two fans.
+  bool find_fans(std::vector<uint32_t>& first, std::vector<uint32_t>& last) {
+    std::vector<uint32_t> corners_at(points_, 0), highest(points_, kNone), open(points_, kNone);
     for (uint32_t c = 0; c < opposite_.size(); ++c) {
       const uint32_t p = point_of(c);
+      ++corners_at[p];
+      highest[p] = c;  // (corners in increasing order)
       if (before(c) == kNone) {
-        if (first[p] != kNone) return false;  // two open fans
-        first[p] = c;
+        if (open[p] != kNone) return false;  // two open fans
+        open[p] = c;
       }
-    }
-    for (uint32_t p = 0; p < points_; ++p) {
-      if (corners_at[p] == 0 || first[p] != kNone) continue;
-      closed[p] = 1;  // no corner without one before it: every fan at p closes
-    }
-    // Closed points' highest corner, then each fan's size against the point's corners (two fans: too few).
-    for (uint32_t c = 0; c < opposite_.size(); ++c) {
-      const uint32_t p = point_of(c);
-      if (closed[p] && (first[p] == kNone || c > first[p])) first[p] = c;
     }
     for (uint32_t p = 0; p < points_; ++p) {
       if (corners_at[p] == 0) continue;
-      uint32_t fan_size = 0;
-      for (uint32_t x = first[p]; x != kNone && fan_size <= corners_at[p];) {
+      first[p] = open[p] != kNone ? open[p] : highest[p];
+      uint32_t end = first[p], fan_size = 1;
+      for (uint32_t x = after(end); x != kNone && x != first[p] && fan_size <= corners_at[p]; x = after(x)) {
+        end = x;
         ++fan_size;
-        x = after(x);
-        if (x == first[p]) break;
       }
-      if (fan_size != corners_at[p]) return false;
+      if (fan_size != corners_at[p]) return false;  // another fan at p
+      if (open[p] != kNone) last[p] = end;
     }
     return true;
   }
 
   // Half-edges: an edge per face edge whose opposite no earlier face made, 2e its first direction, 2e + 1 the other;
   // then the faces' cycles, each boundary point's boundary half-edges linked and each point's first half-edge.
-  void fill_kernel(const std::vector<uint32_t>& first, const std::vector<uint8_t>& closed) {
+  void fill_kernel(const std::vector<uint32_t>& first, const std::vector<uint32_t>& last) {
     std::vector<uint32_t> halfedge_of(faces_.size() * 3, kNone), to, face, next;  // halfedge_of: per corner, leaving
     to.reserve(faces_.size() * 4);  // three per face and a few on boundaries (at most six)
     face.reserve(to.capacity());
@@ -175,16 +168,14 @@ class ManifoldFill {
     std::vector<uint32_t> point_halfedge(points_, kNone);
     for (uint32_t p = 0; p < points_; ++p) {
       if (first[p] == kNone) continue;
-      if (closed[p]) {
+      if (last[p] == kNone) {  // closed
         point_halfedge[p] = halfedge_of[first[p]];
         continue;
       }
       // The boundary half-edge into p (opposite the fan's last corner's leaving one) leads to the one out of p
       // (opposite its first corner's entering one), which is where OpenMesh starts a boundary point.
-      uint32_t last = first[p];
-      for (uint32_t x = after(last); x != kNone; x = after(x)) last = x;
       const uint32_t out = halfedge_of[previous_corner(first[p])] ^ 1u;
-      next[halfedge_of[last] ^ 1u] = out;
+      next[halfedge_of[last[p]] ^ 1u] = out;
       point_halfedge[p] = out;
     }
 

@@ -8,7 +8,6 @@
 // predicted from the one before. Points that are split copies of an already coded vertex cost nothing.
 #pragma once
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "coders/coefficients/half_edge_mesh.hpp"
