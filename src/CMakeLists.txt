@@ -57,6 +57,7 @@ set(COBRA_ENCODER_SOURCES
   analysis/dense_product.cpp
   analysis/symmetric_eigen.cpp
   analysis/blocked_products.cpp
+  analysis/basis_refit.cpp
   analysis/trajectory_pca.cpp
   analysis/segmentation.cpp
   analysis/vertex_clustering.cpp

@@ -11,6 +11,7 @@ cobra_target_warnings(cobra_write_bad_streams)
 
 add_executable(cobra_tests
   io_test.cpp
+  basis_refit_test.cpp
   pca_test.cpp
   dense_product_test.cpp
   symmetric_eigen_test.cpp

@@ -126,6 +126,33 @@ TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
   EXPECT_EQ(modelled.coefficient_payload, exact.coefficient_payload);
 }
 
+// Fitting the basis again to the quantised coefficients lowers the error at the same knobs, and the trials' modelled
+// error (from the refit's products) still agrees with the decoder's reconstruction.
+TEST(SegmentEncoder, BasisRefitsLowerTheErrorAndTheModelledErrorHolds) {
+  Animation a = wave();
+  const WholeSegment w(a);
+  PcaRequest request;
+  request.max_bases = 16;
+  const SegmentEncoder segment(w.frames, w.view, w.gram, request, w.plan, 2);
+  Knobs k;
+  k.bases = 12;
+  k.coefficient_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_coefficient_error(k.bases, 1.0));
+  k.basis_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_basis_error(k.bases, 1.0));
+  k.rounding = kRateDistortionRounding;
+  std::vector<double> errors;
+  for (uint32_t refits : {0u, 1u, 3u}) {
+    k.basis_refits = refits;
+    const SegmentEncoding exact = segment.encode(k);
+    const SegmentEncoding modelled = segment.encode(k, SegmentEncoder::Measure::kModelled);
+    EXPECT_NEAR(modelled.squared_error / exact.squared_error, 1.0, 1e-3) << refits << " refits";
+    EXPECT_EQ(modelled.basis_payload, exact.basis_payload);
+    EXPECT_EQ(modelled.coefficient_payload, exact.coefficient_payload);
+    errors.push_back(exact.squared_error);
+  }
+  EXPECT_LT(errors[1], 0.97 * errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+}
+
 // N_B whose truncation error exceeds a squared-error goal are ruled out without a trial, and rightly: even with
 // the finest steps their encodes miss the goal.
 TEST(RateControl, BasesBeyondReachOfTheGoalAreNotTried) {

@@ -52,6 +52,7 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
   for (const Clip& c : r.clips) j["clips"].push_back({{"name", c.name}, {"first_frame", c.first_frame}, {"frames", c.frames}, {"frame_rate", c.frame_rate}});
   j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";
   j["coefficient_rounding"] = o.coefficient_rounding == CoefficientRounding::kNearest ? "nearest" : "rd";
+  j["basis_refits"] = o.basis_refits;
   j["encode_seconds"] = seconds;      // reading (and baking a glTF) included
   j["read_seconds"] = read_seconds;   // reading the input, or baking a glTF, alone
   return j;
@@ -109,6 +110,10 @@ int main(int argc, char** argv) {
   add_enum_option(app, "--coefficient-rounding", options.coefficient_rounding,
                   {{"rd", CoefficientRounding::kRateDistortion}, {"nearest", CoefficientRounding::kNearest}},
                   "rd (default: towards the prediction where rate and distortion say so) or nearest");
+  app.add_option("--basis-refits", options.basis_refits,
+                 "fit the basis and means again to the quantised coefficients this many times (default: " +
+                     std::to_string(options.basis_refits) + "; 0: the PCA basis, as the paper codes it)")
+      ->check(CLI::Range(0u, 16u));
   app.add_option("--segment-frames", options.segment_frames,
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")

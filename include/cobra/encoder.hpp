@@ -86,6 +86,10 @@ struct EncodeOptions {
   BasisQuantisation basis_quantisation = BasisQuantisation::kCobra;
   BasisPrediction basis_prediction = BasisPrediction::kCobra;
   CoefficientRounding coefficient_rounding = CoefficientRounding::kRateDistortion;
+  // Times the basis and means are fitted again, by least squares, to the coefficients as quantised; each refit but
+  // the last quantises the coefficients again against the new basis. The stream format is the same and the decoder
+  // does nothing more. 0: the PCA's basis, as the paper codes it.
+  uint32_t basis_refits = 3;
   // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.

@@ -566,7 +566,8 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
   const RateControlFixed fixed{options.bases, options.coefficient_step, options.basis_step, basis_method,
                                basis_scheme(options),
                                options.coefficient_rounding == CoefficientRounding::kNearest ? RoundingModel{}
-                                                                                             : kRateDistortionRounding};
+                                                                                             : kRateDistortionRounding,
+                               options.basis_refits};
 
   // Windows of frames, each planned into segments and encoded before the next is read.
   std::vector<EncodedSegment> segments;

@@ -94,6 +94,7 @@ class Search {
     k.basis_method = fixed_.basis_method;
     k.scheme = fixed_.scheme;
     k.rounding = fixed_.rounding;
+    k.basis_refits = fixed_.basis_refits;
     k.coefficient_step = fixed_.coefficient_step;
     if (k.coefficient_step == 0) {
       double unit = segment_.modelled_coefficient_error(n, 1.0);

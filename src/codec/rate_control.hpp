@@ -33,6 +33,7 @@ struct RateControlFixed {  // knobs the caller fixed (0 = free)
   BasisMethod basis_method = BasisMethod::kCobra;
   BasisScheme scheme;  // how a quantised basis is coded (not searched)
   RoundingModel rounding;  // how coefficients are rounded (not searched)
+  uint32_t basis_refits = 0;  // Knobs::basis_refits (not searched)
 };
 
 struct RateControlStats {

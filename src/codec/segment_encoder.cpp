@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/basis_refit.hpp"
 #include "analysis/blocked_products.hpp"
 #include "analysis/dense_product.hpp"
 #include "cobra/error.hpp"
@@ -184,51 +185,96 @@ double SegmentEncoder::finest_basis_step(uint32_t n, const BasisScheme& scheme) 
   return std::max(for_basis, position_magnitude_ * kFinestRelativeStep / unit.means);
 }
 
+CodedBasis SegmentEncoder::code_basis(const Knobs& knobs, const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                      std::vector<uint8_t>& payload) const {
+  const uint32_t n = knobs.bases;
+  ByteWriter out;
+  if (input_.cluster_part) {
+    out.put_varint(n);
+  } else {
+    out.put_varint(input_.index);
+    out.put_varint(n);
+    out.put_varint(1);  // one cluster: no labels
+  }
+  CodedBasis coded;
+  if (knobs.basis_method == BasisMethod::kCobra) {
+    const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
+    coded = knobs.scheme.is_cobra()
+                ? encode_basis(basis, means, steps.law, steps.means, out, threads_)
+                : encode_basis_parametric(basis, means, steps, knobs.scheme.predictor, out);
+  } else {
+    coded = encode_basis_raw(basis, means, knobs.basis_method, out);
+  }
+  payload = out.take();
+  return coded;
+}
+
+CodedBasis SegmentEncoder::quantise_basis_only(const Knobs& knobs, const Eigen::MatrixXd& basis,
+                                               const Eigen::VectorXd& means) const {
+  if (knobs.basis_method == BasisMethod::kCobra && knobs.scheme.is_cobra()) {
+    const BasisSteps steps = basis_steps(knobs.bases, knobs.basis_step, knobs.scheme);
+    return quantise_basis(basis, means, steps.law, steps.means);
+  }
+  std::vector<uint8_t> unused;
+  return code_basis(knobs, basis, means, unused);
+}
+
+SegmentEncoder::CoefficientPass SegmentEncoder::code_coefficients(const Knobs& knobs, const CodedBasis& coded,
+                                                                  bool modelled) const {
+  const uint32_t n = knobs.bases, v_count = vertices();
+  CoefficientPass pass;
+  // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
+  // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
+  pass.modelled_error = pca_.energy + double(v_count) * (trajectories_.means() - coded.means).squaredNorm();
+  std::vector<int32_t> fractions;
+  pass.quantised = closed_loop_indices(trajectories_, pca_.basis, pca_coefficients_, coded, knobs.coefficient_step,
+                                       threads_, modelled ? &pass.modelled_error : nullptr, fractions);
+  const bool modelled_rounding = modelled && knobs.rounding.lambda > 0;
+  const std::vector<int32_t> nearest = modelled_rounding ? pass.quantised : std::vector<int32_t>();
+  ByteWriter out;
+  if (!input_.cluster_part) {
+    out.put_varint(input_.index);
+    out.put_varint(n);
+  }
+  out.put_f64(knobs.coefficient_step);
+  const RoundingRequest rounding{&fractions, knobs.rounding};
+  encode_coefficients(plan_, pass.quantised, n, out, threads_, rounding);
+  if (modelled_rounding)
+    pass.modelled_error += rounding_error_change(coded.basis.transpose() * coded.basis, nearest, pass.quantised,
+                                                 fractions, n, v_count, knobs.coefficient_step, threads_);
+  pass.payload = out.take();
+  return pass;
+}
+
 SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) const {
   const uint32_t n = knobs.bases, v_count = vertices();
   SegmentEncoding e;
   e.knobs = knobs;
-  ByteWriter basis_out;
-  if (input_.cluster_part) {
-    basis_out.put_varint(n);
-  } else {
-    basis_out.put_varint(input_.index);
-    basis_out.put_varint(n);
-    basis_out.put_varint(1);  // one cluster: no labels
+  const bool modelled = measure == Measure::kModelled;
+  // With refits, no coefficient pass measures a modelled error: the last refit's comes from its products.
+  const bool refitting = knobs.basis_refits > 0 && n > 0;
+  // A basis that is fitted again is only quantised: the last fit alone is coded.
+  e.coded = refitting ? quantise_basis_only(knobs, pca_.basis.leftCols(n), trajectories_.means())
+                      : code_basis(knobs, pca_.basis.leftCols(n), trajectories_.means(), e.basis_payload);
+  CoefficientPass pass = code_coefficients(knobs, e.coded, modelled && !refitting);
+  for (uint32_t refit = 1; refitting && refit <= knobs.basis_refits; ++refit) {
+    const CoefficientProducts products =
+        coefficient_products(pca_coefficients_, pass.quantised.data(), n, knobs.coefficient_step, threads_);
+    const FittedBasis fitted = refit_basis(pca_.basis, trajectories_.means(), v_count, products);
+    if (refit < knobs.basis_refits) {
+      e.coded = quantise_basis_only(knobs, fitted.basis, fitted.means);
+      pass = code_coefficients(knobs, e.coded, false);
+      continue;
+    }
+    e.coded = code_basis(knobs, fitted.basis, fitted.means, e.basis_payload);
+    if (modelled) {
+      pass.modelled_error = factorisation_error(pca_.basis, pca_.energy, trajectories_.means(), v_count,
+                                                e.coded.basis, e.coded.means, products);
+    }
   }
-  if (knobs.basis_method == BasisMethod::kCobra) {
-    const BasisSteps steps = basis_steps(n, knobs.basis_step, knobs.scheme);
-    e.coded = knobs.scheme.is_cobra()
-                  ? encode_basis(pca_.basis.leftCols(n), trajectories_.means(), steps.law, steps.means, basis_out,
-                                 threads_)
-                  : encode_basis_parametric(pca_.basis.leftCols(n), trajectories_.means(), steps,
-                                            knobs.scheme.predictor, basis_out);
-  } else {
-    e.coded = encode_basis_raw(pca_.basis.leftCols(n), trajectories_.means(), knobs.basis_method, basis_out);
-  }
-  e.basis_payload = basis_out.take();
-
-  // ||X' - B C||^2 = ||X'||^2 - 2 <C, B^T X'> + <C, B^T B C> with X' = M - m^ 1^T = X + (m - m^) 1^T and X 1 = 0:
-  // O(N^2 V) instead of a reconstruction; exact but for the final rounding to float32.
-  double modelled_error = pca_.energy + double(v_count) * (trajectories_.means() - e.coded.means).squaredNorm();
-  std::vector<int32_t> fractions;
-  std::vector<int32_t> quantised =
-      closed_loop_indices(trajectories_, pca_.basis, pca_coefficients_, e.coded, knobs.coefficient_step, threads_,
-                          measure == Measure::kModelled ? &modelled_error : nullptr, fractions);
-  const bool modelled_rounding = measure == Measure::kModelled && knobs.rounding.lambda > 0;
-  const std::vector<int32_t> nearest = modelled_rounding ? quantised : std::vector<int32_t>();
-  ByteWriter coefficient_out;
-  if (!input_.cluster_part) {
-    coefficient_out.put_varint(input_.index);
-    coefficient_out.put_varint(n);
-  }
-  coefficient_out.put_f64(knobs.coefficient_step);
-  const RoundingRequest rounding{&fractions, knobs.rounding};
-  encode_coefficients(plan_, quantised, n, coefficient_out, threads_, rounding);
-  if (modelled_rounding)
-    modelled_error += rounding_error_change(e.coded.basis.transpose() * e.coded.basis, nearest, quantised, fractions,
-                                            n, v_count, knobs.coefficient_step, threads_);
-  e.coefficient_payload = coefficient_out.take();
+  e.coefficient_payload = std::move(pass.payload);
+  const std::vector<int32_t>& quantised = pass.quantised;
+  const double modelled_error = pass.modelled_error;
 
   if (measure == Measure::kModelled) {
     e.squared_error = std::max(modelled_error, 0.0);

@@ -37,6 +37,9 @@ struct Knobs {
   BasisMethod basis_method = BasisMethod::kCobra;  // kCobra: quantised as `scheme` says; or raw floats
   BasisScheme scheme;
   RoundingModel rounding;  // the coefficients' rate-distortion rounding (lambda 0: to the nearest)
+  // Times the basis and means are fitted again, by least squares, to the coefficients as quantised (0: the PCA's, as
+  // the paper codes them). Each refit but the last quantises the coefficients again against the new basis.
+  uint32_t basis_refits = 0;
 };
 
 struct SegmentEncoding {
@@ -94,6 +97,19 @@ class SegmentEncoder {
   SegmentEncoding encode(const Knobs& knobs, Measure measure = Measure::kExact) const;
 
  private:
+  struct CoefficientPass {
+    std::vector<int32_t> quantised;  // index-major, N x V
+    std::vector<uint8_t> payload;
+    double modelled_error = 0;  // with `modelled`: ||X' - B^ C^||^2 from Gram matrices
+  };
+  // The basis section's payload for `basis` and `means` at the knobs, and what the decoder will hold.
+  CodedBasis code_basis(const Knobs& knobs, const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                        std::vector<uint8_t>& payload) const;
+  // What code_basis gives the decoder, without coding it where the method allows (COBRA's).
+  CodedBasis quantise_basis_only(const Knobs& knobs, const Eigen::MatrixXd& basis, const Eigen::VectorXd& means) const;
+  // The coefficients against a coded basis, closed loop, and their section's payload.
+  CoefficientPass code_coefficients(const Knobs& knobs, const CodedBasis& coded, bool modelled) const;
+
   SegmentFrames input_;
   const TraversalPlan& plan_;
   int threads_;

@@ -47,6 +47,11 @@ struct CodedBasis {
 // Each vector's predictor is chosen on up to `threads` threads; the bytes do not depend on the count.
 CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
                         double means_step, ByteWriter& out, int threads = 1);
+// The basis and means encode_basis would give the decoder, and nothing written: no predictor trials, no coding. For
+// an encoder that needs only the values (a basis that is fitted again before it is coded: basis_refit.hpp).
+// Cost O(3F N).
+CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
+                          double means_step);
 CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
                             ByteWriter& out);
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,

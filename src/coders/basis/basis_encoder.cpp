@@ -29,6 +29,11 @@ std::vector<int64_t> quantise(const double* values, size_t count, double step) {
   return indices;
 }
 
+// The values the indices stand for.
+void dequantise(const std::vector<int64_t>& indices, double step, double* values) {
+  for (size_t j = 0; j < indices.size(); ++j) values[j] = double(indices[j]) * step;
+}
+
 // Quantises to the nearest multiple of step and predicts as asked; the best physical predictor is the one whose
 // residuals have the lowest entropy.
 CodedSignal code_signal(const double* values, size_t count, size_t block, double step,
@@ -97,11 +102,11 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
     const CodedSignal& s = signals[size_t(i)];
     coded.orders.push_back(s.order);
     basis_residuals.insert(basis_residuals.end(), s.residuals.begin(), s.residuals.end());
-    for (Eigen::Index r = 0; r < rows; ++r) coded.basis(r, i) = double(s.indices[size_t(r)]) * step;
+    dequantise(s.indices, step, coded.basis.col(i).data());
   }
   CodedSignal m = code_signal(means.data(), size_t(rows), frames, means_step);
   coded.means_order = m.order;
-  for (Eigen::Index r = 0; r < rows; ++r) coded.means(r) = double(m.indices[size_t(r)]) * means_step;
+  dequantise(m.indices, means_step, coded.means.data());
 
   out.put_u8(uint8_t(BasisMethod::kCobra));
   out.put_f64(law.k);
@@ -111,6 +116,22 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   out.put_u8(uint8_t(m.order));
   for (int order : coded.orders) out.put_u8(uint8_t(order));
   put_residuals(basis_residuals, m.residuals, frames, coded, out);
+  return coded;
+}
+
+CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
+                          double means_step) {
+  const Eigen::Index rows = basis.rows(), n = basis.cols();
+  CodedBasis coded;
+  coded.law = law;
+  coded.means_step = means_step;
+  coded.basis.resize(rows, n);
+  coded.means.resize(rows);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double step = law.step(uint32_t(i + 1));
+    dequantise(quantise(basis.col(i).data(), size_t(rows), step), step, coded.basis.col(i).data());
+  }
+  dequantise(quantise(means.data(), size_t(rows), means_step), means_step, coded.means.data());
   return coded;
 }
 
