@@ -1,8 +1,8 @@
 // The basis and means fitted again to the coefficients as quantised: alternating least squares on the quantised
 // factorisation M ~ B C^ + m 1^T. The PCA's basis is optimal for unquantised coefficients; once they are rounded
 // (by rate, towards their predictions: rate_distortion_rounding.hpp), the B and m that minimise ||M - B C^ - m 1^T||^2
-// take back part of the rounding error. At fixed knobs one refit took fox_walk's KG from 0.301 to 0.289 for 5 more
-// bytes (docs/results/short_clip_levers.md). The decoder needs nothing: it decodes B^ and C^ as ever.
+// take back part of the rounding error. At fixed knobs one refit took fox_walk's KG from 0.301 to 0.288 for 7 more
+// bytes, three to 0.277 for 17 (docs/results/short_clip_levers.md). The decoder needs nothing: it decodes B^ and C^ as ever.
 //
 // X = M - m 1^T is the centred trajectory matrix (3F x V), U its K leading PCA vectors and P = U^T X (K x V); every
 // product with X goes through U P, which leaves out only the energy beyond K, as the closed loop does

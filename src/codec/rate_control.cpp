@@ -28,8 +28,9 @@ constexpr double kBasesLeastHeadroom = 1.4;
 // Rounding by rate adds error at a given step and saves the more bits the more of the stream the coefficients are:
 // with it, the coefficient step starts at 1 - kRoundedStepCut x (the coefficients' share of the symbols) of the
 // equal-error split (the scale search then meets the target). A fixed 0.7 coded the twelve shared animations
-// smallest but made the basis-heavy fox_survey 1.7% larger at KG 0.05 (docs/results/rounding_by_rate.md).
-constexpr double kRoundedStepCut = 0.3;
+// smallest but made the basis-heavy fox_survey 1.7% larger at KG 0.05 (docs/results/rounding_by_rate.md). With
+// the basis refits (basis_refit.hpp) 0.45 coded them smallest of 0.15, 0.3, 0.45 and 0.6 at KG 0.3.
+constexpr double kRoundedStepCut = 0.45;
 // While N_B is searched for a squared-error goal, a trial whose error lands within this factor of the aim stands for
 // its N_B on its own: its bytes are carried to the aim along a rate slope of kRateSlope (bytes fall as about
 // error^-0.2..-0.4 on the shared animations). Only the lowest estimate is then searched to the aim, and the next

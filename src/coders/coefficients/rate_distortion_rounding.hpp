@@ -19,10 +19,12 @@ struct RoundingModel {
   // Bits saved by a residual of magnitude 1 coded as 0; beyond 1, log2 of the magnitude twice (Elias gamma).
   double zero_saving = 3.0;
 };
-// The encoder's: of lambda 0.06, 0.12, 0.2 and 0.3 and savings 2 to 4.5 bits, what coded the twelve shared
-// animations smallest at a KG target (docs/results/rounding_by_rate.md). High-rate theory puts the slope of a uniform
-// quantiser at 2 ln 2 / 12 = 0.12 squared steps a bit; the contexts make a residual's last step cheaper than that.
-constexpr RoundingModel kRateDistortionRounding{0.2, 3.0};
+// The encoder's: of lambda 0.06, 0.12, 0.2 and 0.3 and savings 2 to 4.5 bits, 0.2 coded the twelve shared animations
+// smallest at a KG target (docs/results/rounding_by_rate.md). Since the basis is fitted again to the rounded
+// coefficients (basis_refit.hpp), which takes back part of what the rounding adds, 0.12 does at KG 0.3 of 0.09,
+// 0.12, 0.15, 0.2, 0.25 and 0.3 (0.09 was 0.2% smaller at KG 0.1): the slope high-rate theory gives a uniform
+// quantiser, 2 ln 2 / 12 squared steps a bit.
+constexpr RoundingModel kRateDistortionRounding{0.12, 3.0};
 
 // The integer to code for the value nearest + f (f = x - nearest, within [-1/2, 1/2]), given the prediction.
 inline int64_t round_by_rate(int64_t nearest, double f, int64_t prediction, const RoundingModel& model) {
