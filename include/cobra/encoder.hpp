@@ -89,7 +89,7 @@ struct EncodeOptions {
   // Times the basis and means are fitted again, by least squares, to the coefficients as quantised; each refit but
   // the last quantises the coefficients again against the new basis. The stream format is the same and the decoder
   // does nothing more. 0: the PCA's basis, as the paper codes it.
-  uint32_t basis_refits = 3;
+  uint32_t basis_refits = 2;
   // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.
