@@ -88,6 +88,24 @@ TEST(BasisRefit, FitIsTheLeastSquaresBasisAndMeans) {
   EXPECT_LT(error(fitted.basis, fitted.means), error(f.pca_basis.leftCols(f.bases), f.row_means));
 }
 
+// The fit does not depend on the positions' scale (the means' row of the normal equations is V, the coefficients'
+// the square of the scale), and an index quantised to all zeros gets a zero basis vector.
+TEST(BasisRefit, FitIsScaleFreeAndLeavesAZeroRowsVectorZero) {
+  Factorisation f = make_factorisation(60, 20, 12, 700);
+  const auto vertices = uint32_t(f.centred.cols());
+  for (Eigen::Index v = 0; v < f.centred.cols(); ++v) f.indices[size_t(5) * size_t(vertices) + size_t(v)] = 0;
+  const FittedBasis unit = refit_basis(f.pca_basis, f.row_means, vertices,
+                                       coefficient_products(f.pca_coefficients, f.indices.data(), f.bases, f.step, 1));
+  const double scale = 1e30;
+  const FittedBasis huge =
+      refit_basis(f.pca_basis, scale * f.row_means, vertices,
+                  coefficient_products(scale * f.pca_coefficients, f.indices.data(), f.bases, scale * f.step, 1));
+  EXPECT_LT((huge.basis - unit.basis).norm(), 1e-9 * unit.basis.norm());
+  EXPECT_LT((huge.means / scale - unit.means).norm(), 1e-9 * unit.means.norm());
+  EXPECT_EQ(unit.basis.col(5).norm(), 0.0);
+  EXPECT_TRUE(unit.basis.allFinite() && unit.means.allFinite());
+}
+
 TEST(BasisRefit, ErrorFromProductsIsTheReconstructionError) {
   const Factorisation f = make_factorisation(60, 20, 12, 700);
   const auto vertices = uint32_t(f.centred.cols());

@@ -55,7 +55,10 @@ FittedBasis refit_basis(const Eigen::MatrixXd& pca_basis, const Eigen::VectorXd&
   normal.topRightCorner(n, 1) = products.sums;
   normal.bottomLeftCorner(1, n) = products.sums.transpose();
   normal(n, n) = double(vertices);
-  normal.diagonal().array() += 1e-12 * std::max(normal.trace(), 1e-300);
+  // A ridge relative to each entry: the means' V and the coefficients' C C^T differ by the square of the positions'
+  // scale (1e60 at coordinates of 1e30), so one ridge for all would swamp the means. An all-zero coefficient row
+  // stays a zero pivot, which Eigen's LDLT solves as zero (its basis vector).
+  normal.diagonal() *= 1.0 + 1e-12;
   Eigen::MatrixXd right(rows, n + 1);
   right.leftCols(n) = pca_basis * products.projected + row_means * products.sums.transpose();
   right.col(n) = row_means * double(vertices);

@@ -29,7 +29,7 @@ struct FittedBasis {
   Eigen::VectorXd means;  // 3F
 };
 // The B and m of least ||M - B C - m 1^T||^2: [B m] [C C^T, C 1; (C 1)^T, V] = [U P C^T + m_0 (C 1)^T, V m_0],
-// m_0 the row means. A coefficient row of zeros leaves its basis vector zero (a ridge of 1e-12 of the trace).
+// m_0 the row means. A coefficient row of zeros leaves its basis vector zero.
 // Cost O(3F K N + N^3).
 FittedBasis refit_basis(const Eigen::MatrixXd& pca_basis, const Eigen::VectorXd& row_means, uint32_t vertices,
                         const CoefficientProducts& products);
