@@ -119,15 +119,23 @@ class Search {
   }
 
   // The winner measured exactly, as the decoder will reproduce it. Modelled errors skip only the rounding to float32,
-  // so a winner that then misses the goal is a hair away: tighten the free steps by 0.5% until it holds.
+  // so a winner that then misses the goal is a hair away: tighten the free steps by 0.5% until it holds. When no
+  // trial met an error goal at all, the closest may be further off: the steps are halved instead. (A vertex cluster
+  // of one vertex has only its means' rounding for error, which moves in jumps; left a goal just under its closest
+  // trial, it missed the goal by 1%.)
   SegmentEncoding verified() {
     SegmentEncoding* winner = best_ ? &*best_ : &*closest_;
     Knobs k = winner->knobs;
     SegmentEncoding e = segment_.encode(k);
     counted();
-    for (int t = 0; best_ && free_steps() && !meets(e) && t < 8; ++t) {
-      if (fixed_.coefficient_step == 0) k.coefficient_step *= 0.995;
-      if (fixed_.basis_step == 0) k.basis_step *= 0.995;
+    const double factor = best_ ? 0.995 : 0.5;
+    for (int t = 0; (best_ || error_goal()) && free_steps() && !meets(e) && t < 8; ++t) {
+      const Knobs before = k;
+      if (fixed_.coefficient_step == 0)
+        k.coefficient_step = std::max(k.coefficient_step * factor, segment_.finest_coefficient_step(k.bases));
+      if (fixed_.basis_step == 0 && k.basis_method == BasisMethod::kCobra)
+        k.basis_step = std::max(k.basis_step * factor, segment_.finest_basis_step(k.bases, k.scheme));
+      if (k.coefficient_step == before.coefficient_step && k.basis_step == before.basis_step) break;
       e = segment_.encode(k);
       counted();
     }
