@@ -104,19 +104,35 @@ TEST(RateControl, FixedBasesAreKeptWhileStepsAreSearched) {
   EXPECT_LE(kg_error(a, back), 0.3);
 }
 
+// The wave as one segment of up to 16 PCA vectors, and knobs at 12 of them (nearest rounding, no refits) that give
+// the coefficients and the basis a thousandth of the energy each. Neither copied nor moved: the encoder points into
+// the animation and the plan.
+struct WaveAtFixedKnobs {
+  WaveAtFixedKnobs()
+      : animation(wave()), whole(animation), segment(whole.frames, whole.view, whole.gram, request(), whole.plan, 2) {
+    knobs.bases = 12;
+    knobs.coefficient_step =
+        std::sqrt(1e-3 * segment.energy() / segment.modelled_coefficient_error(knobs.bases, 1.0));
+    knobs.basis_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_basis_error(knobs.bases, 1.0));
+  }
+  WaveAtFixedKnobs(const WaveAtFixedKnobs&) = delete;
+  static PcaRequest request() {
+    PcaRequest r;
+    r.max_bases = 16;
+    return r;
+  }
+  const Animation animation;
+  const WholeSegment whole;
+  const SegmentEncoder segment;
+  Knobs knobs;
+};
+
 // The search trials' modelled error holds what rounding by rate adds (rate_distortion_rounding.hpp): it agrees with
 // the decoder's reconstruction, with the rounding as without.
 TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
-  Animation a = wave();
-  const WholeSegment w(a);
-  PcaRequest request;
-  request.max_bases = 16;
-  const SegmentEncoder segment(w.frames, w.view, w.gram, request, w.plan, 2);
-  Knobs k;
-  k.bases = 12;
-  // A thousandth of the energy each for the coefficients and the basis.
-  k.coefficient_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_coefficient_error(k.bases, 1.0));
-  k.basis_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_basis_error(k.bases, 1.0));
+  const WaveAtFixedKnobs w;
+  const SegmentEncoder& segment = w.segment;
+  Knobs k = w.knobs;
   const double nearest_error = segment.encode(k).squared_error;
   k.rounding = kRateDistortionRounding;
   const SegmentEncoding exact = segment.encode(k);
@@ -129,15 +145,9 @@ TEST(SegmentEncoder, ModelledErrorCountsTheRoundingByRate) {
 // Fitting the basis again to the quantised coefficients lowers the error at the same knobs, and the trials' modelled
 // error (from the refit's products) still agrees with the decoder's reconstruction.
 TEST(SegmentEncoder, BasisRefitsLowerTheErrorAndTheModelledErrorHolds) {
-  Animation a = wave();
-  const WholeSegment w(a);
-  PcaRequest request;
-  request.max_bases = 16;
-  const SegmentEncoder segment(w.frames, w.view, w.gram, request, w.plan, 2);
-  Knobs k;
-  k.bases = 12;
-  k.coefficient_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_coefficient_error(k.bases, 1.0));
-  k.basis_step = std::sqrt(1e-3 * segment.energy() / segment.modelled_basis_error(k.bases, 1.0));
+  const WaveAtFixedKnobs w;
+  const SegmentEncoder& segment = w.segment;
+  Knobs k = w.knobs;
   k.rounding = kRateDistortionRounding;
   std::vector<double> errors;
   for (uint32_t refits : {0u, 1u, 3u}) {
