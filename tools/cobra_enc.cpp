@@ -47,12 +47,16 @@ nlohmann::json stats_json(const EncodeReport& r, const EncodeOptions& o, double 
                              {"first_frame_max_error", s.first_frame_max_error},
                              {"last_frame_max_error", s.last_frame_max_error}, {"seam_jump", s.seam_jump},
                              {"search_start_bases", s.search_start_bases},
-                             {"highest_bases_weighed", s.highest_bases_weighed}});
+                             {"highest_bases_weighed", s.highest_bases_weighed},
+                             {"basis_refits", s.basis_refits}});
   j["clips"] = nlohmann::json::array();
   for (const Clip& c : r.clips) j["clips"].push_back({{"name", c.name}, {"first_frame", c.first_frame}, {"frames", c.frames}, {"frame_rate", c.frame_rate}});
   j["clip_basis"] = o.clip_basis == ClipBasis::kShared ? "shared" : o.clip_basis == ClipBasis::kSeparate ? "separate" : "auto";
   j["coefficient_rounding"] = o.coefficient_rounding == CoefficientRounding::kNearest ? "nearest" : "rd";
-  j["basis_refits"] = o.basis_refits;
+  if (o.basis_refits == kBasisRefitsBySize)
+    j["basis_refits"] = "auto";
+  else
+    j["basis_refits"] = o.basis_refits;
   j["encode_seconds"] = seconds;      // reading (and baking a glTF) included
   j["read_seconds"] = read_seconds;   // reading the input, or baking a glTF, alone
   return j;
@@ -110,10 +114,17 @@ int main(int argc, char** argv) {
   add_enum_option(app, "--coefficient-rounding", options.coefficient_rounding,
                   {{"rd", CoefficientRounding::kRateDistortion}, {"nearest", CoefficientRounding::kNearest}},
                   "rd (default: towards the prediction where rate and distortion say so) or nearest");
-  app.add_option("--basis-refits", options.basis_refits,
-                 "fit the basis and means again to the quantised coefficients this many times (default: " +
-                     std::to_string(options.basis_refits) + "; 0: the PCA basis, as the paper codes it)")
-      ->check(CLI::Range(0u, 16u));
+  // A count, or "auto": kBasisRefitsBySize, which no count spells.
+  app.add_option_function<std::string>(
+         "--basis-refits",
+         [&](const std::string& value) {
+           options.basis_refits = value == "auto" ? kBasisRefitsBySize : uint32_t(std::stoul(value));
+         },
+         "fit the basis and means again to the quantised coefficients this many times, 0.." +
+             std::to_string(kMaxBasisRefits) +
+             " (default: auto, by the segment's size: 16 on the smallest clips, 2 from a million samples 3FV up; 0: "
+             "the PCA basis, as the paper codes it)")
+      ->check(CLI::IsMember({"auto"}) | CLI::Range(0u, kMaxBasisRefits));
   app.add_option("--segment-frames", options.segment_frames,
                  "cut temporal segments of about this many frames, each its own PCA (default: chosen per window of "
                  "up to 1024 frames by a rate model)")

@@ -72,6 +72,15 @@ COBRA_EXPORT std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t ve
 
 // One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
 // for a size target, the lowest error that fits); a knob set to non-zero is used as given.
+// EncodeOptions::basis_refits: chosen by the segment's size (basis_refits_for_size), and the most it may be.
+constexpr uint32_t kBasisRefitsBySize = 0xFFFFFFFFu;
+constexpr uint32_t kMaxBasisRefits = 16;
+
+// The refits kBasisRefitsBySize gives a segment of F frames and V vertices: 2 from 2^20 samples (3FV) up, more below
+// in inverse proportion to the samples (their cost stays near that of 2 refits there), at most kMaxBasisRefits. Each
+// refit takes 0.2-2% off the stream; on fox_walk (19,140 samples) 16 give -2.2% against 2 (docs/results/basis_refits.md).
+COBRA_EXPORT uint32_t basis_refits_for_size(uint32_t frames, uint32_t vertices);
+
 struct EncodeOptions {
   // Targets: the first non-zero of target_max_error, target_bpfv, target_bytes wins; otherwise target_kg.
   // KG 0.15 (the default) keeps motion visually faithful on character animation.
@@ -88,8 +97,9 @@ struct EncodeOptions {
   CoefficientRounding coefficient_rounding = CoefficientRounding::kRateDistortion;
   // Times the basis and means are fitted again, by least squares, to the coefficients as quantised; each refit but
   // the last quantises the coefficients again against the new basis. The stream format is the same and the decoder
-  // does nothing more. 0: the PCA's basis, as the paper codes it.
-  uint32_t basis_refits = 2;
+  // does nothing more. 0: the PCA's basis, as the paper codes it. kBasisRefitsBySize (the default): by each
+  // segment's size, so that small clips, where a byte weighs most, get up to kMaxBasisRefits.
+  uint32_t basis_refits = kBasisRefitsBySize;
   // Temporal segments, each with its own PCA and independently decodable. 0 (the default) lets the encoder choose:
   // within windows of up to 1024 frames it compares splits into 2^j equal segments on a rate model of their
   // eigenvalues. Any other value cuts segments of (about) that many frames.
@@ -124,6 +134,7 @@ struct SegmentReport {
   // Rate control's N_B search: the N_B it started from (the truncation error's guess) and the highest it weighed;
   // 0 when N_B was given.
   uint32_t search_start_bases = 0, highest_bases_weighed = 0;
+  uint32_t basis_refits = 0;  // as used (EncodeOptions::basis_refits resolved)
 };
 
 // What the encoder did and what its own reconstruction (bit-identical to the decoder's) measures.

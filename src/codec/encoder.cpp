@@ -494,6 +494,12 @@ AnimationStatistics whole_statistics(const std::vector<RangeStatistics>& ranges)
   return whole;
 }
 
+uint32_t basis_refits_for_size(uint32_t frames, uint32_t vertices) {
+  constexpr double kSamplesAtTwoRefits = double(1u << 20);
+  const double samples = std::max(3.0 * frames * vertices, 1.0);
+  return uint32_t(std::clamp(std::floor(2 * kSamplesAtTwoRefits / samples), 2.0, double(kMaxBasisRefits)));
+}
+
 std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices, const std::vector<Clip>& clips) {
   validate_clips(clips, frames);
   std::vector<FrameRange> out;
@@ -626,6 +632,9 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       if (goal.kind == RateGoal::Kind::kBytes) segment_goal.value = payload_bytes * double(p.run.frames) / F;
       SegmentFrames where{frames.data() + size_t(p.run.first_frame) * V * 3, window.first_frame + p.run.first_frame,
                           p.run.frames, V, uint32_t(segments.size() + size_t(s))};
+      // By the whole segment's size, clusters or not: the extra work stays bounded on a large mesh too.
+      RateControlFixed segment_fixed = fixed;
+      if (fixed.basis_refits == kBasisRefitsBySize) segment_fixed.basis_refits = basis_refits_for_size(p.run.frames, V);
       // Vertex clusters by the segment's own frames, so that a range encoded on its own clusters as in the whole.
       uint32_t made = 1;
       std::vector<uint8_t> labels;
@@ -635,10 +644,10 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
         p.gram = trajectory_gram(TrajectoryView(where.positions, where.frame_count, V), inner);
       if (made > 1) p.gram = TrajectoryGram();  // the clusters make their own: (3F)^2 doubles less while they run
       encoded[size_t(s)] =
-          made > 1 ? encode_clusters(where.positions, where, segment_goal, fixed,
+          made > 1 ? encode_clusters(where.positions, where, segment_goal, segment_fixed,
                                      cluster_layout(connectivity, half_edges, std::move(labels), made, inner), plan,
                                      inner, progress)
-                   : encode_segment(where.positions, where, std::move(p.gram), segment_goal, fixed, plan, inner,
+                   : encode_segment(where.positions, where, std::move(p.gram), segment_goal, segment_fixed, plan, inner,
                                     progress);
     });
     for (EncodedSegment& e : encoded) segments.push_back(std::move(e));
@@ -708,6 +717,7 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
       sr.seam_jump = i ? seam_jump(segments[i - 1], segments[i]) : 0.0;
       sr.search_start_bases = segments[i].stats.start_bases;
       sr.highest_bases_weighed = segments[i].stats.highest_bases;
+      sr.basis_refits = e.knobs.basis_refits;
       r.segments.push_back(sr);
     }
     r.kg_error = kg(squared_error);
