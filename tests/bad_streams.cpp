@@ -84,40 +84,56 @@ std::vector<uint8_t> flipped(size_t byte_from_end_of_section, const SectionTag& 
   throw std::logic_error("no such section");
 }
 
-// Rewrites the leading varints of BASE (segment, N_B) or COEF (segment, N_B, then f64 step).
-std::vector<uint8_t> with_segment_fields(const SectionTag& tag, uint64_t segment, uint64_t bases,
-                                         const double* step = nullptr) {
+// Rewrites BASE's leading varints (segment, N_B).
+std::vector<uint8_t> with_basis_fields(uint64_t segment, uint64_t bases) {
   return with_parts([&](Parts& p) {
-    std::vector<uint8_t>& payload = p.payload(tag);
+    std::vector<uint8_t>& payload = p.payload(kBasisTag);
     ByteReader in(payload.data(), payload.size(), "x");
     in.get_varint();
     in.get_varint();
-    if (step) in.get_f64();
     ByteWriter out;
     out.put_varint(segment);
     out.put_varint(bases);
-    if (step) out.put_f64(*step);
     out.put_bytes(in.cursor(), in.remaining());
     payload = out.take();
   });
 }
 
-std::vector<uint8_t> with_basis_law(double k, double q, double a, int first_order) {
+// Rewrites COEF's segment index and its (first cluster's) f32 step.
+std::vector<uint8_t> with_coefficient_fields(uint64_t segment, float step) {
+  return with_parts([&](Parts& p) {
+    std::vector<uint8_t>& payload = p.payload(kCoefficientsTag);
+    ByteReader in(payload.data(), payload.size(), "x");
+    in.get_varint();
+    in.get_f32();
+    ByteWriter out;
+    out.put_varint(segment);
+    out.put_f32(step);
+    out.put_bytes(in.cursor(), in.remaining());
+    payload = out.take();
+  });
+}
+
+// Rewrites BASE's COBRA constants (f32 k, q, a) and, when given, the last byte of the packed predictor orders.
+std::vector<uint8_t> with_basis_law(float k, float q, float a, int last_orders_byte = -1) {
   return with_parts([&](Parts& p) {
     std::vector<uint8_t>& payload = p.payload(kBasisTag);
     ByteReader in(payload.data(), payload.size(), "x");
     uint64_t segment = in.get_varint(), bases = in.get_varint(), clusters = in.get_varint();
     const uint8_t method = in.get_u8();
-    in.get_f64(), in.get_f64(), in.get_f64();
-    double means_step = in.get_f64();
-    in.get_u8();
+    in.get_f32(), in.get_f32(), in.get_f32();
+    const float means_step = in.get_f32();
+    const size_t order_bytes = size_t(bases + 1 + 3) / 4;
+    const uint8_t* first_order = in.get_bytes(order_bytes);
+    std::vector<uint8_t> orders(first_order, first_order + order_bytes);
+    if (last_orders_byte >= 0) orders.back() = uint8_t(last_orders_byte);
     ByteWriter out;
     out.put_varint(segment);
     out.put_varint(bases);
     out.put_varint(clusters);
     out.put_u8(method);
-    out.put_f64(k), out.put_f64(q), out.put_f64(a), out.put_f64(means_step);
-    out.put_u8(uint8_t(first_order));
+    out.put_f32(k), out.put_f32(q), out.put_f32(a), out.put_f32(means_step);
+    out.put_bytes(orders);
     out.put_bytes(in.cursor(), in.remaining());
     payload = out.take();
   });
@@ -170,12 +186,35 @@ const std::vector<StreamCase>& stream_cases() {
       {"NewerVersion", [] { auto s = valid_stream(); s[8] = uint8_t(kFormatVersion + 1); return s; },
        ErrorCode::kUnsupportedVersion},
       {"VersionOne", [] { auto s = valid_stream(); s[8] = 1; return s; }, ErrorCode::kUnsupportedVersion},
+      {"VersionSeven",  // (a u32 version then: its low byte is where format 8's u8 is)
+       [] {
+         auto s = valid_stream();
+         const uint8_t seven[] = {7, 0, 0, 0};
+         s.erase(s.begin() + 8);
+         s.insert(s.begin() + 8, std::begin(seven), std::end(seven));
+         return s;
+       },
+       ErrorCode::kUnsupportedVersion},
       {"VersionZero", [] { auto s = valid_stream(); s[8] = 0; return s; }, ErrorCode::kUnsupportedVersion},
-      {"NoSections", [] { auto s = valid_stream(); s.resize(12); return s; }, ErrorCode::kCorrupt},
+      {"NoSections", [] { auto s = valid_stream(); s.resize(kContainerPrefixBytes); return s; }, ErrorCode::kCorrupt},
       {"TruncatedSectionHeader", [] { auto s = valid_stream(); s.resize(17); return s; }, ErrorCode::kCorrupt},
       {"TruncatedPayload", [] { auto s = valid_stream(); s.resize(s.size() - 1); return s; }, ErrorCode::kCorrupt},
       {"TrailingGarbage", [] { auto s = valid_stream(); s.push_back(0); return s; }, ErrorCode::kCorrupt},
-      {"LengthTooLong", [] { auto s = valid_stream(); s[16] = 0xff, s[17] = 0xff; return s; }, ErrorCode::kCorrupt},
+      {"LengthTooLong",
+       [] {
+         auto s = valid_stream();
+         s[kContainerPrefixBytes + 4] = 0xff, s[kContainerPrefixBytes + 5] = 0x7f;  // HEAD's varint length
+         return s;
+       },
+       ErrorCode::kCorrupt},
+      {"LengthAbove4GiB",
+       [] {
+         auto s = valid_stream();
+         for (size_t i = 0; i < 4; ++i) s[kContainerPrefixBytes + 4 + i] = 0xff;
+         s[kContainerPrefixBytes + 8] = 0x1f;  // 2^35 - 1
+         return s;
+       },
+       ErrorCode::kCorrupt},
       {"FlippedHeaderBit", [] { return flipped(0, kHeaderTag); }, ErrorCode::kCorrupt},
       {"FlippedConnectivityBit", [] { return flipped(3, kConnectivityTag); }, ErrorCode::kCorrupt},
       {"FlippedBasisBit", [] { return flipped(5, kBasisTag); }, ErrorCode::kCorrupt},
@@ -205,9 +244,20 @@ const std::vector<StreamCase>& stream_cases() {
        ErrorCode::kLimit},
       {"ZeroFrames", [] { return with_header([](StreamHeader& h) { h.frames = 0; h.segments.clear(); }); },
        ErrorCode::kCorrupt},
-      {"SegmentsWithAGap", [] { return with_header([](StreamHeader& h) { h.segments[0].first_frame = 1; }); },
+      {"SegmentOfNoFrames",
+       [] { return with_header([](StreamHeader& h) { h.segments.insert(h.segments.begin(), SegmentRange{0, 0}); }); },
        ErrorCode::kCorrupt},
-      {"SegmentsTooShort", [] { return with_header([](StreamHeader& h) { h.segments[0].frames -= 1; }); },
+      {"SegmentsBeyondTheFrames",
+       [] { return with_header([](StreamHeader& h) { h.segments.push_back({h.frames, 1}); }); }, ErrorCode::kCorrupt},
+      {"UnknownHeaderFlags",
+       [] {
+         return with_parts([](Parts& p) {
+           std::vector<uint8_t>& head = p.payload(kHeaderTag);
+           ByteReader in(head.data(), head.size(), "x");
+           for (int i = 0; i < 3; ++i) in.get_varint();
+           head[in.position()] |= 4;
+         });
+       },
        ErrorCode::kCorrupt},
       {"NoSegments", [] { return with_header([](StreamHeader& h) { h.segments.clear(); }); }, ErrorCode::kCorrupt},
       {"TriangleCountDisagrees", [] { return with_header([](StreamHeader& h) { h.triangles += 1; }); },
@@ -216,34 +266,23 @@ const std::vector<StreamCase>& stream_cases() {
        ErrorCode::kCorrupt},
       {"HeaderTrailingBytes",
        [] { return with_parts([](Parts& p) { p.payload(kHeaderTag).push_back(0); }); }, ErrorCode::kCorrupt},
-      {"BasisSegmentOutOfRange", [] { return with_segment_fields(kBasisTag, 1, 2); }, ErrorCode::kCorrupt},
-      {"BasisCountAboveThreeF", [] { return with_segment_fields(kBasisTag, 0, 25); }, ErrorCode::kCorrupt},
-      {"CoefficientCountDisagrees",
-       [] { double step = 0.01; return with_segment_fields(kCoefficientsTag, 0, 1, &step); }, ErrorCode::kCorrupt},
-      {"NegativeCoefficientStep",
-       [] {
-         Decoder d(valid_stream());
-         double step = -1;
-         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
-       },
+      {"BasisSegmentOutOfRange", [] { return with_basis_fields(1, Decoder(valid_stream()).bases()); },
        ErrorCode::kCorrupt},
-      {"NaNCoefficientStep",
-       [] {
-         Decoder d(valid_stream());
-         double step = std::nan("");
-         return with_segment_fields(kCoefficientsTag, 0, d.bases(), &step);
-       },
-       ErrorCode::kCorrupt},
-      {"NegativeBasisSteps", [] { return with_basis_law(-1, 1, 0, 2); }, ErrorCode::kCorrupt},
-      {"InfiniteBasisSteps", [] { return with_basis_law(INFINITY, 1, 0, 2); }, ErrorCode::kCorrupt},
-      {"PredictorOrderZero", [] { return with_basis_law(1e-3, 1, 0, 0); }, ErrorCode::kCorrupt},
-      {"PredictorOrderFive", [] { return with_basis_law(1e-3, 1, 0, 5); }, ErrorCode::kCorrupt},
+      {"BasisCountAboveThreeF", [] { return with_basis_fields(0, 25); }, ErrorCode::kCorrupt},
+      {"CoefficientSegmentOutOfRange", [] { return with_coefficient_fields(1, 0.01f); }, ErrorCode::kCorrupt},
+      {"ValidCoefficientFieldsAreRead", [] { return with_coefficient_fields(0, 0.01f); }, ErrorCode::kOk},
+      {"NegativeCoefficientStep", [] { return with_coefficient_fields(0, -1); }, ErrorCode::kCorrupt},
+      {"NaNCoefficientStep", [] { return with_coefficient_fields(0, std::nanf("")); }, ErrorCode::kCorrupt},
+      {"NegativeBasisSteps", [] { return with_basis_law(-1, 1, 0); }, ErrorCode::kCorrupt},
+      {"InfiniteBasisSteps", [] { return with_basis_law(INFINITY, 1, 0); }, ErrorCode::kCorrupt},
+      {"ValidBasisLawIsRead", [] { return with_basis_law(1e-3f, 1, 1e-4f); }, ErrorCode::kOk},
+      {"PredictorOrdersUnusedBitsSet", [] { return with_basis_law(1e-3f, 1, 1e-4f, 0xff); }, ErrorCode::kCorrupt},
       {"ConnectivityContentDamaged", with_draco_byte_changed, ErrorCode::kCorrupt},
       {"UnknownBasisMethod",
        [] {
          return with_parts([](Parts& p) {
            std::vector<uint8_t>& b = p.payload(kBasisTag);
-           b[2] = 9;  // after the one-byte segment index and basis count
+           b[3] = 9;  // after the one-byte segment index, basis count and cluster count
          });
        },
        ErrorCode::kCorrupt},

@@ -62,6 +62,24 @@ TEST(BasisQuantisation, PowerLawGuardKeepsStepsPositive) {
   EXPECT_TRUE(power_law_is_valid(law, 5));
 }
 
+// BASE stores the constants in float32 (format 8): the encoder must quantise with exactly those. GCC 12.2 once
+// folded the rounding of k and q away, and the decoder's basis differed from the encoder's by a few ulps.
+TEST(BasisQuantisation, StoredConstantsAreTheirFloat32Values) {
+  const PowerLaw law{1.2345678901e-4, 1.61234567891, 6.3e-5};
+  const PowerLaw stored = stored_power_law(law, 8);
+  EXPECT_EQ(stored.k, double(float(law.k)));
+  EXPECT_EQ(stored.q, double(float(law.q)));
+  EXPECT_EQ(stored.a, double(float(law.a)));
+  EXPECT_NE(stored.k, law.k);
+  EXPECT_EQ(stored_step(0.1), double(0.1f));
+  EXPECT_GT(stored_step(1e-60), 0.0);  // below float32's range: its smallest step, never zero
+  // a that float32 rounding would leave cancelling k: one uniform step, the law's finest
+  const PowerLaw cancelling{1.0, 0.0, -1.0 + 1e-12};
+  const PowerLaw fallback = stored_power_law(cancelling, 3);
+  EXPECT_TRUE(power_law_is_valid(fallback, 3));
+  EXPECT_EQ(fallback.step(1), fallback.step(3));
+}
+
 constexpr int kFrames = 25, kBases = 4;
 
 Eigen::MatrixXd smooth_basis() {
@@ -75,9 +93,9 @@ TEST(BasisCoder, DecoderGetsWhatTheEncoderReconstructed) {
   const int frames = kFrames, bases = kBases;
   Eigen::MatrixXd basis = smooth_basis();
   Eigen::VectorXd means = Eigen::VectorXd::LinSpaced(3 * frames, -1, 2);
-  PowerLaw law{1e-3, 1.5, 2e-4};
+  PowerLaw law{1.2345678901e-3, 1.53456789, 2.0123456789e-4};  // (none float32-exact)
   ByteWriter out;
-  CodedBasis coded = encode_basis(basis, means, law, 1e-4, out);
+  CodedBasis coded = encode_basis(basis, means, law, 1.0123456789e-4, out);
   EXPECT_LT((coded.basis - basis).cwiseAbs().maxCoeff(), law.step(bases) / 2 + 1e-12);
   std::vector<uint8_t> bytes = out.take();
   ByteReader in(bytes.data(), bytes.size(), "basis");

@@ -131,7 +131,7 @@ TEST(Codec, ExplicitKnobsAreObeyed) {
   o.basis_step = 1e-3;
   Encoded e = encode_sheet({}, o);
   EXPECT_EQ(e.report.bases, 3u);
-  EXPECT_EQ(e.report.coefficient_step, 1e-3);
+  EXPECT_EQ(e.report.coefficient_step, double(1e-3f));  // as COEF stores it, in float32
   EXPECT_EQ(e.report.basis_step, 1e-3);
   EXPECT_EQ(Decoder(e.stream).bases(), 3u);
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <random>
 
@@ -59,6 +60,48 @@ TEST(AdaptiveBit, ProbabilityStaysWithinItsBounds) {
     for (int k = 0; k < 100000; ++k) context.update(bit);
     EXPECT_GE(context.p0(), 23u);
     EXPECT_LE(context.p0(), 32744u);
+  }
+}
+
+// Decisions of every skew, some in contexts that drift, and raw bits: what the format-8 framing (no first byte, a
+// one-byte flush) must give back exactly, at every length from nothing up, with the decoder reading no more zeros
+// past the end than the flush leaves out; and a stream cut by a byte must be caught (or decode the same).
+TEST(RangeCoder, RoundTripsAtEveryLengthAndCatchesACutStream) {
+  std::mt19937 random(7);
+  for (int decisions = 0; decisions < 400; decisions += decisions < 40 ? 1 : 23) {
+    std::vector<int> bits, raw;
+    std::vector<double> skews;
+    for (int k = 0; k < decisions; ++k) {
+      const double skew = std::array<double, 5>{0.5, 0.9, 0.99, 0.001, 0.3}[size_t(k) % 5];
+      bits.push_back(std::uniform_real_distribution<double>(0, 1)(random) > skew);
+      raw.push_back(int(random() & 0xFFF));
+    }
+    RangeEncoder encoder;
+    std::array<AdaptiveBit, 5> contexts;
+    for (int k = 0; k < decisions; ++k) {
+      encoder.code(contexts[size_t(k) % 5], bits[size_t(k)]);
+      if (k % 7 == 3) encoder.bypass(uint32_t(raw[size_t(k)]), 12);
+    }
+    const size_t predicted = encoder.size();
+    const std::vector<uint8_t> bytes = encoder.finish();
+    EXPECT_EQ(bytes.size(), predicted) << decisions;
+    auto decode = [&](size_t size, bool* same) {
+      RangeDecoder decoder(bytes.data(), size);
+      std::array<AdaptiveBit, 5> decoded;
+      *same = true;
+      for (int k = 0; k < decisions; ++k) {
+        *same = *same && decoder.code(decoded[size_t(k) % 5]) == bits[size_t(k)];
+        if (k % 7 == 3) *same = *same && int(decoder.bypass(0, 12)) == raw[size_t(k)];
+      }
+      return !decoder.overran();
+    };
+    bool same = false;
+    EXPECT_TRUE(decode(bytes.size(), &same)) << decisions;
+    EXPECT_TRUE(same) << decisions;
+    if (!bytes.empty() && bytes.back() != 0) {
+      const bool accepted = decode(bytes.size() - 1, &same);
+      EXPECT_FALSE(accepted && same) << decisions << ": a stream a byte short decoded as the whole";
+    }
   }
 }
 

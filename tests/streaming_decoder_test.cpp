@@ -41,7 +41,7 @@ uint64_t segment_section_bytes(const std::vector<uint8_t>& stream, uint32_t inde
   uint64_t bytes = 0;
   for (const Section& s : read_sections(stream.data(), stream.size()))
     if ((s.tag == kBasisTag || s.tag == kCoefficientsTag) && s.size > 0 && s.payload[0] == index)
-      bytes += kSectionHeaderBytes + s.size;
+      bytes += section_header_bytes(s.size) + s.size;
   return bytes;
 }
 
@@ -81,10 +81,11 @@ TEST(StreamingDecoder, HoldsOneSegmentAndReadsOnlyItsSections) {
   StreamingDecoder streaming(memory_source(s.bytes));
   const uint64_t opened_read = streaming.bytes_read();
   const size_t opened_resident = streaming.resident_bytes();
-  // Opening reads the head, the connectivity and a prefix of each segment section, not the segments.
+  // Opening reads the head, the connectivity and a prefix of each segment section, not the segments: each of the
+  // ten sections' first read is its header and 20 bytes, which may reach into the next.
   uint64_t segments_bytes = 0;
   for (uint32_t i = 0; i < 4; ++i) segments_bytes += segment_section_bytes(s.bytes, i);
-  EXPECT_LE(opened_read, s.bytes.size() - segments_bytes + 8 * (kSectionHeaderBytes + 20));
+  EXPECT_LE(opened_read, s.bytes.size() - segments_bytes + 10 * (kMaxSectionHeaderBytes + 20));
 
   std::vector<float> frame(size_t(streaming.vertices()) * 3);
   for (uint32_t index : {2u, 0u, 3u}) {
@@ -148,7 +149,7 @@ TEST(StreamingDecoder, RefusesTruncatedAndForeignStreams) {
   std::vector<uint8_t> doubled = s.bytes;
   const std::vector<Section> sections = read_sections(s.bytes.data(), s.bytes.size());
   const Section& last = sections.back();
-  const size_t last_begin = size_t(last.payload - s.bytes.data()) - kSectionHeaderBytes;
+  const size_t last_begin = size_t(last.payload - s.bytes.data()) - section_header_bytes(last.size);
   doubled.insert(doubled.end(), s.bytes.begin() + last_begin, s.bytes.end());
   EXPECT_THROW(StreamingDecoder(memory_source(doubled)), Error);
 }

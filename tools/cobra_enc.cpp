@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
          },
          "fit the basis and means again to the quantised coefficients this many times, 0.." +
              std::to_string(kMaxBasisRefits) +
-             " (default: auto, by the segment's size: 16 on the smallest clips, 2 from a million samples 3FV up; 0: "
+             " (default: auto, by the segment's size: 16 on the smallest clips, 2 from 2^19 samples 3FV up; 0: "
              "the PCA basis, as the paper codes it)")
       ->check(CLI::IsMember({"auto"}) | CLI::Range(0u, kMaxBasisRefits));
   app.add_option("--segment-frames", options.segment_frames,

@@ -76,7 +76,7 @@ COBRA_EXPORT std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t ve
 constexpr uint32_t kBasisRefitsBySize = 0xFFFFFFFFu;
 constexpr uint32_t kMaxBasisRefits = 16;
 
-// The refits kBasisRefitsBySize gives a segment of F frames and V vertices: 2 from 2^20 samples (3FV) up, more below
+// The refits kBasisRefitsBySize gives a segment of F frames and V vertices: 2 from 2^19 samples (3FV) up, more below
 // in inverse proportion to the samples (their cost stays near that of 2 refits there), at most kMaxBasisRefits. Each
 // refit takes 0.2-2% off the stream; on fox_walk (19,140 samples) 16 give -2.2% against 2 (docs/results/basis_refits.md).
 COBRA_EXPORT uint32_t basis_refits_for_size(uint32_t frames, uint32_t vertices);

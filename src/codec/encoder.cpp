@@ -246,10 +246,9 @@ EncodedSegment combined(std::vector<EncodedSegment>& parts, const SegmentFrames&
   ByteWriter basis, coefficients;
   uint32_t bases = 0;
   for (const EncodedSegment& p : parts) bases += p.encoding.knobs.bases;
-  for (ByteWriter* out : {&basis, &coefficients}) {
-    out->put_varint(where.index);
-    out->put_varint(bases);
-  }
+  basis.put_varint(where.index);
+  basis.put_varint(bases);
+  coefficients.put_varint(where.index);  // (its basis count is BASE's)
   basis.put_varint(layout.count());
   const size_t prefix = basis.size();
   encode_cluster_labels(layout.label, layout.count(), mesh_plan, basis);
@@ -495,7 +494,7 @@ AnimationStatistics whole_statistics(const std::vector<RangeStatistics>& ranges)
 }
 
 uint32_t basis_refits_for_size(uint32_t frames, uint32_t vertices) {
-  constexpr double kSamplesAtTwoRefits = double(1u << 20);
+  constexpr double kSamplesAtTwoRefits = double(1u << 19);
   const double samples = std::max(3.0 * frames * vertices, 1.0);
   return uint32_t(std::clamp(std::floor(2 * kSamplesAtTwoRefits / samples), 2.0, double(kMaxBasisRefits)));
 }
@@ -598,9 +597,9 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     size_t count = 0;
     for (const Window& w : windows)
       count += std::max<size_t>(1, size_t(std::lround(double(w.run.frames) / segment_frames_in(w)))) + w.cuts.size();
-    size_t fixed_bytes = kMagic.size() + 4 + (2 + 2 * count) * kSectionHeaderBytes + 16 + 16 * count +
-                         connectivity_out.size() + (clip_table.empty() ? 0 : kSectionHeaderBytes + clip_table.size());
-    for (const auto& section : static_data) fixed_bytes += kSectionHeaderBytes + section.second.size();
+    size_t fixed_bytes = kContainerPrefixBytes + (2 + 2 * count) * kMaxSectionHeaderBytes + 16 + 16 * count +
+                         connectivity_out.size() + (clip_table.empty() ? 0 : kMaxSectionHeaderBytes + clip_table.size());
+    for (const auto& section : static_data) fixed_bytes += kMaxSectionHeaderBytes + section.second.size();
     payload_bytes = double(bytes_target) - double(fixed_bytes);
     if (payload_bytes <= 0)
       throw Error(ErrorCode::kInvalidArgument, "a stream of " + std::to_string(bytes_target) +
@@ -674,9 +673,10 @@ std::vector<uint8_t> encode(FrameSource& source, const Animation& mesh, const En
     r.vertices = V;
     r.triangles = header.triangles;
     r.total_bytes = stream.size();
-    r.section_bytes["container"] =
-        kMagic.size() + 4 +
-        (2 + 2 * segments.size() + (clip_table.empty() ? 0 : 1) + static_data.size()) * kSectionHeaderBytes;
+    size_t payloads = head.size() + connectivity_out.size() + clip_table.size();
+    for (const auto& section : static_data) payloads += section.second.size();
+    for (const EncodedSegment& s : segments) payloads += s.encoding.bytes();
+    r.section_bytes["container"] = stream.size() - payloads;  // the prefix and the section headers
     if (!clip_table.empty()) r.section_bytes["clips"] = clip_table.size();
     for (const auto& [tag, payload] : static_data) r.section_bytes[static_section_name(tag)] = payload.size();
     r.section_bytes["header"] = head.size();

@@ -232,11 +232,8 @@ SegmentEncoder::CoefficientPass SegmentEncoder::code_coefficients(const Knobs& k
   const bool modelled_rounding = modelled && knobs.rounding.lambda > 0;
   const std::vector<int32_t> nearest = modelled_rounding ? pass.quantised : std::vector<int32_t>();
   ByteWriter out;
-  if (!input_.cluster_part) {
-    out.put_varint(input_.index);
-    out.put_varint(n);
-  }
-  out.put_f64(knobs.coefficient_step);
+  if (!input_.cluster_part) out.put_varint(input_.index);
+  out.put_f32(float(knobs.coefficient_step));  // (stored_knobs: exactly)
   const RoundingRequest rounding{&fractions, knobs.rounding};
   encode_coefficients(plan_, pass.quantised, n, out, threads_, rounding);
   if (modelled_rounding)
@@ -246,7 +243,10 @@ SegmentEncoder::CoefficientPass SegmentEncoder::code_coefficients(const Knobs& k
   return pass;
 }
 
-SegmentEncoding SegmentEncoder::encode(const Knobs& knobs, Measure measure) const {
+SegmentEncoding SegmentEncoder::encode(const Knobs& asked, Measure measure) const {
+  // The coefficient step as COEF stores it (float32), so that the encoder quantises with the decoder's step.
+  Knobs knobs = asked;
+  knobs.coefficient_step = stored_step(asked.coefficient_step);
   const uint32_t n = knobs.bases, v_count = vertices();
   SegmentEncoding e;
   e.knobs = knobs;

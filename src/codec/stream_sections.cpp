@@ -154,9 +154,6 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
   const SegmentRange range = h.segments[index];
   if (read_segment_index(coefficient_in, h) != index)
     coefficient_in.fail("sections of segment " + std::to_string(index) + " name another segment");
-  uint32_t total = 0;
-  for (const CodedBasis& b : bases) total += uint32_t(b.basis.cols());
-  if (coefficient_in.get_count(total, "basis count") != total) coefficient_in.fail("coefficient and basis counts differ");
   DecodedSegment segment;
   segment.first_frame = range.first_frame;
   segment.frames = range.frames;
@@ -175,7 +172,7 @@ DecodedSegment decode_segment_coefficients(const SegmentBases& coded, ByteReader
   std::vector<double> steps;
   std::vector<CoefficientBytes> cluster_bytes;
   for (size_t k = 0; k < bases.size(); ++k) {
-    const double step = coefficient_in.get_f64();
+    const double step = coefficient_in.get_f32();
     if (!(step > 0) || !std::isfinite(step)) coefficient_in.fail("coefficient step is not positive and finite");
     steps.push_back(step);
     cluster_bytes.push_back(

@@ -16,9 +16,8 @@ namespace {
 
 // Where a section sits: its 12-byte header at `offset`, then `size` payload bytes.
 struct SectionLocation {
-  SectionTag tag{};
+  SectionHeader header;
   uint64_t offset = 0;
-  uint32_t size = 0;
   std::string name;
 };
 
@@ -50,16 +49,16 @@ struct StreamingDecoder::State {
   // The section's header and payload, checksum verified: `have` holds its first bytes if some were read already,
   // the rest comes in one read (one request to a remote source).
   std::vector<uint8_t> complete_section(std::vector<uint8_t> have, const SectionLocation& at) {
-    const size_t whole = kSectionHeaderBytes + size_t(at.size), known = std::min(have.size(), whole);
+    const size_t whole = at.header.header_bytes + size_t(at.header.size), known = std::min(have.size(), whole);
     have.resize(whole);
     source->read(at.offset + known, whole - known, have.data() + known);
     bytes_read += whole - known;
-    verify_section(have.data(), have.data() + kSectionHeaderBytes, at.size, at.name);
+    verify_section(at.header, have.data(), have.data() + at.header.header_bytes, at.name);
     return have;
   }
 
   static ByteReader payload_reader(const std::vector<uint8_t>& section_bytes, const SectionLocation& at) {
-    return ByteReader(section_bytes.data() + kSectionHeaderBytes, at.size, at.name);
+    return ByteReader(section_bytes.data() + at.header.header_bytes, at.header.size, at.name);
   }
 
   void open();
@@ -79,14 +78,13 @@ void StreamingDecoder::State::open() {
   SectionLocation head_at, connectivity_at;
   std::vector<std::pair<SectionLocation, std::vector<uint8_t>>> metadata;
   for (uint64_t offset = kContainerPrefixBytes, ordinal = 0; offset < size; ++ordinal) {
-    if (size - offset < kSectionHeaderBytes) throw Error(ErrorCode::kCorrupt, "container: truncated section header");
     // The header and the first payload bytes (a segment section's index and basis count) in one read.
-    std::vector<uint8_t> start = read(offset, size_t(std::min<uint64_t>(size - offset, kSectionHeaderBytes +
+    std::vector<uint8_t> start = read(offset, size_t(std::min<uint64_t>(size - offset, kMaxSectionHeaderBytes +
                                                                                       kSegmentPrefixProbe)));
-    const SectionHeader header = parse_section_header(start.data());
-    SectionLocation at{header.tag, offset, header.size,
-                       "section " + std::to_string(ordinal) + " (" + tag_name(header.tag) + ")"};
-    const uint64_t left = size - offset - kSectionHeaderBytes;
+    const SectionHeader header =
+        parse_section_header(start.data(), start.size(), "container: section " + std::to_string(ordinal));
+    SectionLocation at{header, offset, "section " + std::to_string(ordinal) + " (" + tag_name(header.tag) + ")"};
+    const uint64_t left = size - offset - header.header_bytes;
     if (header.size > left)
       throw Error(ErrorCode::kCorrupt, at.name + ": truncated (declares " + std::to_string(header.size) +
                                            " bytes, " + std::to_string(left) + " left)");
@@ -101,24 +99,25 @@ void StreamingDecoder::State::open() {
     } else if (is_metadata_tag(header.tag)) {
       metadata.emplace_back(at, complete_section(std::move(start), at));
     } else if (header.tag == kBasisTag || header.tag == kCoefficientsTag) {
-      const size_t probe = std::min<size_t>({header.size, kSegmentPrefixProbe, start.size() - kSectionHeaderBytes});
-      probes.emplace_back(start.begin() + kSectionHeaderBytes, start.begin() + kSectionHeaderBytes + probe);
+      const size_t begin = header.header_bytes;
+      const size_t probe = std::min<size_t>({header.size, kSegmentPrefixProbe, start.size() - begin});
+      probes.emplace_back(start.begin() + begin, start.begin() + begin + probe);
       sections.push_back(at);
     }
-    offset += kSectionHeaderBytes + header.size;
+    offset += header.header_bytes + header.size;
   }
   if (head.empty()) throw Error(ErrorCode::kCorrupt, "stream does not start with a HEAD section");
   if (connectivity.empty()) throw Error(ErrorCode::kCorrupt, "stream has no CONN section (truncated?)");
   prelude = decode_prelude(payload_reader(head, head_at), payload_reader(connectivity, connectivity_at), limits,
                            DecodedExtent::kOneSegment);
-  for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.tag, payload_reader(bytes, at));
+  for (const auto& [at, bytes] : metadata) read_metadata(prelude, at.header.tag, payload_reader(bytes, at));
 
   SegmentSectionMap map(prelude.header);
   bool clustered = false;
   for (size_t i = 0; i < sections.size(); ++i) {
     ByteReader probe(probes[i].data(), probes[i].size(), sections[i].name);
-    const uint32_t segment = map.add(sections[i].tag, probe, i);
-    if (sections[i].tag == kBasisTag) {
+    const uint32_t segment = map.add(sections[i].header.tag, probe, i);
+    if (sections[i].header.tag == kBasisTag) {
       read_segment_index(probe, prelude.header);
       // The view's columns: the basis vectors, and with clusters a means column each.
       const SegmentRange& range = prelude.header.segments[segment];

@@ -96,6 +96,11 @@ class ByteReader {
     uint64_t n = get_count(remaining(), "blob length");
     return ByteReader(get_bytes(size_t(n)), size_t(n), what_ + "/" + what);
   }
+  // Every byte left: a blob that ends its section needs no length.
+  ByteReader get_rest(const std::string& what) {
+    const size_t n = remaining();
+    return ByteReader(get_bytes(n), n, what_ + "/" + what);
+  }
 
   size_t remaining() const { return size_ - pos_; }
   size_t position() const { return pos_; }

@@ -25,18 +25,25 @@ class ContainerWriter {
   ByteWriter out_;
 };
 
+// The bytes of the header ContainerWriter writes before a payload of `size` bytes.
+size_t section_header_bytes(size_t size);
+
 // Checks the magic and version in the first `size` bytes of a stream; throws kNotCobra or kUnsupportedVersion.
 void check_container_prefix(const uint8_t* data, size_t size);
 
-// A section's 12-byte header, as read before its payload (a streaming reader skips payloads it does not need yet).
+// A section's header (9 to 13 bytes), as read before its payload (a streaming reader skips payloads it does not
+// need yet).
 struct SectionHeader {
   SectionTag tag;
   uint32_t size = 0;
   uint32_t checksum = 0;
+  size_t header_bytes = 0;  // tag, length and checksum: where the payload starts
 };
-SectionHeader parse_section_header(const uint8_t* bytes);
+// From the `available` bytes at `bytes`; throws kCorrupt naming `name` if they end first.
+SectionHeader parse_section_header(const uint8_t* bytes, size_t available, const std::string& name);
 // Throws kCorrupt naming `name` when the payload does not match the checksum its header declares.
-void verify_section(const uint8_t* header_bytes, const uint8_t* payload, size_t size, const std::string& name);
+void verify_section(const SectionHeader& header, const uint8_t* header_bytes, const uint8_t* payload,
+                    const std::string& name);
 
 // Verifies magic, version and every checksum; throws kNotCobra, kUnsupportedVersion or kCorrupt naming the section.
 std::vector<Section> read_sections(const uint8_t* data, size_t size);

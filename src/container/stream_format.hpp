@@ -19,9 +19,14 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 // 6: vertex clusters per segment (labels in BASE), each with its own basis and coefficients in BASE and COEF.
 // 7: a cluster's traversal walks the whole mesh's half-edges, the faces outside it taken for holes, instead of a
 //    half-edge mesh built of its own triangles (the decoder builds one half-edge mesh, not one per cluster).
-constexpr uint32_t kFormatVersion = 7;
-// Bytes before the first section: the magic, then the version as u32.
-constexpr size_t kContainerPrefixBytes = kMagic.size() + 4;
+// 8: framing trimmed for short clips: the version in one byte, section lengths as varints, HEAD's defaults and
+//    the last segment's length implied, BASE's constants in float32 and its predictor orders in 2 bits, COEF's step
+//    in float32 and its basis and lane counts implied, Draco's constant header prefix left out, range coders
+//    without LZMA's zero first byte and with a one-byte flush.
+constexpr uint32_t kFormatVersion = 8;
+// Bytes before the first section: the magic, then the version as u8 (versions up to 7 had a u32, whose low byte
+// is at the same place, so that their streams are still recognised and refused by name).
+constexpr size_t kContainerPrefixBytes = kMagic.size() + 1;
 
 using SectionTag = std::array<char, 4>;
 constexpr SectionTag kHeaderTag = {'H', 'E', 'A', 'D'};
@@ -33,8 +38,8 @@ constexpr SectionTag kAttributesTag = {'a', 't', 't', 'r'};    // optional: stat
 constexpr SectionTag kPartsTag = {'p', 'a', 'r', 't'};         // optional: the parts table
 constexpr SectionTag kMaterialsTag = {'m', 'a', 't', 'l'};     // optional: materials as glTF JSON
 
-// Every section: tag[4], u32 payload length, u32 checksum of (tag, length, payload), payload.
-constexpr size_t kSectionHeaderBytes = 12;
+// Every section: tag[4], varint payload length (below 2^32), u32 checksum of (tag, length, payload), payload.
+constexpr size_t kMaxSectionHeaderBytes = 4 + 5 + 4;
 
 // A tag whose first letter is lowercase is optional: readers that do not know it skip it (PNG's convention).
 inline bool is_optional(const SectionTag& tag) { return tag[0] >= 'a' && tag[0] <= 'z'; }

@@ -3,17 +3,11 @@
 #include "coders/basis/basis_coder.hpp"
 #include "coders/basis/basis_residuals.hpp"
 #include "coders/basis/lpc_predictor.hpp"
+#include "coders/basis/predictor_orders.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 
 namespace cobra {
 namespace {
-
-int read_order(ByteReader& in) {
-  int order = in.get_u8();
-  if (order < kMinPredictorOrder || order > kMaxPredictorOrder) in.fail("predictor order " + std::to_string(order));
-  return order;
-}
-
 
 // The raw values (rows x bases, then the means), checked finite.
 CodedBasis decode_raw(const BasisBytes& b) {
@@ -84,14 +78,16 @@ void read_parametric(ByteReader& in, BasisBytes& b) {
 
 void read_cobra(ByteReader& in, BasisBytes& b) {
   CodedBasis& coded = b.header;
-  coded.law.k = in.get_f64();
-  coded.law.q = in.get_f64();
-  coded.law.a = in.get_f64();
-  coded.means_step = in.get_f64();
+  coded.law.k = in.get_f32();
+  coded.law.q = in.get_f32();
+  coded.law.a = in.get_f32();
+  coded.means_step = in.get_f32();
   if (!power_law_is_valid(coded.law, b.bases)) in.fail("basis quantisation constants are not positive and finite");
   if (!(coded.means_step > 0) || !std::isfinite(coded.means_step)) in.fail("means quantisation step is invalid");
-  coded.means_order = read_order(in);
-  for (uint32_t i = 0; i < b.bases; ++i) coded.orders.push_back(read_order(in));
+  if ((uint64_t(b.bases) + 1 + 3) / 4 > in.remaining()) in.fail("predictor orders are truncated");
+  coded.orders = get_predictor_orders(size_t(b.bases) + 1, in);
+  coded.means_order = coded.orders.front();
+  coded.orders.erase(coded.orders.begin());
   b.steps.law = coded.law;  // (the power law layout)
   b.predictor = SignalPredictor::kPhysical;
 }

@@ -4,6 +4,7 @@
 #include "coders/basis/basis_coder.hpp"
 #include "coders/basis/basis_residuals.hpp"
 #include "coders/basis/lpc_predictor.hpp"
+#include "coders/basis/predictor_orders.hpp"
 #include "coders/basis/signal_quantisation.hpp"
 #include "coders/entropy/symbol_coder.hpp"
 #include "common/parallel.hpp"
@@ -80,10 +81,12 @@ void put_residuals(const std::vector<int32_t>& basis_residuals, const std::vecto
 
 }  // namespace
 
-CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
-                        double means_step, ByteWriter& out, int threads) {
+CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& asked_law,
+                        double asked_means_step, ByteWriter& out, int threads) {
   const Eigen::Index rows = basis.rows(), n = basis.cols();
   const size_t frames = size_t(rows / 3);
+  const PowerLaw law = stored_power_law(asked_law, uint32_t(n));
+  const double means_step = stored_step(asked_means_step);
   CodedBasis coded;
   coded.law = law;
   coded.means_step = means_step;
@@ -109,19 +112,22 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   dequantise(m.indices, means_step, coded.means.data());
 
   out.put_u8(uint8_t(BasisMethod::kCobra));
-  out.put_f64(law.k);
-  out.put_f64(law.q);
-  out.put_f64(law.a);
-  out.put_f64(means_step);
-  out.put_u8(uint8_t(m.order));
-  for (int order : coded.orders) out.put_u8(uint8_t(order));
+  out.put_f32(float(law.k));
+  out.put_f32(float(law.q));
+  out.put_f32(float(law.a));
+  out.put_f32(float(means_step));
+  std::vector<int> orders{m.order};
+  orders.insert(orders.end(), coded.orders.begin(), coded.orders.end());
+  put_predictor_orders(orders, out);
   put_residuals(basis_residuals, m.residuals, frames, coded, out);
   return coded;
 }
 
-CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
-                          double means_step) {
+CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& asked_law,
+                          double asked_means_step) {
   const Eigen::Index rows = basis.rows(), n = basis.cols();
+  const PowerLaw law = stored_power_law(asked_law, uint32_t(n));
+  const double means_step = stored_step(asked_means_step);
   CodedBasis coded;
   coded.law = law;
   coded.means_step = means_step;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace cobra {
@@ -29,6 +30,29 @@ bool power_law_is_valid(const PowerLaw& law, uint32_t count) {
     if (!(s > 0) || !std::isfinite(s)) return false;
   }
   return true;
+}
+
+double stored_step(double step) {
+  return double(std::clamp(float(step), std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::max()));
+}
+
+namespace {
+
+// One conversion per call: GCC 12.2 at -O2 vectorises two double(float(x)) side by side (k and q) into a pair that
+// it then folds away, leaving them unrounded (the decoder's law differed from the encoder's).
+[[gnu::noinline]] double rounded_to_float32(double x) { return double(float(x)); }
+
+}  // namespace
+
+PowerLaw stored_power_law(const PowerLaw& law, uint32_t count) {
+  PowerLaw stored;
+  stored.k = rounded_to_float32(law.k);
+  stored.q = rounded_to_float32(law.q);
+  stored.a = rounded_to_float32(law.a);
+  if (power_law_is_valid(stored, count)) return stored;
+  double finest = std::numeric_limits<double>::infinity();
+  for (uint32_t i = 1; i <= count; ++i) finest = std::min(finest, law.step(i));
+  return PowerLaw{0, 0, stored_step(finest)};
 }
 
 PowerLaw fit_power_law(const std::vector<double>& steps) {

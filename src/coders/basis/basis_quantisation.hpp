@@ -17,6 +17,12 @@ struct PowerLaw {
 PowerLaw fit_power_law(const std::vector<double>& exact_steps);
 bool power_law_is_valid(const PowerLaw& law, uint32_t count);
 
+// The constants as COBRA's basis coding stores them, in float32 (format 8): the encoder quantises with these, so its
+// steps are the decoder's. A law float32 rounding would leave with a step at or below zero (only when a is negative
+// and nearly cancels k) becomes one uniform step, the finest of the law's.
+PowerLaw stored_power_law(const PowerLaw& law, uint32_t count);
+double stored_step(double step);  // positive and finite in, positive and finite float32 out
+
 // A basis's N_B steps as they travel (the parametric basis method): the power law, one uniform step, or each one.
 enum class StepLayout : uint8_t { kPowerLaw = 0, kUniform = 1, kExplicit = 2 };
 struct BasisSteps {

@@ -13,10 +13,7 @@ CoefficientBytes read_coefficient_bytes(ByteReader& in, uint32_t bases, uint32_t
   CoefficientBytes bytes;
   bytes.where = in;
   bytes.twins = read_twin_bytes(in, vertices);
-  const uint32_t lanes = uint32_t(in.get_count(kMaxLanes, "coefficient lane count"));
-  if (lanes != coefficient_lanes(bases, vertices))
-    in.fail(std::to_string(lanes) + " coefficient lanes where " + std::to_string(coefficient_lanes(bases, vertices)) +
-            " belong");
+  const uint32_t lanes = coefficient_lanes(bases, vertices);  // (implied since format 8)
   for (uint32_t l = 0; l < lanes; ++l) bytes.lanes.push_back(in.get_blob("coefficient lane " + std::to_string(l)));
   return bytes;
 }

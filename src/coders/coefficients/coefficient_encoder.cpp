@@ -137,7 +137,6 @@ std::vector<int32_t> code_with_twins(const TraversalPlan& plan, const TraversalP
     }
     lane_bytes[size_t(l)] = coder.finish();
   });
-  out.put_varint(lanes);
   for (const std::vector<uint8_t>& b : lane_bytes) out.put_blob(b);
   return values;
 }

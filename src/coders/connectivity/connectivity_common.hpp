@@ -7,6 +7,10 @@
 
 namespace cobra {
 
+// What every edgebreaker blob of draco_encode_triangles starts with, which CONN leaves out (format 8): "DRACO",
+// bitstream 2.2, a mesh, edgebreaker, no flags.
+constexpr uint8_t kDracoMeshPrefix[] = {'D', 'R', 'A', 'C', 'O', 2, 2, 1, 1, 0, 0};
+
 // Triangle corner indices as deltas from the previous corner: coherent index buffers give small symbols.
 inline std::vector<int32_t> triangle_index_deltas(const std::vector<Triangle>& triangles) {
   std::vector<int32_t> deltas;

@@ -14,7 +14,9 @@ bool try_edgebreaker(uint32_t vertices, const std::vector<Triangle>& proper, Con
   if (proper.empty()) return false;
   std::vector<uint8_t> probe_bytes = draco_encode_triangles(vertices, proper, true);
   blob = draco_encode_triangles(vertices, proper, false);
-  if (probe_bytes.empty() || blob.empty()) return false;
+  if (probe_bytes.empty() || blob.size() < sizeof kDracoMeshPrefix ||
+      !std::equal(std::begin(kDracoMeshPrefix), std::end(kDracoMeshPrefix), blob.begin()))
+    return false;
   DracoDecoded probe = draco_decode_triangles(probe_bytes.data(), probe_bytes.size());
   DracoDecoded plain = draco_decode_triangles(blob.data(), blob.size());
   // The probe only reveals the renumbering if its traversal is the plain stream's.
@@ -47,15 +49,16 @@ Connectivity encode_connectivity(uint32_t vertices, const std::vector<Triangle>&
     c.point_vertex.resize(vertices);
     for (uint32_t v = 0; v < vertices; ++v) c.point_vertex[v] = v;
   }
+  // The point count is the edgebreaker mesh's own, and the vertex map comes last (up to the section's end).
   out.put_u8(uint8_t(method));
   if (method == ConnectivityMethod::kEdgebreaker) {
-    out.put_blob(blob);
-    out.put_varint(c.point_vertex.size());
+    out.put_blob(std::vector<uint8_t>(blob.begin() + sizeof kDracoMeshPrefix, blob.end()));
+    encode_residuals(triangle_index_deltas(degenerate), out);
     encode_vertex_map(c.point_vertex, c.point_triangles, vertices, out);
   } else {
     encode_residuals(triangle_index_deltas(proper), out);
+    encode_residuals(triangle_index_deltas(degenerate), out);
   }
-  encode_residuals(triangle_index_deltas(degenerate), out);
   finish_connectivity(c, degenerate);
   if (used) *used = method;
   return c;

@@ -81,12 +81,12 @@ void encode_vertex_map(const std::vector<uint32_t>& point_vertex, const std::vec
   code_vertex_map(coder, map, point_triangles, vertices, [](const std::string& message) {
     throw Error(ErrorCode::kInternal, "vertex map: " + message);
   });
-  out.put_blob(coder.finish());
+  out.put_bytes(coder.finish());
 }
 
 std::vector<uint32_t> decode_vertex_map(ByteReader& in, uint32_t points, const std::vector<Triangle>& point_triangles,
                                         uint32_t vertices) {
-  ByteReader blob = in.get_blob("vertex map");
+  ByteReader blob = in.get_rest("vertex map");
   RangeDecoder coder(blob.cursor(), blob.remaining());
   std::vector<uint32_t> map(points, 0);
   code_vertex_map(coder, map, point_triangles, vertices, [&](const std::string& message) { in.fail(message); });

@@ -16,7 +16,8 @@
 
 namespace cobra {
 
-// Cost O(P log V + triangles) time, O(P + V + triangles) memory.
+// Cost O(P log V + triangles) time, O(P + V + triangles) memory. The map's bytes end CONN: they are written and read
+// without a length, up to the end of `in`.
 void encode_vertex_map(const std::vector<uint32_t>& point_vertex, const std::vector<Triangle>& point_triangles,
                        uint32_t vertices, ByteWriter& out);
 std::vector<uint32_t> decode_vertex_map(ByteReader& in, uint32_t points, const std::vector<Triangle>& point_triangles,

@@ -3,10 +3,11 @@
 // rather than taken from a library: Draco's adaptive bit coder keeps one stream per context and 8-bit probabilities,
 // and the LZMA SDK and xz do not export theirs.
 //
-// A coder codes decisions, each with an AdaptiveBit (the context), and raw bits ("bypass": probability 1/2). The
-// decoder reads past the end of its bytes as zeros and remembers that it did: a stream the encoder made never makes
-// it, so callers refuse one that did (overran()) once they have decoded what they expect. Nothing here can read out
-// of bounds or loop on garbage.
+// A coder codes decisions, each with an AdaptiveBit (the context), and raw bits ("bypass": probability 1/2). Format
+// 8 trims LZMA's framing: the first byte, always 0, is not sent, and the final flush sends one byte of a value in the
+// last interval whose three lower bytes are zero, instead of four. The decoder reads past the end of its bytes as
+// zeros: the encoder's streams need exactly kFlushZeroBytes of them, so callers refuse one that needed more
+// (overran()) once they have decoded what they expect. Nothing here can read out of bounds or loop on garbage.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -50,6 +51,7 @@ class AdaptiveBit {
 
 constexpr int kProbabilityBits = 15;
 constexpr uint32_t kRangeTop = 1u << 24;
+constexpr size_t kFlushZeroBytes = 3;  // the final value's bytes the encoder leaves for the decoder to read as zeros
 
 class RangeEncoder {
  public:
@@ -81,13 +83,18 @@ class RangeEncoder {
     }
     return value;
   }
-  // Ends the stream: the decoder needs these bytes to decode the last decisions.
+  // Ends the stream with the value of [low, low + range) whose lower 24 bits are zero (range >= 2^24 holds one):
+  // only its top byte is sent, after the bytes still held back.
   std::vector<uint8_t> finish() {
-    for (int i = 0; i < 5; ++i) shift_low();
+    low_ = (low_ + (kRangeTop - 1)) & ~uint64_t(kRangeTop - 1);
+    shift_low();
+    shift_low();
+    bytes_.erase(bytes_.begin());  // LZMA's first byte: the initial cache, always 0 (low + range never carries into it)
     return std::move(bytes_);
   }
   // Bytes so far plus those finish() will add: what the decisions coded so far cost.
-  size_t size() const { return bytes_.size() + size_t(pending_) + 4; }
+  // (the held-back bytes, then the final value's top byte, less the first byte)
+  size_t size() const { return bytes_.size() + size_t(pending_); }
 
  private:
   void shift_low() {
@@ -114,7 +121,7 @@ class RangeEncoder {
 class RangeDecoder {
  public:
   RangeDecoder(const uint8_t* data, size_t size) : data_(data), end_(data + size) {
-    for (int i = 0; i < 5; ++i) code_ = (code_ << 8) | next_byte();
+    for (int i = 0; i < 4; ++i) code_ = (code_ << 8) | next_byte();  // (the encoder's first byte, 0, is not sent)
   }
   // Decodes a decision in `context`; `bit` (what an encoder would code) is ignored.
   int code(AdaptiveBit& context, int /*bit*/ = 0) {
@@ -143,13 +150,14 @@ class RangeDecoder {
     }
     return value;
   }
-  // True if decoding needed bytes past the end: the stream is not one the encoder made (or was cut short).
-  bool overran() const { return overran_; }
+  // True if decoding needed more bytes past the end than the encoder's flush leaves out: the stream is not one the
+  // encoder made (or was cut short).
+  bool overran() const { return zeros_read_ > kFlushZeroBytes; }
 
  private:
   uint32_t next_byte() {
     if (data_ == end_) {
-      overran_ = true;
+      zeros_read_ += zeros_read_ <= kFlushZeroBytes;  // (saturates: garbage may ask for any number)
       return 0;
     }
     return *data_++;
@@ -159,7 +167,7 @@ class RangeDecoder {
   const uint8_t* end_;
   uint32_t range_ = 0xFFFFFFFFu;
   uint32_t code_ = 0;
-  bool overran_ = false;
+  size_t zeros_read_ = 0;
 };
 
 }  // namespace cobra
