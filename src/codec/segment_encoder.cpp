@@ -211,9 +211,10 @@ CodedBasis SegmentEncoder::code_basis(const Knobs& knobs, const Eigen::MatrixXd&
 
 CodedBasis SegmentEncoder::quantise_basis_only(const Knobs& knobs, const Eigen::MatrixXd& basis,
                                                const Eigen::VectorXd& means) const {
-  if (knobs.basis_method == BasisMethod::kCobra && knobs.scheme.is_cobra()) {
+  if (knobs.basis_method == BasisMethod::kCobra) {
     const BasisSteps steps = basis_steps(knobs.bases, knobs.basis_step, knobs.scheme);
-    return quantise_basis(basis, means, steps.law, steps.means);
+    return knobs.scheme.is_cobra() ? quantise_basis(basis, means, steps.law, steps.means)
+                                   : quantise_basis_parametric(basis, means, steps);
   }
   std::vector<uint8_t> unused;
   return code_basis(knobs, basis, means, unused);

@@ -52,6 +52,9 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
 // Cost O(3F N).
 CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
                           double means_step);
+// The same for encode_basis_parametric (whose values do not depend on the predictor).
+CodedBasis quantise_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                     const BasisSteps& steps);
 CodedBasis encode_basis_raw(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, BasisMethod precision,
                             ByteWriter& out);
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,

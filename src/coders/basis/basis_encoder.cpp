@@ -141,6 +141,23 @@ CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& m
   return coded;
 }
 
+CodedBasis quantise_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                     const BasisSteps& steps) {
+  const Eigen::Index rows = basis.rows(), n = basis.cols();
+  CodedBasis coded;
+  coded.method = BasisMethod::kParametric;
+  coded.law = steps.law;
+  coded.means_step = steps.means;
+  coded.basis.resize(rows, n);
+  coded.means.resize(rows);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double step = steps.step(uint32_t(i + 1));
+    dequantise(quantise(basis.col(i).data(), size_t(rows), step), step, coded.basis.col(i).data());
+  }
+  dequantise(quantise(means.data(), size_t(rows), steps.means), steps.means, coded.means.data());
+  return coded;
+}
+
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
                                    const BasisSteps& steps, const PredictorChoice& predictor, ByteWriter& out) {
   const Eigen::Index rows = basis.rows(), n = basis.cols();
