@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <random>
 
 #include <cmath>
 
+#include "coders/entropy/adaptive_integer.hpp"
 #include "coders/entropy/range_coder.hpp"
 #include "coders/entropy/symbol_coder.hpp"
 
@@ -103,6 +105,48 @@ TEST(RangeCoder, RoundTripsAtEveryLengthAndCatchesACutStream) {
       EXPECT_FALSE(accepted && same) << decisions << ": a stream a byte short decoded as the whole";
     }
   }
+}
+
+TEST(AdaptiveBit, PrimedContextsStartThereAndKeepTheirBounds) {
+  for (uint32_t p : {0u, 1u, 20000u, 65535u}) {
+    for (int bit : {0, 1}) {
+      AdaptiveBit context;
+      context.prime(p, 14);
+      EXPECT_NEAR(double(context.p0()), std::clamp(double(p), 64.0, 65472.0) / 2, 1.0) << p;
+      for (int k = 0; k < 100000; ++k) context.update(bit);
+      EXPECT_GE(context.p0(), 7u) << p;
+      EXPECT_LE(context.p0(), 32760u) << p;
+    }
+  }
+}
+
+// Contexts primed for the distribution a short run comes from code it in fewer bytes than fresh ones, and primed
+// for a distribution far from it, in more: the prior is what a context starts from, not a second guess.
+TEST(AdaptiveInteger, GeometricPriorsPayOnAShortRunOfTheirDistribution) {
+  std::mt19937 random(11);
+  std::vector<int32_t> values(300);
+  const double mean = 3.0, t = mean / (1 + mean);
+  for (int32_t& v : values) {
+    int32_t m = 0;
+    while (std::uniform_real_distribution<double>(0, 1)(random) < t) ++m;
+    v = (random() & 1) ? m : -m;
+  }
+  auto bytes_primed_at = [&](double prior_mean) {
+    RangeEncoder coder;
+    IntegerContexts contexts;
+    if (prior_mean > 0) prime_geometric(contexts, prior_mean, 16);
+    for (int32_t v : values) code_signed(coder, contexts, v);
+    const std::vector<uint8_t> bytes = coder.finish();
+    RangeDecoder decoder(bytes.data(), bytes.size());
+    IntegerContexts decoded;
+    if (prior_mean > 0) prime_geometric(decoded, prior_mean, 16);
+    for (int32_t v : values) EXPECT_EQ(code_signed(decoder, decoded, 0), v);
+    EXPECT_FALSE(decoder.overran());
+    return bytes.size();
+  };
+  const size_t fresh = bytes_primed_at(0), matched = bytes_primed_at(mean), wrong = bytes_primed_at(0.05);
+  EXPECT_LT(matched, fresh);
+  EXPECT_GT(wrong, fresh);
 }
 
 TEST(SymbolCoder, RoundTripsEmptySmallAndExtremeValues) {

@@ -19,7 +19,8 @@ uint32_t section_checksum(const uint8_t* tag_and_length, size_t tag_and_length_b
 }  // namespace
 
 ContainerWriter::ContainerWriter() {
-  out_.put_bytes(kMagic.data(), kMagic.size());
+  // Byte by byte: GCC 12's -Wstringop-overflow misreads a range insert into the empty buffer here.
+  for (uint8_t b : kMagic) out_.put_u8(b);
   out_.put_u8(uint8_t(kFormatVersion));
 }
 

@@ -22,7 +22,8 @@ constexpr std::array<uint8_t, 8> kMagic = {0x89, 'C', 'B', 'R', '\r', '\n', 0x1a
 // 8: framing trimmed for short clips: the version in one byte, section lengths as varints, HEAD's defaults and
 //    the last segment's length implied, BASE's constants in float32 and its predictor orders in 2 bits, COEF's step
 //    in float32 and its basis and lane counts implied, Draco's constant header prefix left out, range coders
-//    without LZMA's zero first byte and with a one-byte flush.
+//    without LZMA's zero first byte and with a one-byte flush; the residual contexts of COEF and BASE primed by a
+//    geometric model of their class.
 constexpr uint32_t kFormatVersion = 8;
 // Bytes before the first section: the magic, then the version as u8 (versions up to 7 had a u32, whose low byte
 // is at the same place, so that their streams are still recognised and refused by name).

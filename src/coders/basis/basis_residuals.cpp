@@ -14,6 +14,9 @@ constexpr int kClasses = int(sizeof kClassBounds / sizeof kClassBounds[0]) + 2; 
 constexpr uint32_t kMagnitudeCap = 1u << 24;                                     // keeps the activity sums in range
 
 struct SignalContexts {
+  SignalContexts() {
+    prime_by_activity(classes, kClassBounds, kResidualPrior);  // (format 8; the block's first sample: fresh)
+  }
   std::array<IntegerContexts, kClasses> classes;
   // Signs: after a negative residual; after a zero one or at a block's start; after a positive one.
   std::array<AdaptiveBit, 3> signs;

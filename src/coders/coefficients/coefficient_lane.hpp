@@ -21,7 +21,9 @@ template <class Coder>
 class CoefficientLane {
  public:
   CoefficientLane(Coder& coder, const TraversalPlan& plan)
-      : coder_(coder), plan_(plan), current_(plan.order.size()), previous_(plan.order.size()) {}
+      : coder_(coder), plan_(plan), current_(plan.order.size()), previous_(plan.order.size()) {
+    prime_by_activity(contexts_, kActivityBounds, kResidualPrior);  // (format 8)
+  }
 
   // An index's predictor and fit scale exponent (neighbour_fit.hpp; as a difference from the lane's previous one).
   void code_index_header(CoefficientPredictor& predictor, int& scale_exponent) {

@@ -16,6 +16,7 @@
 namespace cobra {
 
 constexpr int kActivityClasses = 12;
+constexpr uint32_t kActivityBounds[kActivityClasses - 1] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48};
 
 // A residual's two contexts, from its neighbourhood (one pass over the reference vertices):
 // - activity class: activity in half units, 1.5 x the mean |residual| of the reference vertices plus 0.5 x the
@@ -32,7 +33,6 @@ struct ResidualClasses {
 };
 inline ResidualClasses residual_classes(const TraversalPlan& plan, size_t s, const int32_t* residuals,
                                         const int32_t* previous) {
-  static constexpr uint32_t kBounds[kActivityClasses - 1] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48};
   const uint32_t* r = plan.refs.data() + plan.ref_begin[s];
   const uint32_t n = plan.ref_begin[s + 1] - plan.ref_begin[s];
   auto magnitude = [](int32_t value) { return uint64_t(value < 0 ? -int64_t(value) : value); };
@@ -49,7 +49,7 @@ inline ResidualClasses residual_classes(const TraversalPlan& plan, size_t s, con
   const uint64_t scaled = n ? 3 * sum + n / 2 + uint64_t(n) * before : before;
   const uint64_t unit = n ? n : 1;
   int c = 0;  // counted without branches: the class changes from step to step unpredictably
-  for (int k = 0; k < kActivityClasses - 1; ++k) c += int(scaled >= unit * kBounds[k]);
+  for (int k = 0; k < kActivityClasses - 1; ++k) c += int(scaled >= unit * kActivityBounds[k]);
   return {c, (signs > 0) - (signs < 0) + 1};
 }
 

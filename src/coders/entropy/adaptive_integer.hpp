@@ -21,6 +21,53 @@ struct IntegerContexts {
   std::array<AdaptiveBit, kLengthContexts> length, below_leading;
 };
 
+// Primes `k` for magnitudes distributed geometrically with mean `mean` (P(m) proportional to t^m, t = mean / (1 +
+// mean)), as if `seen` decisions had been made in each context: what a class of contexts is expected to hold before
+// it has learnt (a short clip's contexts see a few hundred decisions each). Basic arithmetic only, so that every
+// platform computes the same probabilities.
+inline void prime_geometric(IntegerContexts& k, double mean, uint16_t seen) {
+  const double t = mean / (1 + mean);
+  auto set = [&](AdaptiveBit& bit, double p_zero) { bit.prime(uint32_t(p_zero * 65536 + 0.5), seen); };
+  set(k.nonzero, 1 - t);
+  set(k.above_one, 1 - t);
+  // Magnitude m >= 2: rest = m - 1 has P(rest >= x) = t^(x - 1), so its bit length n is reached with
+  // P(rest >= 2^n) and stops there with 1 - t^(2^n); the bit below the leading one is 0 with 1 / (1 + t^(2^(n-1))).
+  double t_half = t, t_power = t * t;  // t^(2^(n-1)), t^(2^n) for n = 1
+  set(k.length[0], 1 - t);
+  for (int n = 1; n < kLengthContexts; ++n) {
+    set(k.length[size_t(n)], 1 - t_power);
+    set(k.below_leading[size_t(n)], 1 / (1 + t_half));
+    t_half = t_power;
+    t_power *= t_power;
+  }
+}
+
+// What a class of residual contexts expects before it has learnt: magnitudes of mean base + slope x activity,
+// as if `seen` decisions had been made.
+struct ActivityPrior {
+  double base, slope;
+  uint16_t seen;
+};
+// Both the coefficients' and the basis's activities are about 3.3-4x the magnitudes they were summed from, so
+// slope 0.3 is near what stationary residuals give; base, slope and seen were swept (0.05-0.2, 0.2-0.6, 14-32) on the
+// twelve shared animations at KG 0.3 through rate control: this coded them smallest (-0.46%; fox_walk -1.1%,
+// oa_sorceress_lower +0.4%, whose long basis vectors learn anyway).
+constexpr ActivityPrior kResidualPrior{0.2, 0.3, 16};
+
+// Primes contexts[c] for class c of an activity that counts the bounds at most it (class 0: below bounds[0]):
+// the mean magnitude prior.base + prior.slope x the middle of the class's activities (the last class: 4/3 of its
+// bound). Classes after those (a caller's own, such as a block's first sample) are left fresh.
+template <size_t Classes, size_t Bounds>
+void prime_by_activity(std::array<IntegerContexts, Classes>& contexts, const uint32_t (&bounds)[Bounds],
+                       const ActivityPrior& prior) {
+  static_assert(Classes >= Bounds + 1, "a class per bound and one below them");
+  for (size_t c = 0; c <= Bounds; ++c) {
+    const double low = c == 0 ? 0 : bounds[c - 1];
+    const double high = c == Bounds ? low * 4 / 3 : bounds[c] - 1;
+    prime_geometric(contexts[c], prior.base + prior.slope * (low + high) / 2, prior.seen);
+  }
+}
+
 // Largest magnitude coded (e.g. a prediction and a value both within +-2^30).
 constexpr uint32_t kMaxCodedMagnitude = 1u << 31;
 

@@ -25,6 +25,15 @@ namespace cobra {
 class AdaptiveBit {
  public:
   uint32_t p0() const { return (uint32_t(fast_) + slow_) >> 2; }  // of 2^15
+  // Starts as if `seen` decisions (at least kLeastPrimedDecisions) had left it at p0_of_65536 (clamped to keep
+  // both estimators at least 15 from 0 and 1, where their updates at shifts of 4 and more leave them: p0() stays
+  // within [7, 32760]).
+  void prime(uint32_t p0_of_65536, uint16_t seen) {
+    const uint32_t p = p0_of_65536 < 64 ? 64 : p0_of_65536 > 65472 ? 65472 : p0_of_65536;
+    fast_ = slow_ = uint16_t(p);
+    seen_ = seen < kLeastPrimedDecisions ? kLeastPrimedDecisions : seen > kWarmDecisions ? kWarmDecisions : seen;
+  }
+  static constexpr uint16_t kLeastPrimedDecisions = 14;  // (the 15th decision moves at shifts of 4)
   // Written without branches on the bit (which is hard to predict): both outcomes computed, one kept.
   void update(int bit) {
     if (__builtin_expect(seen_ < kWarmDecisions, 0)) {
