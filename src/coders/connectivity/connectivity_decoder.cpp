@@ -22,8 +22,9 @@ Connectivity decode_connectivity(ByteReader& in, uint32_t vertices, uint64_t tri
     DracoDecoded mesh = draco_decode_triangles(draco.data(), draco.size());
     if (!mesh.ok || !mesh.identity.empty()) in.fail("Draco could not decode the connectivity");
     if (mesh.triangles.size() > triangles) in.fail("connectivity holds more triangles than the header declares");
-    // (Draco splits non-manifold vertices: at most three points per triangle.)
-    if (mesh.points > 3 * uint64_t(mesh.triangles.size())) in.fail("edgebreaker mesh has unused points");
+    // Draco splits non-manifold vertices: at most three points per triangle.
+    if (mesh.points > 3 * uint64_t(mesh.triangles.size()))
+      in.fail("edgebreaker mesh has more than three points per triangle");
     c.point_triangles = std::move(mesh.triangles);
     degenerate = degenerate_triangles(c.point_triangles.size());
     c.point_vertex = decode_vertex_map(in, mesh.points, c.point_triangles, vertices);
