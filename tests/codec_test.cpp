@@ -163,6 +163,23 @@ TEST(Codec, RawFloatBasisRoundTripsAndCostsMore) {
 }
 
 // The paper's comparison basis coders go through rate control and the decoder like COBRA itself.
+// The refits by size: 16 on the smallest segments, 2 from 2^19 samples up, in between in inverse proportion; the
+// count used is reported per segment, and an explicit count is obeyed.
+TEST(Codec, BasisRefitsFollowTheSegmentsSize) {
+  EXPECT_EQ(basis_refits_for_size(22, 290), kMaxBasisRefits);  // fox_walk: 19,140 samples
+  EXPECT_EQ(basis_refits_for_size(103, 290), 11u);              // fox_survey: 89,610
+  EXPECT_EQ(basis_refits_for_size(35, 1003), 9u);               // g3d_thor_attacking: 105,315
+  EXPECT_EQ(basis_refits_for_size(59, 3273), 2u);               // cesiumman: 579,321
+  EXPECT_EQ(basis_refits_for_size(1u << 20, 1u << 20), 2u);
+  EXPECT_EQ(basis_refits_for_size(0, 0), kMaxBasisRefits);
+  Encoded by_size = encode_sheet({6, 5, 8});
+  ASSERT_EQ(by_size.report.segments.size(), 1u);
+  EXPECT_EQ(by_size.report.segments[0].basis_refits, kMaxBasisRefits);
+  EncodeOptions three;
+  three.basis_refits = 3;
+  EXPECT_EQ(encode_sheet({6, 5, 8}, three).report.segments[0].basis_refits, 3u);
+}
+
 TEST(Codec, EveryBasisQuantisationAndPredictionRoundTrips) {
   for (BasisQuantisation q : {BasisQuantisation::kCobra, BasisQuantisation::kCobraExact, BasisQuantisation::kUniform,
                               BasisQuantisation::kInverseEigenvalue})

@@ -70,17 +70,17 @@ COBRA_EXPORT AnimationStatistics whole_statistics(const std::vector<RangeStatist
 COBRA_EXPORT std::vector<FrameRange> encode_windows(uint32_t frames, uint32_t vertices,
                                                     const std::vector<Clip>& clips = {});
 
-// One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
-// for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 // EncodeOptions::basis_refits: chosen by the segment's size (basis_refits_for_size), and the most it may be.
 constexpr uint32_t kBasisRefitsBySize = 0xFFFFFFFFu;
 constexpr uint32_t kMaxBasisRefits = 16;
 
 // The refits kBasisRefitsBySize gives a segment of F frames and V vertices: 2 from 2^19 samples (3FV) up, more below
-// in inverse proportion to the samples (their cost stays near that of 2 refits there), at most kMaxBasisRefits. Each
-// refit takes 0.2-2% off the stream; on fox_walk (19,140 samples) 16 give -2.2% against 2 (docs/results/basis_refits.md).
+// in inverse proportion to the samples (their cost stays near that of 2 refits there), at most kMaxBasisRefits. On
+// fox_walk (19,140 samples) 16 take 2.0% off the stream against 2 (docs/results/short_clip_framing.md).
 COBRA_EXPORT uint32_t basis_refits_for_size(uint32_t frames, uint32_t vertices);
 
+// One target, and the three knobs of the method. The encoder finds the lowest-rate knobs that meet the target (or,
+// for a size target, the lowest error that fits); a knob set to non-zero is used as given.
 struct EncodeOptions {
   // Targets: the first non-zero of target_max_error, target_bpfv, target_bytes wins; otherwise target_kg.
   // KG 0.15 (the default) keeps motion visually faithful on character animation.

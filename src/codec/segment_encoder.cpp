@@ -234,7 +234,7 @@ SegmentEncoder::CoefficientPass SegmentEncoder::code_coefficients(const Knobs& k
   const std::vector<int32_t> nearest = modelled_rounding ? pass.quantised : std::vector<int32_t>();
   ByteWriter out;
   if (!input_.cluster_part) out.put_varint(input_.index);
-  out.put_f32(float(knobs.coefficient_step));  // (stored_knobs: exactly)
+  out.put_f32(float(knobs.coefficient_step));  // (exactly: encode() rounded it to float32)
   const RoundingRequest rounding{&fractions, knobs.rounding};
   encode_coefficients(plan_, pass.quantised, n, out, threads_, rounding);
   if (modelled_rounding)
