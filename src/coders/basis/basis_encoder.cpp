@@ -123,29 +123,15 @@ CodedBasis encode_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& mea
   return coded;
 }
 
-CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& asked_law,
-                          double asked_means_step) {
-  const Eigen::Index rows = basis.rows(), n = basis.cols();
-  const PowerLaw law = stored_power_law(asked_law, uint32_t(n));
-  const double means_step = stored_step(asked_means_step);
-  CodedBasis coded;
-  coded.law = law;
-  coded.means_step = means_step;
-  coded.basis.resize(rows, n);
-  coded.means.resize(rows);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double step = law.step(uint32_t(i + 1));
-    dequantise(quantise(basis.col(i).data(), size_t(rows), step), step, coded.basis.col(i).data());
-  }
-  dequantise(quantise(means.data(), size_t(rows), means_step), means_step, coded.means.data());
-  return coded;
-}
+namespace {
 
-CodedBasis quantise_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
-                                     const BasisSteps& steps) {
+// The values of a basis and means quantised at `steps` (to the nearest multiple of each vector's step), nothing
+// coded: what either method's encoder gives the decoder, whatever its predictors.
+CodedBasis quantised(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const BasisSteps& steps,
+                     BasisMethod method) {
   const Eigen::Index rows = basis.rows(), n = basis.cols();
   CodedBasis coded;
-  coded.method = BasisMethod::kParametric;
+  coded.method = method;
   coded.law = steps.law;
   coded.means_step = steps.means;
   coded.basis.resize(rows, n);
@@ -156,6 +142,21 @@ CodedBasis quantise_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::
   }
   dequantise(quantise(means.data(), size_t(rows), steps.means), steps.means, coded.means.data());
   return coded;
+}
+
+}  // namespace
+
+CodedBasis quantise_basis(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means, const PowerLaw& law,
+                          double means_step) {
+  BasisSteps stored;  // (the power law layout) as BASE stores it, as encode_basis quantises
+  stored.law = stored_power_law(law, uint32_t(basis.cols()));
+  stored.means = stored_step(means_step);
+  return quantised(basis, means, stored, BasisMethod::kCobra);
+}
+
+CodedBasis quantise_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
+                                     const BasisSteps& steps) {
+  return quantised(basis, means, steps, BasisMethod::kParametric);
 }
 
 CodedBasis encode_basis_parametric(const Eigen::MatrixXd& basis, const Eigen::VectorXd& means,
